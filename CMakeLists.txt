@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(safeplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SAFEPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SAFEPLAN_WERROR "Treat warnings in the project's own code as errors" ON)
+option(SAFEPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SAFEPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Warnings apply to the project's own targets only (third-party headers are SYSTEM).
+add_library(safeplan_warnings INTERFACE)
+target_compile_options(safeplan_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${SAFEPLAN_WERROR}>:-Werror>)
+
+if(SAFEPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(tools)
+
+if(SAFEPLAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SAFEPLAN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

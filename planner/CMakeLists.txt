@@ -1,0 +1,20 @@
+add_library(safeplan_planner
+  src/configuration.cpp
+  src/distance_engine.cpp
+  src/error.cpp
+  src/joint_group.cpp
+  src/kinematics.cpp
+  src/obstacle.cpp
+  src/robot_model.cpp
+  src/scene.cpp
+  src/self_collision.cpp
+  src/shapes.cpp
+  src/sphere_cover.cpp
+  src/yaml_reader.cpp
+)
+target_include_directories(safeplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(safeplan_planner
+  PUBLIC Eigen3::Eigen
+  PRIVATE safeplan_warnings fcl urdfdom::urdfdom_model yaml-cpp tinyxml console_bridge)
+# errno is never read: let the compiler vectorize sqrt in the distance loops.
+target_compile_options(safeplan_planner PRIVATE -fno-math-errno)

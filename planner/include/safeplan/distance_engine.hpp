@@ -1,0 +1,123 @@
+#pragma once
+// Distances between a joint group's links and the obstacles around it, and
+// self-collision, per configuration (paper §6.1).
+//
+// Two models of the robot's links:
+//  - Exact:   FCL distances between each link primitive and each obstacle;
+//  - Spheres: each link primitive covered by spheres (sphere_cover.hpp) and distances from
+//             the spheres to the exact obstacle shapes. Conservative: never larger than
+//             the exact distance, and smaller by at most the covering tolerance.
+// The engine is immutable once built and can be shared by threads; all per-query state
+// lives in a DistanceWorkspace (one per thread).
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/joint_group.hpp"
+#include "safeplan/kinematics.hpp"
+#include "safeplan/obstacle.hpp"
+#include "safeplan/robot_model.hpp"
+#include "safeplan/self_collision.hpp"
+
+namespace safeplan {
+
+enum class DistanceModel { Spheres, Exact };
+
+/// "spheres" / "exact".
+const char* distanceModelName(DistanceModel model);
+
+struct DistanceEngineOptions {
+  double sphere_tolerance = 0.01;  ///< [m] covering tolerance of the Spheres model
+  Eigen::VectorXd reference;       ///< values of the joints outside the group (empty: 0)
+};
+
+/// Result of one query. Distances are signed: <= 0 means contact or penetration.
+struct DistanceReport {
+  /// Distance of (link slot l, obstacle o) at pair_distance[l * obstacle_count + o].
+  std::vector<double> pair_distance;
+  std::size_t obstacle_count = 0;
+  double min_distance = 0.0;   ///< +inf when there is no pair
+  int closest_link_slot = -1;  ///< -1 when there is no pair
+  int closest_obstacle = -1;
+  bool in_collision = false;   ///< any link-obstacle pair at distance <= 0
+  bool self_collision = false; ///< any checked self pair in contact (always decided exactly)
+  std::pair<int, int> self_collision_pair{-1, -1};  ///< link indices of the first colliding pair
+
+  double distance(std::size_t link_slot, std::size_t obstacle) const {
+    return pair_distance[link_slot * obstacle_count + obstacle];
+  }
+};
+
+class DistanceWorkspace;
+
+class DistanceEngine {
+ public:
+  DistanceEngine(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
+                 const std::vector<SelfCollisionExemption>& exemptions,
+                 DistanceEngineOptions options = {});
+  ~DistanceEngine();
+  DistanceEngine(const DistanceEngine&) = delete;
+  DistanceEngine& operator=(const DistanceEngine&) = delete;
+
+  const RobotModel& model() const { return model_; }
+  const JointGroup& group() const { return group_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  /// Link slots: the links that move with the group and have collision geometry.
+  const std::vector<int>& linkSlots() const { return link_slots_; }
+  /// Checked self-collision pairs (link indices).
+  const std::vector<std::pair<int, int>>& selfCollisionPairs() const { return self_pairs_; }
+  /// Number of spheres of the Spheres model, over all link slots.
+  std::size_t sphereCount() const;
+  double sphereTolerance() const { return options_.sphere_tolerance; }
+  /// Values of all robot joints used for the joints outside the group.
+  const Eigen::VectorXd& referenceConfiguration() const { return options_.reference; }
+
+  /// A workspace sized for this engine (allocates once).
+  std::unique_ptr<DistanceWorkspace> makeWorkspace() const;
+
+  /// Link-obstacle distances and self-collision at group configuration q (group order).
+  /// No allocation once `report` and `ws` have been used once.
+  void evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws,
+                DistanceReport& report) const;
+
+  /// Link-obstacle distances only (no self-collision). Same guarantees as evaluate().
+  void obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
+                         DistanceReport& report) const;
+
+  /// Self-collision only, decided exactly (the sphere model screens, FCL confirms).
+  bool selfCollision(const double* q, DistanceWorkspace& ws,
+                     std::pair<int, int>* colliding_pair = nullptr) const;
+
+  struct Impl;
+
+ private:
+  friend class DistanceWorkspace;
+  const RobotModel& model_;
+  const JointGroup& group_;
+  std::vector<Obstacle> obstacles_;
+  DistanceEngineOptions options_;
+  std::vector<int> link_slots_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Per-thread scratch space: forward kinematics and the spheres in the root frame.
+class DistanceWorkspace {
+ public:
+  explicit DistanceWorkspace(const DistanceEngine& engine);
+  ~DistanceWorkspace();
+  GroupKinematics& kinematics() { return kinematics_; }
+  const GroupKinematics& kinematics() const { return kinematics_; }
+
+  struct Data;
+  Data& data() { return *data_; }
+
+ private:
+  GroupKinematics kinematics_;
+  std::unique_ptr<Data> data_;
+};
+
+}  // namespace safeplan

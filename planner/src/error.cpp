@@ -1,0 +1,22 @@
+#include "safeplan/error.hpp"
+
+namespace safeplan {
+namespace {
+std::string formatInputError(const std::string& source, int line, const std::string& field,
+                             const std::string& message) {
+  std::string text = source;
+  if (line > 0) text += ":" + std::to_string(line);
+  text += ": ";
+  if (!field.empty()) text += field + ": ";
+  text += message;
+  return text;
+}
+}  // namespace
+
+InputError::InputError(std::string source, int line, std::string field, const std::string& message)
+    : std::runtime_error(formatInputError(source, line, field, message)),
+      source_(std::move(source)),
+      line_(line),
+      field_(std::move(field)) {}
+
+}  // namespace safeplan
