@@ -12,11 +12,20 @@ option(SAFEPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SAFEPLAN_WERROR "Treat warnings in the project's own code as errors" ON)
 option(SAFEPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAFEPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SAFEPLAN_NATIVE "Optimise for the build machine's processor (-march=native, without AVX-512)" ON)
 
 # Warnings apply to the project's own targets only (third-party headers are SYSTEM).
 add_library(safeplan_warnings INTERFACE)
 target_compile_options(safeplan_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${SAFEPLAN_WERROR}>:-Werror>)
+
+# Applied to every target alike: Eigen's alignment depends on the instruction set, so mixing
+# translation units built with and without it would break its ABI.
+# AVX-512 stays off: GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512
+# packet code, and the distance loops gain little over AVX2.
+if(SAFEPLAN_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 
 if(SAFEPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

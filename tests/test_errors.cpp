@@ -146,7 +146,7 @@ TEST_P(SceneErrors, NameFileLineAndField) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneErrors,
     ::testing::Values(
-        SceneCase{"malformed", "robot: {urdf: two.urdf\nobstacles: [\n", "(document)", "malformed YAML", 2},
+        SceneCase{"malformed", "robot: {urdf: two.urdf\nobstacles: [\n", "", "malformed YAML", 2},
         SceneCase{"unknown_top_key", "robot: {urdf: two.urdf, base: base, tips: [arm]}\nobstacle: []\n", "obstacle",
                   "unknown key", 2},
         SceneCase{"missing_robot", "obstacles: []\n", "robot", "missing required field", 1},

@@ -1,6 +1,11 @@
 #include "safeplan/distance_engine.hpp"
 
 #include <cmath>
+#include <cstring>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <stdexcept>
 
@@ -44,29 +49,130 @@ ObstacleKernel makeKernel(const Obstacle& o) {
   return k;
 }
 
-// Minimum signed distance from spheres [begin, end) (root-frame centres) to one obstacle.
-// One loop per shape type so that no branch or call sits inside the loop.
-template <class Kernel>
-inline double minOverSpheres(const double* wx, const double* wy, const double* wz, const double* rad,
-                             std::size_t begin, std::size_t end, const ObstacleKernel& k, Kernel kernel) {
-  double best = kInf;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double dx = wx[i] - k.t[0], dy = wy[i] - k.t[1], dz = wz[i] - k.t[2];
-    const double x = k.r[0] * dx + k.r[1] * dy + k.r[2] * dz;
-    const double y = k.r[3] * dx + k.r[4] * dy + k.r[5] * dz;
-    const double z = k.r[6] * dx + k.r[7] * dy + k.r[8] * dz;
-    const double d = kernel(x, y, z, rad[i], k);
-    best = d < best ? d : best;
-  }
-  return best;
+// The sphere hot loop (paper §6.1), VAMP-style: sphere centres as structure of arrays,
+// spheres of one link and one radius stored contiguously as a *group* padded to a multiple
+// of kLanes (by repeating its last sphere, which leaves every minimum unchanged), and one
+// loop per obstacle shape so that no branch, call or allocation sits inside it. kLanes
+// independent accumulators let the compiler keep the minimum in SIMD registers without
+// -ffast-math.
+//
+// Within a group every sphere has the same radius r, so the sphere with the smallest signed
+// distance is the one whose centre has the smallest signed distance to the obstacle. The
+// loop therefore minimises a *key*, a monotone function of the centre's signed distance that
+// needs no square root (for box, sphere and capsule obstacles), and one square root per
+// group turns the minimum key back into a distance.
+constexpr std::size_t kLanes = 8;
+
+// Four doubles in one register (GCC/Clang vector extension; AVX2 where the build enables
+// it, two SSE2 halves otherwise). Element-wise operators and ?: are lane-wise.
+using Vec4 = double __attribute__((vector_size(32)));
+
+inline Vec4 load4(const double* p) {
+  Vec4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
+inline double vmax(double a, double b) { return a > b ? a : b; }
+inline double vmin(double a, double b) { return a < b ? a : b; }
+inline double vabs(double a) { return std::abs(a); }
+inline double vsqrt(double a) { return std::sqrt(a); }
+inline double vselect(bool c, double a, double b) { return c ? a : b; }
+#if defined(__AVX__)
+// Single instructions where the build has AVX (the portable forms below compile to a
+// compare and a blend each, because of their NaN and signed-zero semantics).
+inline Vec4 vmax(Vec4 a, Vec4 b) { return _mm256_max_pd(a, b); }
+inline Vec4 vmin(Vec4 a, Vec4 b) { return _mm256_min_pd(a, b); }
+inline Vec4 vabs(Vec4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+inline Vec4 vsqrt(Vec4 a) { return _mm256_sqrt_pd(a); }
+#else
+inline Vec4 vmax(Vec4 a, Vec4 b) { return a > b ? a : b; }
+inline Vec4 vmin(Vec4 a, Vec4 b) { return a < b ? a : b; }
+inline Vec4 vabs(Vec4 a) { return a < 0.0 ? -a : a; }
+inline Vec4 vsqrt(Vec4 a) {
+  Vec4 r;
+  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+}
+#endif
+template <class C>
+inline Vec4 vselect(C c, Vec4 a, Vec4 b) { return c ? a : b; }
+
+// Centre expressed in the obstacle frame.
+template <class T>
+struct LocalPoint {
+  T x, y, z;
+};
+template <class T>
+inline LocalPoint<T> toObstacleFrame(const ObstacleKernel& k, T wx, T wy, T wz) {
+  const T dx = wx - k.t[0], dy = wy - k.t[1], dz = wz - k.t[2];
+  return {k.r[0] * dx + k.r[1] * dy + k.r[2] * dz, k.r[3] * dx + k.r[4] * dy + k.r[5] * dz,
+          k.r[6] * dx + k.r[7] * dy + k.r[8] * dz};
+}
+
+// Box: key = squared outside distance when the centre is outside, minus the squared depth
+// when inside; signed centre distance = sign(key) sqrt(|key|).
+struct BoxKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T qx = vabs(p.x) - k.a, qy = vabs(p.y) - k.b, qz = vabs(p.z) - k.c;
+    const T zero = qx * 0.0;
+    const T ox = vmax(qx, zero), oy = vmax(qy, zero), oz = vmax(qz, zero);
+    const T outside = ox * ox + oy * oy + oz * oz;
+    const T inside = vmin(vmax(qx, vmax(qy, qz)), zero);
+    return vselect(outside > zero, outside, -(inside * inside));
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel&, T key) {
+    const T root = vsqrt(vabs(key));
+    return vselect(key >= key * 0.0, root, -root);
+  }
+};
+// Sphere obstacle: key = squared centre distance.
+struct SphereKey {
+  template <class T>
+  static T key(const ObstacleKernel&, const LocalPoint<T>& p) { return p.x * p.x + p.y * p.y + p.z * p.z; }
+  template <class T>
+  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
+};
+// Capsule: key = squared distance to the axis segment.
+struct CapsuleKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T zero = p.z * 0.0;
+    const T z = vmax(vmin(p.z, zero + k.b), zero - k.b);
+    const T dz = p.z - z;
+    return p.x * p.x + p.y * p.y + dz * dz;
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
+};
+// Cylinder: the radial distance needs a square root anyway; key = signed centre distance.
+struct CylinderKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T zero = p.z * 0.0;
+    const T qr = vsqrt(p.x * p.x + p.y * p.y) - k.a;
+    const T qz = vabs(p.z) - k.b;
+    const T orr = vmax(qr, zero), oz = vmax(qz, zero);
+    return vsqrt(orr * orr + oz * oz) + vmin(vmax(qr, qz), zero);
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel&, T key) { return key; }
+};
 
 }  // namespace
 
 struct DistanceEngine::Impl {
   // Spheres model: all spheres of all link slots, structure of arrays, link frame.
-  std::vector<double> lx, ly, lz, radius;
+  std::vector<double> lx, ly, lz;
+  std::size_t sphere_count = 0;         // without the padding
   std::vector<std::size_t> slot_begin;  // slot s owns spheres [slot_begin[s], slot_begin[s+1])
+  // Group g: spheres [g * kLanes, (g + 1) * kLanes) of one slot with one radius (the
+  // largest of the group: radii equal to 1e-12 m are merged, and the largest keeps the
+  // distance conservative). Padded to a multiple of 4 groups with radius 0.
+  std::size_t group_count = 0;
+  std::vector<double> group_radius;
+  std::vector<std::size_t> slot_group_begin;  // slot s owns groups [slot_group_begin[s], [s+1])
   std::vector<ObstacleKernel> kernels;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
@@ -83,6 +189,7 @@ struct DistanceEngine::Impl {
 
 struct DistanceWorkspace::Data {
   std::vector<double> wx, wy, wz;
+  std::vector<double> group_key, group_distance;  // per group, for the current obstacle
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
   std::vector<fcl::CollisionObjectd> obstacles;
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
@@ -106,17 +213,37 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   Impl& im = *impl_;
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
+    im.slot_group_begin.push_back(im.group_count);
+    std::vector<LocalSphere> spheres;  // this link's spheres, link frame
     for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(li)].collisions) {
       for (const LocalSphere& s : coverWithSpheres(prim.shape, options_.sphere_tolerance)) {
-        const Eigen::Vector3d c = prim.link_T_shape * s.center;
-        im.lx.push_back(c.x());
-        im.ly.push_back(c.y());
-        im.lz.push_back(c.z());
-        im.radius.push_back(s.radius);
+        spheres.push_back({prim.link_T_shape * s.center, s.radius});
       }
+    }
+    std::stable_sort(spheres.begin(), spheres.end(),
+                     [](const LocalSphere& a, const LocalSphere& b) { return a.radius < b.radius; });
+    for (std::size_t first = 0; first < spheres.size();) {
+      std::size_t last = first + 1;
+      while (last < spheres.size() && spheres[last].radius - spheres[first].radius <= 1e-12) ++last;
+      const double radius = spheres[last - 1].radius;
+      for (std::size_t chunk = first; chunk < last; chunk += kLanes) {
+        const std::size_t n = std::min(kLanes, last - chunk);
+        for (std::size_t i = 0; i < kLanes; ++i) {
+          const LocalSphere& c = spheres[chunk + std::min(i, n - 1)];
+          im.lx.push_back(c.center.x());
+          im.ly.push_back(c.center.y());
+          im.lz.push_back(c.center.z());
+        }
+        im.sphere_count += n;
+        im.group_radius.push_back(radius);
+        ++im.group_count;
+      }
+      first = last;
     }
   }
   im.slot_begin.push_back(im.lx.size());
+  im.slot_group_begin.push_back(im.group_count);
+  while (im.group_radius.size() % 4 != 0) im.group_radius.push_back(0.0);
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
@@ -135,7 +262,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 
 DistanceEngine::~DistanceEngine() = default;
 
-std::size_t DistanceEngine::sphereCount() const { return impl_->lx.size(); }
+std::size_t DistanceEngine::sphereCount() const { return impl_->sphere_count; }
 
 std::unique_ptr<DistanceWorkspace> DistanceEngine::makeWorkspace() const {
   return std::make_unique<DistanceWorkspace>(*this);
@@ -147,6 +274,8 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->wx.resize(im.lx.size());
   data_->wy.resize(im.lx.size());
   data_->wz.resize(im.lx.size());
+  data_->group_key.assign(im.group_radius.size(), 0.0);
+  data_->group_distance.assign(im.group_radius.size(), 0.0);
   data_->primitives.reserve(im.primitives.size());
   for (const auto& p : im.primitives) data_->primitives.emplace_back(p.geometry);
   data_->primitive_centre.resize(im.primitives.size());
@@ -167,6 +296,41 @@ void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, 
       d.primitives[p].setTransform(pose);
       d.primitive_centre[p] = pose.translation();
     }
+  }
+}
+}  // namespace
+
+namespace {
+// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
+// written to out[slot * stride].
+template <class Key>
+void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
+                     DistanceWorkspace::Data& d, double* out, std::size_t stride) {
+  // One branch-free pass over every group (kLanes spheres each, the obstacle's constants
+  // held in registers throughout): the smallest key of each group...
+  const std::size_t groups = im.group_count;
+  double* group_key = d.group_key.data();
+  for (std::size_t g = 0; g < groups; ++g) {
+    const std::size_t i = g * kLanes;
+    const Vec4 a = Key::key(k, toObstacleFrame(k, load4(d.wx.data() + i), load4(d.wy.data() + i), load4(d.wz.data() + i)));
+    const Vec4 b = Key::key(k, toObstacleFrame(k, load4(d.wx.data() + i + 4), load4(d.wy.data() + i + 4),
+                                               load4(d.wz.data() + i + 4)));
+    const Vec4 m = vmin(a, b);
+    group_key[g] = vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
+  }
+  // ...turned into the distance of the group's spheres, four groups at a time...
+  double* group_distance = d.group_distance.data();
+  for (std::size_t g = 0; g < d.group_key.size(); g += 4) {
+    const Vec4 dist = Key::centreDistance(k, load4(group_key + g)) - load4(im.group_radius.data() + g);
+    std::memcpy(group_distance + g, &dist, sizeof dist);
+  }
+  // ...and the minimum over each slot's groups.
+  for (std::size_t s = 0; s < slot_count; ++s) {
+    double best = kInf;
+    for (std::size_t g = im.slot_group_begin[s]; g < im.slot_group_begin[s + 1]; ++g) {
+      best = group_distance[g] < best ? group_distance[g] : best;
+    }
+    out[s * stride] = best;
   }
 }
 }  // namespace
@@ -194,38 +358,13 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
         d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
       }
     }
-    const double* wx = d.wx.data();
-    const double* wy = d.wy.data();
-    const double* wz = d.wz.data();
-    const double* rad = im.radius.data();
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
-      for (std::size_t s = 0; s < n_slots; ++s) {
-        const std::size_t b = im.slot_begin[s], e = im.slot_begin[s + 1];
-        double m = kInf;
-        switch (k.type) {
-          case ShapeType::Box:
-            m = minOverSpheres(wx, wy, wz, rad, b, e, k, [](double x, double y, double z, double r, const ObstacleKernel& kk) {
-              return sphere_distance::toBox(x, y, z, r, kk.a, kk.b, kk.c);
-            });
-            break;
-          case ShapeType::Sphere:
-            m = minOverSpheres(wx, wy, wz, rad, b, e, k, [](double x, double y, double z, double r, const ObstacleKernel& kk) {
-              return sphere_distance::toSphere(x, y, z, r, kk.a);
-            });
-            break;
-          case ShapeType::Cylinder:
-            m = minOverSpheres(wx, wy, wz, rad, b, e, k, [](double x, double y, double z, double r, const ObstacleKernel& kk) {
-              return sphere_distance::toCylinder(x, y, z, r, kk.a, kk.b);
-            });
-            break;
-          case ShapeType::Capsule:
-            m = minOverSpheres(wx, wy, wz, rad, b, e, k, [](double x, double y, double z, double r, const ObstacleKernel& kk) {
-              return sphere_distance::toCapsule(x, y, z, r, kk.a, kk.b);
-            });
-            break;
-        }
-        report.pair_distance[s * n_obs + o] = m;
+      switch (k.type) {
+        case ShapeType::Box: sphereDistances<BoxKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Sphere: sphereDistances<SphereKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Cylinder: sphereDistances<CylinderKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Capsule: sphereDistances<CapsuleKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
       }
     }
   } else {

@@ -5,7 +5,10 @@ namespace {
 std::string formatInputError(const std::string& source, int line, const std::string& field,
                              const std::string& message) {
   std::string text = source;
-  if (line > 0) text += ":" + std::to_string(line);
+  if (line > 0) {
+    text += ':';  // two appends: GCC 12 -O3 reports a false -Wrestrict on ":" + to_string()
+    text += std::to_string(line);
+  }
   text += ": ";
   if (!field.empty()) text += field + ": ";
   text += message;

@@ -240,12 +240,14 @@ Eigen::Isometry3d RobotModel::parentTLink(int link_index, double q) const {
       break;
   }
   Eigen::Isometry3d t = link.parent_T_joint;
+  const double c = std::cos(q), s = std::sin(q);
   if (link.axis.z() == 1.0) {
-    // The common case (every Baxter joint): rotation about the joint frame's z axis.
-    const double c = std::cos(q), s = std::sin(q);
-    Eigen::Matrix3d rz;
-    rz << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-    t.linear() = link.parent_T_joint.linear() * rz;
+    // The common case (every Baxter joint): R_joint * Rz(q) only mixes the first two
+    // columns of R_joint.
+    const Eigen::Vector3d x = link.parent_T_joint.linear().col(0);
+    const Eigen::Vector3d y = link.parent_T_joint.linear().col(1);
+    t.linear().col(0) = c * x + s * y;
+    t.linear().col(1) = c * y - s * x;
   } else {
     t.linear() = link.parent_T_joint.linear() * Eigen::AngleAxisd(q, link.axis).toRotationMatrix();
   }

@@ -1,0 +1,207 @@
+// Google Benchmark programs for the hot path of the planner: forward kinematics of
+// Baxter's 7-joint right arm, and link-obstacle distances with the sphere model and with
+// exact FCL distances on the same geometry (20 random boxes).
+//
+// Every benchmark iteration is one configuration, taken in turn from a pre-generated ring
+// of random configurations within the joint limits, so "Time" is the time per
+// configuration. At the end of the run the custom reporter prints the ratio
+// exact/spheres from the measurements of this same run.
+//
+//   bench_distance [--benchmark_min_time=2] [--benchmark_repetitions=5] ...
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <ostream>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "safeplan/distance_engine.hpp"
+#include "safeplan/joint_group.hpp"
+#include "safeplan/kinematics.hpp"
+#include "safeplan/obstacle.hpp"
+#include "safeplan/robot_model.hpp"
+#include "safeplan/self_collision.hpp"
+#include "safeplan/shapes.hpp"
+
+namespace {
+
+using namespace safeplan;
+
+constexpr std::size_t kRing = 1024;  // power of two: index with a mask
+constexpr int kBoxes = 20;
+constexpr std::uint64_t kConfigSeed = 0x5afe0001ULL;
+constexpr std::uint64_t kBoxSeed = 0x5afe0002ULL;
+
+const char* const kFkName = "BM_ForwardKinematics/right_arm";
+const char* const kSpheresName = "BM_ObstacleDistances/spheres";
+const char* const kExactName = "BM_ObstacleDistances/exact";
+
+// 20 boxes: edges 0.05-0.3 m, centres in x [0, 1.2], y [-1.2, 0.4], z [-0.4, 1.0] (the
+// region the right arm reaches), uniformly random orientations.
+std::vector<Obstacle> randomBoxes() {
+  std::mt19937_64 rng(kBoxSeed);
+  std::uniform_real_distribution<double> edge(0.05, 0.3), x(0.0, 1.2), y(-1.2, 0.4), z(-0.4, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Obstacle> boxes;
+  for (int i = 0; i < kBoxes; ++i) {
+    Obstacle o;
+    o.name = "box" + std::to_string(i);
+    o.category = ObstacleCategory::Object;
+    o.weight = defaultWeight(o.category);
+    const double sx = edge(rng), sy = edge(rng), sz = edge(rng);
+    o.shape = Shape::box(Eigen::Vector3d(sx, sy, sz));
+    const double px = x(rng), py = y(rng), pz = z(rng);
+    // A normalised 4-D Gaussian is a uniformly distributed rotation.
+    const double qw = gauss(rng), qx = gauss(rng), qy = gauss(rng), qz = gauss(rng);
+    o.root_T_obstacle = Eigen::Isometry3d::Identity();
+    o.root_T_obstacle.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    o.root_T_obstacle.translation() = Eigen::Vector3d(px, py, pz);
+    boxes.push_back(std::move(o));
+  }
+  return boxes;
+}
+
+// Everything shared by the benchmarks, built once.
+struct Setup {
+  RobotModel model = RobotModel::fromUrdfFile(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf");
+  JointGroup group{model, "base", {"right_gripper"}};
+  DistanceEngine engine{model, group, randomBoxes(), adjacentLinkExemptions(model)};
+  std::vector<double> ring;  // kRing configurations of group.dof() values, row after row
+
+  Setup() {
+    std::mt19937_64 rng(kConfigSeed);
+    const std::size_t dof = group.dof();
+    ring.resize(kRing * dof);
+    for (std::size_t k = 0; k < kRing; ++k) {
+      for (std::size_t j = 0; j < dof; ++j) {
+        const auto e = static_cast<Eigen::Index>(j);
+        std::uniform_real_distribution<double> u(group.lowerLimits()[e], group.upperLimits()[e]);
+        ring[k * dof + j] = u(rng);
+      }
+    }
+  }
+  const double* config(std::size_t k) const { return ring.data() + (k & (kRing - 1)) * group.dof(); }
+};
+
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+void BM_ForwardKinematics(benchmark::State& state) {
+  const Setup& s = setup();
+  GroupKinematics kin(s.model, s.group);
+  const int tip = s.group.tipLinkIndices().front();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    kin.setConfiguration(s.config(k++));
+    benchmark::DoNotOptimize(kin.rootTLink(tip).translation().data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["dof"] = static_cast<double>(s.group.dof());
+  state.counters["moving_links"] = static_cast<double>(s.group.movingLinks().size());
+}
+
+void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
+  const Setup& s = setup();
+  auto ws = s.engine.makeWorkspace();
+  DistanceReport report;
+  s.engine.obstacleDistances(s.config(0), model, *ws, report);  // size the report once
+  std::size_t k = 0;
+  std::size_t contacts = 0;
+  for (auto _ : state) {
+    s.engine.obstacleDistances(s.config(k++), model, *ws, report);
+    benchmark::DoNotOptimize(report.min_distance);
+    contacts += report.in_collision ? 1 : 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["spheres"] = static_cast<double>(s.engine.sphereCount());
+  state.counters["link_slots"] = static_cast<double>(s.engine.linkSlots().size());
+  state.counters["obstacles"] = static_cast<double>(s.engine.obstacles().size());
+  state.counters["contact_frac"] =
+      state.iterations() > 0 ? static_cast<double>(contacts) / static_cast<double>(state.iterations()) : 0.0;
+}
+
+// A console reporter that also keeps the real time per iteration of every benchmark of
+// the run and prints the summary (and the ratio exact/spheres) at the end.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  using benchmark::ConsoleReporter::ConsoleReporter;
+
+  void ReportRuns(const std::vector<Run>& reports) override {
+    ConsoleReporter::ReportRuns(reports);
+    for (const Run& run : reports) {
+      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations <= 0) continue;
+      // Seconds per iteration (= per configuration), averaged over the repetitions.
+      Sum& sum = seconds_per_iteration_[run.run_name.function_name];
+      sum.real += run.real_accumulated_time / static_cast<double>(run.iterations);
+      sum.cpu += run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      sum.count += 1;
+    }
+  }
+
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::ostream& out = GetOutputStream();
+    const double fk = mean(kFkName), spheres = mean(kSpheresName), exact = mean(kExactName);
+    out << "\nsummary (real time per configuration, this run):\n";
+    if (fk > 0) out << "  forward kinematics, right arm: " << format("%.1f", fk * 1e9) << " ns\n";
+    if (spheres > 0) out << "  obstacle distances, spheres:   " << format("%.3f", spheres * 1e6) << " us\n";
+    if (exact > 0) out << "  obstacle distances, exact:     " << format("%.3f", exact * 1e6) << " us\n";
+    out << "  spheres in the model: " << setup().engine.sphereCount()
+        << ", link slots: " << setup().engine.linkSlots().size()
+        << ", obstacles: " << setup().engine.obstacles().size() << "\n";
+    if (spheres > 0 && exact > 0) {
+      out << "ratio exact/spheres = " << format("%.2f", exact / spheres) << "\n";
+      out << "ratio exact/spheres (CPU time) = "
+          << format("%.2f", mean(kExactName, true) / mean(kSpheresName, true)) << "\n";
+    } else {
+      out << "ratio exact/spheres = n/a (both distance benchmarks must run)\n";
+    }
+    out.flush();
+  }
+
+ private:
+  struct Sum {
+    double real = 0.0;  // [s per iteration], summed over repetitions
+    double cpu = 0.0;
+    int count = 0;
+  };
+  static std::string format(const char* fmt, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, value);
+    return buf;
+  }
+  // Mean over the repetitions of the real (or CPU) seconds per iteration; 0 when absent.
+  double mean(const std::string& name, bool cpu = false) const {
+    const auto it = seconds_per_iteration_.find(name);
+    if (it == seconds_per_iteration_.end() || it->second.count == 0) return 0.0;
+    return (cpu ? it->second.cpu : it->second.real) / it->second.count;
+  }
+  std::map<std::string, Sum> seconds_per_iteration_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::RegisterBenchmark(kFkName, BM_ForwardKinematics)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark(kSpheresName, BM_ObstacleDistances, DistanceModel::Spheres)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kExactName, BM_ObstacleDistances, DistanceModel::Exact)->Unit(benchmark::kMicrosecond);
+
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  setup();  // load the model and build the engine before any timing
+  RatioReporter reporter(benchmark::ConsoleReporter::OO_Tabular);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
