@@ -62,32 +62,63 @@ TEST(SelfCollision, ExemptionFileNamesOnlyRealLinksAndKeepsTheForearmChecked) {
   EXPECT_FALSE(checked("torso", "right_lower_shoulder"));
 }
 
-TEST(SelfCollision, StandardPosesAreFree) {
+TEST(SelfCollision, StandardPosesZeroNeutralUntuckAreFree) {
   const BothArms b;
   const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
   const auto ws = engine.makeWorkspace();
   for (const Pose& p : kStandardPoses) {
+    if (std::string(p.name) == "tuck") continue;  // see the next test
     const Eigen::VectorXd q = b.configuration(p);
-    std::pair<int, int> pair;
-    EXPECT_FALSE(engine.selfCollision(q.data(), *ws, &pair))
-        << p.name << ": " << (pair.first >= 0 ? b.model.links()[static_cast<std::size_t>(pair.first)].name : "") << " vs "
-        << (pair.second >= 0 ? b.model.links()[static_cast<std::size_t>(pair.second)].name : "");
+    std::string contacts;
+    for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
+      contacts += " " + b.model.links()[static_cast<std::size_t>(x)].name + "/" + b.model.links()[static_cast<std::size_t>(y)].name;
+    }
+    EXPECT_TRUE(contacts.empty()) << p.name << ":" << contacts;
+  }
+}
+
+// Tuck (the shipping pose) folds the arms against the body. The torso boxes of FACTS §2b
+// and the head spheres enclose the real body with centimetres to spare, so the folded arms
+// reach into them; what must hold is that the arms touch nothing else (no arm-arm contact,
+// no pedestal), and that the contacts are those shallow body-proxy overlaps.
+TEST(SelfCollision, TuckTouchesOnlyTheEnclosingBodyProxies) {
+  const BothArms b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  const auto ws = engine.makeWorkspace();
+  const Eigen::VectorXd q = b.configuration(kStandardPoses[3]);
+  const auto contacts = engine.selfCollidingPairs(q.data(), *ws);
+  EXPECT_FALSE(contacts.empty());
+  for (const auto& [x, y] : contacts) {
+    const std::string a = b.model.links()[static_cast<std::size_t>(x)].name;
+    const std::string c = b.model.links()[static_cast<std::size_t>(y)].name;
+    const bool body_proxy = a == "torso" || c == "torso" || a.rfind("collision_head_link", 0) == 0 ||
+                            c.rfind("collision_head_link", 0) == 0;
+    EXPECT_TRUE(body_proxy) << a << " / " << c;
   }
 }
 
 TEST(SelfCollision, ForearmFoldedIntoTheTorsoCollides) {
   const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
   const JointGroup right(model, "base", {"right_gripper"});
-  const DistanceEngine engine(model, right, {}, loadSelfCollisionExemptions(test::baxterExemptions(), model));
+  const auto exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), model);
+  const DistanceEngine engine(model, right, {}, exemptions);
   const auto ws = engine.makeWorkspace();
-  // Shoulder turned inwards, elbow bent fully: the forearm swings into the chest.
+  // Shoulder turned inwards, elbow bent: the forearm and the wrist swing into the chest.
   Eigen::VectorXd q(7);
-  q << 1.2, 0.0, 0.0, 2.5, 0.0, 0.0, 0.0;
-  std::pair<int, int> pair;
-  ASSERT_TRUE(engine.selfCollision(q.data(), *ws, &pair));
-  const std::string a = model.links()[static_cast<std::size_t>(pair.first)].name;
-  const std::string c = model.links()[static_cast<std::size_t>(pair.second)].name;
-  EXPECT_TRUE(a == "torso" || c == "torso") << a << " vs " << c;
+  q << 1.2, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
+  ASSERT_TRUE(engine.selfCollision(q.data(), *ws));
+  bool forearm_in_torso = false;
+  for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
+    const std::string a = model.links()[static_cast<std::size_t>(x)].name;
+    const std::string c = model.links()[static_cast<std::size_t>(y)].name;
+    const std::string other = a == "torso" ? c : (c == "torso" ? a : "");
+    forearm_in_torso = forearm_in_torso || other == "right_lower_forearm" || other == "right_wrist";
+  }
+  EXPECT_TRUE(forearm_in_torso);
+  // The same elbow and wrist with the shoulder turned outwards are free: the contact comes
+  // from folding towards the body.
+  q << 0.0, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
+  EXPECT_FALSE(engine.selfCollision(q.data(), *ws));
 }
 
 // The engine screens pairs with bounding spheres before asking FCL; an exhaustive FCL

@@ -394,7 +394,8 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.in_collision = report.min_distance <= 0.0;
 }
 
-bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {
+template <class OnContact>
+void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
   const Impl& im = *impl_;
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
@@ -406,20 +407,38 @@ bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::
     d.primitive_centre[p] = pose.translation();
   }
   for (const auto& [a, b] : self_pairs_) {
-    for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
-      for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+    bool contact = false;
+    for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)];
+         !contact && pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+      for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)];
+           !contact && pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
         // Bounding spheres screen out the far pairs; FCL decides the rest exactly.
         const double reach = im.primitives[pa].bounding_radius + im.primitives[pb].bounding_radius;
         if ((d.primitive_centre[pa] - d.primitive_centre[pb]).squaredNorm() > reach * reach) continue;
-        if (fclCollide(d.primitives[pa], d.primitives[pb])) {
-          if (colliding_pair) *colliding_pair = {a, b};
-          return true;
-        }
+        contact = fclCollide(d.primitives[pa], d.primitives[pb]);
       }
     }
+    if (contact && !on_contact(a, b)) return;
   }
-  if (colliding_pair) *colliding_pair = {-1, -1};
-  return false;
+}
+
+bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {
+  std::pair<int, int> first{-1, -1};
+  forEachSelfContact(q, ws, [&](int a, int b) {
+    first = {a, b};
+    return false;  // the first contact decides
+  });
+  if (colliding_pair) *colliding_pair = first;
+  return first.first >= 0;
+}
+
+std::vector<std::pair<int, int>> DistanceEngine::selfCollidingPairs(const double* q, DistanceWorkspace& ws) const {
+  std::vector<std::pair<int, int>> pairs;
+  forEachSelfContact(q, ws, [&](int a, int b) {
+    pairs.emplace_back(a, b);
+    return true;
+  });
+  return pairs;
 }
 
 void DistanceEngine::evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws, DistanceReport& report) const {

@@ -91,10 +91,16 @@ class DistanceEngine {
   bool selfCollision(const double* q, DistanceWorkspace& ws,
                      std::pair<int, int>* colliding_pair = nullptr) const;
 
+  /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
+  std::vector<std::pair<int, int>> selfCollidingPairs(const double* q, DistanceWorkspace& ws) const;
+
   struct Impl;
 
  private:
   friend class DistanceWorkspace;
+  // Calls on_contact(a, b) for each checked pair in contact until it returns false.
+  template <class OnContact>
+  void forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const;
   const RobotModel& model_;
   const JointGroup& group_;
   std::vector<Obstacle> obstacles_;

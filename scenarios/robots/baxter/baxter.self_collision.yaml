@@ -21,6 +21,14 @@
 #                the lower_shoulder housing reaches into the chest box.
 #   static     - both links are fixed to the base frame and overlap by
 #                construction (head spheres with each other and with the torso).
+#   one joint  - two links on either side of one joint housing whose cylinders
+#                overlap over much of that joint's range (and in the standard
+#                poses of FACTS.md section 5) although the real links do not:
+#                upper_shoulder/upper_elbow across s1 (contact for s1 < -0.79 or
+#                > 0.07), upper_elbow_visual/upper_forearm across e1 (e1 < 0 or
+#                > 1.97), upper_forearm_visual/wrist across w1 (w1 < -0.72 or
+#                > 0.98; neutral has 1.26). Whether they meet depends on that one
+#                joint only, and its limits already keep the real links apart.
 # A pair is NOT exempted just because it rarely meets: e.g. forearm, wrist or
 # hand versus torso stays checked.
 #
@@ -55,6 +63,9 @@ exempt:
   - {links: [right_upper_forearm_visual, right_lower_forearm], reason: "mounting: forearm tube always overlaps the w1 housing"}
   - {links: [right_lower_forearm, right_wrist], reason: "adjacent: joint right_w2"}
   - {links: [right_wrist, right_hand], reason: "adjacent: fixed joint right_hand"}
+  - {links: [right_upper_shoulder, right_upper_elbow], reason: "one joint: cylinders overlap across the s1 housing"}
+  - {links: [right_upper_elbow_visual, right_upper_forearm], reason: "one joint: cylinders overlap across the e1 housing"}
+  - {links: [right_upper_forearm_visual, right_wrist], reason: "one joint: cylinders overlap across the w1 housing"}
 
   # --- left arm (mirror of the right) ---
   - {links: [torso, left_upper_shoulder], reason: "adjacent via left_arm_mount; shoulder: column stands on the shoulder block"}
@@ -72,3 +83,6 @@ exempt:
   - {links: [left_upper_forearm_visual, left_lower_forearm], reason: "mounting: forearm tube always overlaps the w1 housing"}
   - {links: [left_lower_forearm, left_wrist], reason: "adjacent: joint left_w2"}
   - {links: [left_wrist, left_hand], reason: "adjacent: fixed joint left_hand"}
+  - {links: [left_upper_shoulder, left_upper_elbow], reason: "one joint: cylinders overlap across the s1 housing"}
+  - {links: [left_upper_elbow_visual, left_upper_forearm], reason: "one joint: cylinders overlap across the e1 housing"}
+  - {links: [left_upper_forearm_visual, left_wrist], reason: "one joint: cylinders overlap across the w1 housing"}
