@@ -95,6 +95,7 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   const std::string scene = safeplan::test::sourcePath("scenarios/default.yaml");
   expectBadInput("fk " + urdf + " --q right_s9=0.1", urdf, "unknown joint 'right_s9'");
   expectBadInput("fk " + urdf + " --q right_s0=2.5", urdf, "outside its limits");
+  expectBadInput("fk " + urdf + " --q torso_t0=0.1", urdf, "is fixed and takes no value");
   expectBadInput("fk " + urdf + " --q right_s0=abc", urdf, "expected a number");
   expectBadInput("fk /nonexistent.urdf", "/nonexistent.urdf", "cannot open");
   expectBadInput("distance " + scene + " --q right_e1=-1", urdf, "outside its limits");

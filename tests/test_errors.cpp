@@ -114,6 +114,8 @@ TEST(ConfigurationErrors, UnknownJointAndOutOfLimitsValues) {
   EXPECT_NE(std::string(e.what()).find("expected a number"), std::string::npos) << e.what();
   e = expectInputError([&] { parseJointAssignments("j1", path, "--q"); });
   EXPECT_NE(std::string(e.what()).find("NAME=VALUE"), std::string::npos) << e.what();
+  e = expectInputError([&] { modelConfiguration(model, parseJointAssignments("base=0.1", path, "--q"), "--q"); });
+  EXPECT_NE(std::string(e.what()).find("unknown joint 'base'"), std::string::npos) << e.what();
   e = expectInputError([&] { parseJointAssignments("j1=0.1,j1=0.2", path, "--q"); });
   EXPECT_NE(std::string(e.what()).find("given twice"), std::string::npos) << e.what();
 }
@@ -155,6 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"unknown_base", "robot: {urdf: two.urdf, base: nope, tips: [arm]}\n", "robot.base", "not in", 1},
         SceneCase{"unknown_tip", "robot: {urdf: two.urdf, base: base, tips: [arm, hand]}\n", "robot.tips[1]", "not in",
                   1},
+        SceneCase{"tip_not_below_base", "robot: {urdf: two.urdf, base: arm, tips: [base]}\n", "robot.tips",
+                  "not a descendant", 1},
         SceneCase{"tips_not_list", "robot: {urdf: two.urdf, base: base, tips: arm}\n", "robot.tips", "expected a list",
                   1},
         SceneCase{"unknown_obstacle_key",

@@ -1,5 +1,6 @@
 #include "safeplan/configuration.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -51,14 +52,10 @@ Eigen::VectorXd modelConfiguration(const RobotModel& model, const std::vector<st
   for (const auto& [name, value] : assignments) {
     const int j = model.jointIndex(name);
     if (j < 0) {
-      const int link_joint = [&] {
-        for (const Link& l : model.links())
-          if (l.joint_name == name) return 1;
-        return 0;
-      }();
+      const bool fixed = std::any_of(model.links().begin(), model.links().end(),
+                                     [&](const Link& l) { return l.joint_name == name; });
       throw InputError(model.source(), 0, field,
-                       link_joint ? "joint '" + name + "' is fixed and takes no value"
-                                  : "unknown joint '" + name + "'");
+                       fixed ? "joint '" + name + "' is fixed and takes no value" : "unknown joint '" + name + "'");
     }
     const JointLimits& lim = model.joints()[static_cast<std::size_t>(j)].limits;
     if (value < lim.lower || value > lim.upper) {

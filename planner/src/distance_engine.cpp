@@ -50,11 +50,10 @@ ObstacleKernel makeKernel(const Obstacle& o) {
 }
 
 // The sphere hot loop (paper §6.1), VAMP-style: sphere centres as structure of arrays,
-// spheres of one link and one radius stored contiguously as a *group* padded to a multiple
-// of kLanes (by repeating its last sphere, which leaves every minimum unchanged), and one
-// loop per obstacle shape so that no branch, call or allocation sits inside it. kLanes
-// independent accumulators let the compiler keep the minimum in SIMD registers without
-// -ffast-math.
+// spheres of one link and one radius stored contiguously as *groups* of 8 or 4 (padded by
+// repeating the last sphere, which leaves every minimum unchanged), and one loop per
+// obstacle shape, written with explicit 4-lane vectors so that it vectorises without
+// -ffast-math and no call, virtual dispatch or allocation sits inside it.
 //
 // Within a group every sphere has the same radius r, so the sphere with the smallest signed
 // distance is the one whose centre has the smallest signed distance to the obstacle. The
@@ -167,10 +166,12 @@ struct DistanceEngine::Impl {
   std::vector<double> lx, ly, lz;
   std::size_t sphere_count = 0;         // without the padding
   std::vector<std::size_t> slot_begin;  // slot s owns spheres [slot_begin[s], slot_begin[s+1])
-  // Group g: spheres [g * kLanes, (g + 1) * kLanes) of one slot with one radius (the
+  // Group g: spheres [group_begin[g], group_begin[g + 1]) of one slot with one radius (the
   // largest of the group: radii equal to 1e-12 m are merged, and the largest keeps the
-  // distance conservative). Padded to a multiple of 4 groups with radius 0.
+  // distance conservative); 8 spheres, or 4 for a remainder of 4 or fewer. group_radius is
+  // padded to a multiple of 4 groups with radius 0.
   std::size_t group_count = 0;
+  std::vector<std::size_t> group_begin;
   std::vector<double> group_radius;
   std::vector<std::size_t> slot_group_begin;  // slot s owns groups [slot_group_begin[s], [s+1])
   std::vector<ObstacleKernel> kernels;
@@ -228,7 +229,9 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       const double radius = spheres[last - 1].radius;
       for (std::size_t chunk = first; chunk < last; chunk += kLanes) {
         const std::size_t n = std::min(kLanes, last - chunk);
-        for (std::size_t i = 0; i < kLanes; ++i) {
+        const std::size_t lanes = n <= kLanes / 2 ? kLanes / 2 : kLanes;
+        im.group_begin.push_back(im.lx.size());
+        for (std::size_t i = 0; i < lanes; ++i) {
           const LocalSphere& c = spheres[chunk + std::min(i, n - 1)];
           im.lx.push_back(c.center.x());
           im.ly.push_back(c.center.y());
@@ -243,6 +246,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   }
   im.slot_begin.push_back(im.lx.size());
   im.slot_group_begin.push_back(im.group_count);
+  im.group_begin.push_back(im.lx.size());
   while (im.group_radius.size() % 4 != 0) im.group_radius.push_back(0.0);
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
@@ -306,16 +310,19 @@ namespace {
 template <class Key>
 void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
                      DistanceWorkspace::Data& d, double* out, std::size_t stride) {
-  // One branch-free pass over every group (kLanes spheres each, the obstacle's constants
-  // held in registers throughout): the smallest key of each group...
+  // One pass over every group (the obstacle's constants held in registers throughout): the
+  // smallest key of each group...
   const std::size_t groups = im.group_count;
   double* group_key = d.group_key.data();
+  const double* wx = d.wx.data();
+  const double* wy = d.wy.data();
+  const double* wz = d.wz.data();
   for (std::size_t g = 0; g < groups; ++g) {
-    const std::size_t i = g * kLanes;
-    const Vec4 a = Key::key(k, toObstacleFrame(k, load4(d.wx.data() + i), load4(d.wy.data() + i), load4(d.wz.data() + i)));
-    const Vec4 b = Key::key(k, toObstacleFrame(k, load4(d.wx.data() + i + 4), load4(d.wy.data() + i + 4),
-                                               load4(d.wz.data() + i + 4)));
-    const Vec4 m = vmin(a, b);
+    const std::size_t i = im.group_begin[g];
+    Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + i), load4(wy + i), load4(wz + i)));
+    if (im.group_begin[g + 1] - i == kLanes) {  // the same pattern at every query: predicted
+      m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + i + 4), load4(wy + i + 4), load4(wz + i + 4))));
+    }
     group_key[g] = vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
   }
   // ...turned into the distance of the group's spheres, four groups at a time...
