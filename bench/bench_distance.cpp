@@ -72,7 +72,15 @@ std::vector<Obstacle> randomBoxes() {
 struct Setup {
   RobotModel model = RobotModel::fromUrdfFile(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf");
   JointGroup group{model, "base", {"right_gripper"}};
-  DistanceEngine engine{model, group, randomBoxes(), adjacentLinkExemptions(model)};
+  DistanceEngine engine{model, group, randomBoxes(), adjacentLinkExemptions(model)};  // tolerance 1 cm
+  // Coarser coverings of the same geometry, to show what the tolerance costs.
+  DistanceEngine engine_2cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.02)};
+  DistanceEngine engine_3cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.03)};
+  static DistanceEngineOptions options(double tolerance) {
+    DistanceEngineOptions o;
+    o.sphere_tolerance = tolerance;
+    return o;
+  }
   std::vector<double> ring;  // kRing configurations of group.dof() values, row after row
 
   Setup() {
@@ -110,24 +118,31 @@ void BM_ForwardKinematics(benchmark::State& state) {
   state.counters["moving_links"] = static_cast<double>(s.group.movingLinks().size());
 }
 
-void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
+void BM_ObstacleDistancesWith(benchmark::State& state, const DistanceEngine& engine, DistanceModel model) {
   const Setup& s = setup();
-  auto ws = s.engine.makeWorkspace();
+  auto ws = engine.makeWorkspace();
   DistanceReport report;
-  s.engine.obstacleDistances(s.config(0), model, *ws, report);  // size the report once
+  engine.obstacleDistances(s.config(0), model, *ws, report);  // size the report once
   std::size_t k = 0;
   std::size_t contacts = 0;
   for (auto _ : state) {
-    s.engine.obstacleDistances(s.config(k++), model, *ws, report);
+    engine.obstacleDistances(s.config(k++), model, *ws, report);
     benchmark::DoNotOptimize(report.min_distance);
     contacts += report.in_collision ? 1 : 0;
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["spheres"] = static_cast<double>(s.engine.sphereCount());
-  state.counters["link_slots"] = static_cast<double>(s.engine.linkSlots().size());
-  state.counters["obstacles"] = static_cast<double>(s.engine.obstacles().size());
+  state.counters["spheres"] = static_cast<double>(engine.sphereCount());
+  state.counters["link_slots"] = static_cast<double>(engine.linkSlots().size());
+  state.counters["obstacles"] = static_cast<double>(engine.obstacles().size());
   state.counters["contact_frac"] =
       state.iterations() > 0 ? static_cast<double>(contacts) / static_cast<double>(state.iterations()) : 0.0;
+}
+
+void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
+  BM_ObstacleDistancesWith(state, setup().engine, model);
+}
+void BM_ObstacleDistancesTolerance(benchmark::State& state, int centimetres) {
+  BM_ObstacleDistancesWith(state, centimetres == 2 ? setup().engine_2cm : setup().engine_3cm, DistanceModel::Spheres);
 }
 
 // A console reporter that also keeps the real time per iteration of every benchmark of
@@ -196,6 +211,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark(kSpheresName, BM_ObstacleDistances, DistanceModel::Spheres)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kExactName, BM_ObstacleDistances, DistanceModel::Exact)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
+      ->Unit(benchmark::kMicrosecond);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -65,7 +65,8 @@ int runDistance(const std::string& scene_path, const std::string& q_text, const 
     for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
       pairs.push_back({{"link", links[static_cast<std::size_t>(engine.linkSlots()[s])].name},
                        {"obstacle", engine.obstacles()[o].name},
-                       {"distance", report.distance(s, o)}});
+                       {"distance", report.distance(s, o)},
+                       {"in_collision", report.distance(s, o) <= 0.0}});
     }
   }
   json closest = nullptr;

@@ -50,25 +50,23 @@ Shape Shape::sphere(double radius) {
   return s;
 }
 
-Shape Shape::cylinder(double radius, double length) {
-  requirePositive(radius, "cylinder radius");
-  requirePositive(length, "cylinder length");
+namespace {
+// Cylinders and capsules share their parameters: a radius and a length along local z.
+Shape axialShape(ShapeType type, double radius, double length) {
+  const std::string name = shapeTypeName(type);
+  requirePositive(radius, (name + " radius").c_str());
+  requirePositive(length, (name + " length").c_str());
   Shape s;
-  s.type = ShapeType::Cylinder;
+  s.type = type;
   s.radius = radius;
   s.length = length;
   return s;
 }
+}  // namespace
 
-Shape Shape::capsule(double radius, double length) {
-  requirePositive(radius, "capsule radius");
-  requirePositive(length, "capsule length");
-  Shape s;
-  s.type = ShapeType::Capsule;
-  s.radius = radius;
-  s.length = length;
-  return s;
-}
+Shape Shape::cylinder(double radius, double length) { return axialShape(ShapeType::Cylinder, radius, length); }
+
+Shape Shape::capsule(double radius, double length) { return axialShape(ShapeType::Capsule, radius, length); }
 
 double Shape::boundingRadius() const {
   switch (type) {

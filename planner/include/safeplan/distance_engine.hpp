@@ -55,6 +55,8 @@ class DistanceWorkspace;
 
 class DistanceEngine {
  public:
+  /// `model` and `group` must outlive the engine (it keeps references). Obstacle poses are
+  /// in the robot root frame. Throws std::invalid_argument for a non-positive tolerance.
   DistanceEngine(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
                  const std::vector<SelfCollisionExemption>& exemptions,
                  DistanceEngineOptions options = {});
