@@ -1,5 +1,6 @@
 add_library(safeplan_planner
   src/configuration.cpp
+  src/cost.cpp
   src/distance_engine.cpp
   src/error.cpp
   src/joint_group.cpp
