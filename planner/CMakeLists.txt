@@ -1,4 +1,5 @@
 add_library(safeplan_planner
+  src/clearance.cpp
   src/configuration.cpp
   src/cost.cpp
   src/distance_engine.cpp

@@ -161,6 +161,60 @@ struct CylinderKey {
 
 }  // namespace
 
+namespace {
+// Motion bound of a link along a linear joint-space segment (Appendix A, Eq. 10): for every
+// point p of the link's spheres, |p(t) - p(0)| <= t * lambda with
+//   lambda = sum_j R_j |qb_j - qa_j|,
+// because along q(t) = qa + t (qb - qa) the velocity of p is sum_j (dq_j/dt) w_j x (p - o_j)
+// for revolute joints (w_j unit axis through o_j) and sum_j (dq_j/dt) a_j for prismatic
+// ones, and |w_j x (p - o_j)| is p's distance to the axis of j. R_j bounds that distance
+// over all configurations:
+//  - j moves the link itself: the axis is fixed in the link frame, so R_j is exactly the
+//    largest distance of the link's spheres from it, max_i (|c_i - (c_i.a) a| + r_i);
+//  - j is further up the chain: |p - o_j| <= (sum of the origin offsets of the links from
+//    j's child down to this link, plus the travel of prismatic joints among them)
+//    + max_i (|c_i| + r_i), by the triangle inequality; rotations leave offsets' lengths;
+//  - prismatic j: R_j = 1 (every point moves by the joint's displacement);
+//  - j does not move the link: R_j = 0.
+// The spheres enclose the link's primitives, so the bound holds for the exact model too.
+void appendMotionCoefficients(const RobotModel& model, const JointGroup& group, int link,
+                              const std::vector<LocalSphere>& spheres, std::vector<double>& out) {
+  const auto& links = model.links();
+  double extent = 0.0;
+  for (const LocalSphere& s : spheres) extent = std::max(extent, s.center.norm() + s.radius);
+  for (int mj : group.modelJointIndices()) {
+    const Joint& joint = model.joints()[static_cast<std::size_t>(mj)];
+    const bool prismatic = joint.type == JointType::Prismatic;
+    // Walk up from the link to the joint's child, adding the offsets on the way.
+    double chain = 0.0;
+    int k = link;
+    while (k >= 0 && k != joint.child_link) {
+      const Link& l = links[static_cast<std::size_t>(k)];
+      chain += l.parent_T_joint.translation().norm();
+      if (l.joint_type == JointType::Prismatic) {
+        const JointLimits& lim = model.joints()[static_cast<std::size_t>(l.joint)].limits;
+        chain += std::max(std::abs(lim.lower), std::abs(lim.upper));
+      }
+      k = l.parent;
+    }
+    double coefficient = 0.0;
+    if (k < 0) {
+      coefficient = 0.0;  // the joint is not above this link
+    } else if (prismatic) {
+      coefficient = 1.0;
+    } else if (k == link) {
+      const Eigen::Vector3d a = links[static_cast<std::size_t>(link)].axis;
+      for (const LocalSphere& s : spheres) {
+        coefficient = std::max(coefficient, (s.center - s.center.dot(a) * a).norm() + s.radius);
+      }
+    } else {
+      coefficient = chain + extent;
+    }
+    out.push_back(coefficient);
+  }
+}
+}  // namespace
+
 struct DistanceEngine::Impl {
   // Spheres model: all spheres of all link slots, structure of arrays, link frame.
   std::vector<double> lx, ly, lz;
@@ -221,6 +275,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
         spheres.push_back({prim.link_T_shape * s.center, s.radius});
       }
     }
+    appendMotionCoefficients(model, group, li, spheres, motion_coefficients_);
     std::stable_sort(spheres.begin(), spheres.end(),
                      [](const LocalSphere& a, const LocalSphere& b) { return a.radius < b.radius; });
     for (std::size_t first = 0; first < spheres.size();) {
@@ -292,14 +347,24 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
 DistanceWorkspace::~DistanceWorkspace() = default;
 
 namespace {
-void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, DistanceWorkspace::Data& d,
-                     const std::vector<int>& links) {
-  for (int li : links) {
-    for (std::size_t p = im.link_prim_begin[static_cast<std::size_t>(li)]; p < im.link_prim_end[static_cast<std::size_t>(li)]; ++p) {
-      const Eigen::Isometry3d pose = fk.rootTLink(li) * im.primitives[p].link_T_shape;
-      d.primitives[p].setTransform(pose);
-      d.primitive_centre[p] = pose.translation();
-    }
+// Sphere centres of one slot into the root frame.
+void placeSpheres(const DistanceEngine::Impl& im, const Eigen::Isometry3d& root_T_link, std::size_t slot,
+                  DistanceWorkspace::Data& d) {
+  const Eigen::Matrix3d r = root_T_link.linear();
+  const Eigen::Vector3d p = root_T_link.translation();
+  for (std::size_t i = im.slot_begin[slot]; i < im.slot_begin[slot + 1]; ++i) {
+    d.wx[i] = r(0, 0) * im.lx[i] + r(0, 1) * im.ly[i] + r(0, 2) * im.lz[i] + p.x();
+    d.wy[i] = r(1, 0) * im.lx[i] + r(1, 1) * im.ly[i] + r(1, 2) * im.lz[i] + p.y();
+    d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
+  }
+}
+
+void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, DistanceWorkspace::Data& d, int link) {
+  const auto li = static_cast<std::size_t>(link);
+  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    const Eigen::Isometry3d pose = fk.rootTLink(link) * im.primitives[p].link_T_shape;
+    d.primitives[p].setTransform(pose);
+    d.primitive_centre[p] = pose.translation();
   }
 }
 }  // namespace
@@ -307,6 +372,32 @@ void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, 
 namespace {
 // Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
 // written to out[slot * stride].
+// Smallest key over the spheres [begin, end) of one group (8 or 4 of them).
+template <class Key>
+inline double groupKey(const ObstacleKernel& k, const DistanceWorkspace::Data& d, std::size_t begin, std::size_t end) {
+  const double* wx = d.wx.data();
+  const double* wy = d.wy.data();
+  const double* wz = d.wz.data();
+  Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + begin), load4(wy + begin), load4(wz + begin)));
+  if (end - begin == kLanes) {  // the same pattern at every query: predicted
+    m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + begin + 4), load4(wy + begin + 4), load4(wz + begin + 4))));
+  }
+  return vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
+}
+
+// The distance of one slot's spheres to one obstacle (pairDistance()).
+template <class Key>
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                    const DistanceWorkspace::Data& d) {
+  double best = kInf;
+  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
+    const double dist = Key::centreDistance(k, groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1])) -
+                        im.group_radius[g];
+    best = std::min(best, dist);
+  }
+  return best;
+}
+
 template <class Key>
 void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
                      DistanceWorkspace::Data& d, double* out, std::size_t stride) {
@@ -314,16 +405,8 @@ void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, con
   // smallest key of each group...
   const std::size_t groups = im.group_count;
   double* group_key = d.group_key.data();
-  const double* wx = d.wx.data();
-  const double* wy = d.wy.data();
-  const double* wz = d.wz.data();
   for (std::size_t g = 0; g < groups; ++g) {
-    const std::size_t i = im.group_begin[g];
-    Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + i), load4(wy + i), load4(wz + i)));
-    if (im.group_begin[g + 1] - i == kLanes) {  // the same pattern at every query: predicted
-      m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + i + 4), load4(wy + i + 4), load4(wz + i + 4))));
-    }
-    group_key[g] = vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
+    group_key[g] = groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1]);
   }
   // ...turned into the distance of the group's spheres, four groups at a time...
   double* group_distance = d.group_distance.data();
@@ -354,17 +437,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.pair_distance.resize(n_slots * n_obs);
 
   if (model == DistanceModel::Spheres) {
-    // Sphere centres into the root frame, one link transform per slot.
-    for (std::size_t s = 0; s < n_slots; ++s) {
-      const Eigen::Isometry3d& t = fk.rootTLink(link_slots_[s]);
-      const Eigen::Matrix3d& r = t.linear();
-      const Eigen::Vector3d& p = t.translation();
-      for (std::size_t i = im.slot_begin[s]; i < im.slot_begin[s + 1]; ++i) {
-        d.wx[i] = r(0, 0) * im.lx[i] + r(0, 1) * im.ly[i] + r(0, 2) * im.lz[i] + p.x();
-        d.wy[i] = r(1, 0) * im.lx[i] + r(1, 1) * im.ly[i] + r(1, 2) * im.lz[i] + p.y();
-        d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
-      }
-    }
+    for (std::size_t s = 0; s < n_slots; ++s) placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
       switch (k.type) {
@@ -375,7 +448,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       }
     }
   } else {
-    placePrimitives(im, fk, d, link_slots_);
+    for (int li : link_slots_) placePrimitives(im, fk, d, li);
     for (std::size_t s = 0; s < n_slots; ++s) {
       const auto li = static_cast<std::size_t>(link_slots_[s]);
       for (std::size_t o = 0; o < n_obs; ++o) {
@@ -446,6 +519,41 @@ std::vector<std::pair<int, int>> DistanceEngine::selfCollidingPairs(const double
     return true;
   });
   return pairs;
+}
+
+double DistanceEngine::pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
+                                    DistanceWorkspace& ws) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  const int link = link_slots_[slot];
+  if (model == DistanceModel::Spheres) {
+    placeSpheres(im, fk.rootTLink(link), slot, d);
+    const ObstacleKernel& k = im.kernels[obstacle];
+    switch (k.type) {
+      case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
+      case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
+      case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
+      case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
+    }
+    return kInf;
+  }
+  placePrimitives(im, fk, d, link);
+  double m = kInf;
+  const auto li = static_cast<std::size_t>(link);
+  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[obstacle]));
+  }
+  return m;
+}
+
+double DistanceEngine::motionBound(std::size_t slot, const double* qa, const double* qb) const {
+  const std::size_t dof = group_.dof();
+  const double* coefficient = motion_coefficients_.data() + slot * dof;
+  double bound = 0.0;
+  for (std::size_t j = 0; j < dof; ++j) bound += coefficient[j] * std::abs(qb[j] - qa[j]);
+  return bound;
 }
 
 void DistanceEngine::evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws, DistanceReport& report) const {

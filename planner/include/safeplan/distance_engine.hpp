@@ -93,6 +93,17 @@ class DistanceEngine {
   bool selfCollision(const double* q, DistanceWorkspace& ws,
                      std::pair<int, int>* colliding_pair = nullptr) const;
 
+  /// Signed distance of one (link slot, obstacle) pair at q; the same value as the
+  /// corresponding entry of obstacleDistances(). No allocation.
+  double pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
+                      DistanceWorkspace& ws) const;
+
+  /// Appendix A, Eq. 10: an upper bound lambda on how far any point of link slot `slot`
+  /// (its spheres, hence its primitives) moves along the straight joint-space segment from
+  /// qa to qb; along q(t) = qa + t (qb - qa) no point moves farther than t * lambda from
+  /// where it is at qa. The derivation is at appendMotionCoefficients().
+  double motionBound(std::size_t slot, const double* qa, const double* qb) const;
+
   /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
   std::vector<std::pair<int, int>> selfCollidingPairs(const double* q, DistanceWorkspace& ws) const;
 
@@ -109,6 +120,7 @@ class DistanceEngine {
   DistanceEngineOptions options_;
   std::vector<int> link_slots_;
   std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<double> motion_coefficients_;  // R_j per (slot, group joint), row per slot
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,131 @@
+#include "safeplan/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace safeplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
+struct Entry {
+  double ta, tb;
+  double eta_a, eta_b;  // the pair's distances at the ends
+  double lambda;        // motion bound of the link over [ta, tb]
+  double delta;         // Eq. 11
+  double weight;
+  int slot, obstacle;
+};
+
+double estimate(double eta_a, double eta_b, double lambda) { return 0.5 * (eta_a + eta_b - lambda); }
+
+// Algorithm 1: weighted estimates when both entries are free (delta > 0), raw ones
+// otherwise. Written as a key, (0, delta) for delta <= 0 and (1, delta * wf) for delta > 0,
+// ordered lexicographically: a non-positive estimate sorts before every positive one, as
+// in Algorithm 1, and the key makes the order a strict weak ordering for the heap.
+bool moreDangerous(const Entry& a, const Entry& b) {
+  const bool free_a = a.delta > 0.0, free_b = b.delta > 0.0;
+  if (free_a != free_b) return !free_a;
+  if (!free_a) return a.delta < b.delta;
+  return a.delta * a.weight < b.delta * b.weight;
+}
+
+// std heap functions keep the largest element on top; "largest" here is "most dangerous".
+bool heapLess(const Entry& a, const Entry& b) { return moreDangerous(b, a); }
+
+}  // namespace
+
+struct ClearanceWorkspace::Data {
+  explicit Data(const DistanceEngine& engine) : distance(engine.makeWorkspace()) {}
+  std::unique_ptr<DistanceWorkspace> distance;
+  DistanceReport at_a, at_b;
+  std::vector<Entry> heap;
+  Eigen::VectorXd q;
+};
+
+ClearanceWorkspace::ClearanceWorkspace(const DistanceEngine& engine) : data_(std::make_unique<Data>(engine)) {
+  data_->q.resize(static_cast<Eigen::Index>(engine.group().dof()));
+}
+ClearanceWorkspace::~ClearanceWorkspace() = default;
+
+SegmentClearance::SegmentClearance(const DistanceEngine& engine, ClearanceOptions options)
+    : engine_(engine), options_(options) {
+  if (!(options_.epsilon > 0.0) || !std::isfinite(options_.epsilon)) {
+    throw std::invalid_argument("clearance epsilon must be a positive number of metres");
+  }
+}
+
+std::unique_ptr<ClearanceWorkspace> SegmentClearance::makeWorkspace() const {
+  return std::make_unique<ClearanceWorkspace>(engine_);
+}
+
+ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  ClearanceWorkspace::Data& d = ws.data();
+  const std::size_t n_obs = engine_.obstacles().size();
+  const std::size_t n_slots = engine_.linkSlots().size();
+  const std::size_t dof = engine_.group().dof();
+  ClearanceResult result;
+
+  engine_.obstacleDistances(qa, options_.model, *d.distance, d.at_a);
+  engine_.obstacleDistances(qb, options_.model, *d.distance, d.at_b);
+  result.evaluations = 2 * n_slots * n_obs;
+  auto collide = [&](std::size_t slot, std::size_t obstacle) {
+    result.collision = true;
+    result.clearance = result.weighted_clearance = 0.0;
+    result.link_slot = static_cast<int>(slot);
+    result.obstacle = static_cast<int>(obstacle);
+    result.weight = engine_.obstacles()[obstacle].weight;
+    return result;
+  };
+
+  // Algorithm 4, first loop: every pair on the whole segment.
+  d.heap.clear();
+  for (std::size_t s = 0; s < n_slots; ++s) {
+    const double lambda = engine_.motionBound(s, qa, qb);
+    for (std::size_t o = 0; o < n_obs; ++o) {
+      const double eta_a = d.at_a.distance(s, o), eta_b = d.at_b.distance(s, o);
+      if (eta_a <= 0.0 || eta_b <= 0.0) return collide(s, o);
+      d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda),
+                        engine_.obstacles()[o].weight, static_cast<int>(s), static_cast<int>(o)});
+    }
+  }
+  if (d.heap.empty()) {
+    result.clearance = result.weighted_clearance = kInf;
+    return result;
+  }
+  std::make_heap(d.heap.begin(), d.heap.end(), heapLess);
+
+  // Second loop: bisect the most dangerous entry until its bound is below epsilon.
+  while (d.heap.front().lambda > options_.epsilon) {
+    std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
+    const Entry e = d.heap.back();
+    d.heap.pop_back();
+    const double tm = 0.5 * (e.ta + e.tb);
+    for (std::size_t j = 0; j < dof; ++j) {
+      d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);  // Eq. 5
+    }
+    const double eta_m = engine_.pairDistance(d.q.data(), static_cast<std::size_t>(e.slot),
+                                              static_cast<std::size_t>(e.obstacle), options_.model, *d.distance);
+    ++result.evaluations;
+    if (eta_m <= 0.0) return collide(static_cast<std::size_t>(e.slot), static_cast<std::size_t>(e.obstacle));
+    const double half = 0.5 * e.lambda;  // the bound is linear in the joint displacement
+    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, half, estimate(e.eta_a, eta_m, half), e.weight, e.slot, e.obstacle});
+    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, half, estimate(eta_m, e.eta_b, half), e.weight, e.slot, e.obstacle});
+    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+  }
+
+  const Entry& top = d.heap.front();
+  if (top.delta <= 0.0) return collide(static_cast<std::size_t>(top.slot), static_cast<std::size_t>(top.obstacle));
+  result.clearance = top.delta;
+  result.weight = top.weight;
+  result.weighted_clearance = top.delta * top.weight;
+  result.link_slot = top.slot;
+  result.obstacle = top.obstacle;
+  return result;
+}
+
+}  // namespace safeplan
