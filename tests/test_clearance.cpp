@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include "safeplan/clearance.hpp"
 #include "safeplan/self_collision.hpp"
@@ -248,6 +249,92 @@ TEST(SegmentClearance, NoObstacleAndEndStateCollisions) {
   const RightArm c;
   const DistanceEngine engine(c.model, c.group, {}, c.exemptions);
   EXPECT_THROW(SegmentClearance(engine, {0.0, DistanceModel::Spheres}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace safeplan
+
+namespace safeplan {
+namespace {
+
+// The continuous self-collision guard: a segment it calls free has no self-contact at 200
+// evenly spaced states, and it proves most densely free segments.
+TEST(SelfCollisionGuard, FreeVerdictsAreSoundOnRandomSegments) {
+  const RightArm b;
+  const DistanceEngine engine(b.model, b.group, {}, b.exemptions);
+  const SegmentClearance clearance(engine);
+  const auto ws = clearance.makeWorkspace();
+  const auto dws = engine.makeWorkspace();
+  std::mt19937_64 rng(15);
+  int proven = 0, dense_free = 0, dense_contact = 0;
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < 6000; ++k) {
+    Eigen::VectorXd qa, qb;
+    if (k % 4 == 0) {
+      std::tie(qa, qb) = randomSegment(b.group, rng, 0.6);
+    } else {
+      // Through a state in self-contact, ends on either side of it.
+      Eigen::VectorXd mid = test::randomConfiguration(b.group, rng);
+      if (!engine.selfCollision(mid.data(), *dws)) continue;
+      Eigen::VectorXd dir(7);
+      for (Eigen::Index i = 0; i < 7; ++i) dir[i] = n(rng);
+      dir = 0.05 * dir.normalized();
+      // Walk out of the contact both ways along dir (within the limits).
+      auto walk = [&](double sign) {
+        Eigen::VectorXd q = mid;
+        for (int step = 0; step < 60; ++step) {
+          q += sign * dir;
+          if ((q.array() < b.group.lowerLimits().array()).any() || (q.array() > b.group.upperLimits().array()).any()) break;
+          if (!engine.selfCollision(q.data(), *dws)) return q;
+        }
+        return mid;
+      };
+      qa = walk(1.0);
+      qb = walk(-1.0);
+    }
+    if (engine.selfCollision(qa.data(), *dws) || engine.selfCollision(qb.data(), *dws)) continue;
+    bool contact = false;
+    for (int i = 1; i < 200 && !contact; ++i) {
+      const Eigen::VectorXd q = qa + (i / 200.0) * (qb - qa);
+      contact = engine.selfCollision(q.data(), *dws);
+    }
+    const bool free = clearance.selfCollisionFree(qa.data(), qb.data(), *ws);
+    if (free) {
+      ASSERT_FALSE(contact) << "segment " << k << " called free but has a self-contact";
+      ++proven;
+    }
+    (contact ? dense_contact : dense_free) += 1;
+  }
+  std::printf("self-collision guard: %d densely free, %d proven free, %d with a contact inside\n", dense_free, proven,
+              dense_contact);
+  EXPECT_GE(dense_contact, 3);  // ends free, middle in contact: the case the guard is for
+  EXPECT_GT(proven, dense_free * 9 / 10);
+}
+
+TEST(SelfCollisionGuard, FoldingIntoTheTorsoIsRejected) {
+  const RightArm b;
+  const DistanceEngine engine(b.model, b.group, {}, b.exemptions);
+  const SegmentClearance clearance(engine);
+  const auto ws = clearance.makeWorkspace();
+  Eigen::VectorXd qa(7), qb(7);
+  qa << 0.0, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;  // free
+  qb << 1.2, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;  // forearm in the chest
+  EXPECT_FALSE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
+  qb << 0.1, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
+  EXPECT_TRUE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
+  // Both ends free, a self-contact in between (found by the random search below).
+  qa << 0.220226, -0.279424, -0.311163, 2.57328, 2.57126, -1.18698, -0.668943;
+  qb << 0.362765, -0.530038, 0.500998, 2.38588, 2.45411, -0.889845, -0.819406;
+  const auto dws = engine.makeWorkspace();
+  ASSERT_FALSE(engine.selfCollision(qa.data(), *dws));
+  ASSERT_FALSE(engine.selfCollision(qb.data(), *dws));
+  bool contact = false;
+  for (int i = 1; i < 200; ++i) {
+    const Eigen::VectorXd q = qa + (i / 200.0) * (qb - qa);
+    contact = contact || engine.selfCollision(q.data(), *dws);
+  }
+  ASSERT_TRUE(contact);
+  EXPECT_FALSE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
 }
 
 }  // namespace

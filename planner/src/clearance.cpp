@@ -43,6 +43,7 @@ struct ClearanceWorkspace::Data {
   std::unique_ptr<DistanceWorkspace> distance;
   DistanceReport at_a, at_b;
   std::vector<Entry> heap;
+  std::vector<Entry> stack;  // self-collision bisection
   Eigen::VectorXd q;
 };
 
@@ -126,6 +127,35 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   result.link_slot = top.slot;
   result.obstacle = top.obstacle;
   return result;
+}
+
+bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  ClearanceWorkspace::Data& d = ws.data();
+  const std::size_t dof = engine_.group().dof();
+  constexpr double kSmallest = 1e-6;  // [m] give up proving below this motion bound
+  for (std::size_t pair = 0; pair < engine_.selfCollisionPairs().size(); ++pair) {
+    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
+    const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance);
+    const double eta_b = engine_.selfPairDistanceBound(qb, pair, *d.distance);
+    if (eta_a <= 0.0 || eta_b <= 0.0) return false;
+    // Depth-first bisection of this pair until Eq. 10 holds on every piece.
+    d.stack.clear();
+    d.stack.push_back({0.0, 1.0, eta_a, eta_b, lambda, 0.0, 1.0, 0, 0});
+    while (!d.stack.empty()) {
+      const Entry e = d.stack.back();
+      d.stack.pop_back();
+      if (e.eta_a + e.eta_b > e.lambda) continue;  // Eq. 10: free on [ta, tb]
+      if (e.lambda < kSmallest) return false;
+      const double tm = 0.5 * (e.ta + e.tb);
+      for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);
+      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pair, *d.distance);
+      if (eta_m <= 0.0) return false;
+      const double half = 0.5 * e.lambda;
+      d.stack.push_back({e.ta, tm, e.eta_a, eta_m, half, 0.0, 1.0, 0, 0});
+      d.stack.push_back({tm, e.tb, eta_m, e.eta_b, half, 0.0, 1.0, 0, 0});
+    }
+  }
+  return true;
 }
 
 }  // namespace safeplan

@@ -265,6 +265,14 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   for (std::size_t i = 0; i < links.size(); ++i) moves[i] = group.moves(static_cast<int>(i));
   self_pairs_ = safeplan::selfCollisionPairs(model, moves, exemptions);
 
+  for (const auto& [a, b] : self_pairs_) {
+    auto slot_of = [&](int link) {
+      const auto it = std::find(link_slots_.begin(), link_slots_.end(), link);
+      return it == link_slots_.end() ? -1 : static_cast<int>(it - link_slots_.begin());
+    };
+    self_pair_slots_.emplace_back(slot_of(a), slot_of(b));
+  }
+
   Impl& im = *impl_;
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
@@ -500,6 +508,32 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
     }
     if (contact && !on_contact(a, b)) return;
   }
+}
+
+double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
+                                             double near) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  const auto [a, b] = self_pairs_[pair];
+  placePrimitives(im, fk, d, a);
+  placePrimitives(im, fk, d, b);
+  double bound = kInf;
+  for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+    for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+      const double spheres = (d.primitive_centre[pa] - d.primitive_centre[pb]).norm() - im.primitives[pa].bounding_radius -
+                             im.primitives[pb].bounding_radius;
+      bound = std::min(bound, spheres > near ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
+    }
+  }
+  return bound;
+}
+
+double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
+  const auto [sa, sb] = self_pair_slots_[pair];
+  return (sa >= 0 ? motionBound(static_cast<std::size_t>(sa), qa, qb) : 0.0) +
+         (sb >= 0 ? motionBound(static_cast<std::size_t>(sb), qa, qb) : 0.0);
 }
 
 bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {

@@ -44,6 +44,12 @@ class SegmentClearance {
   /// used on a segment as large.
   ClearanceResult evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const;
 
+  /// The same bisection guarding the checked self-collision pairs, for validity only (no
+  /// clearance): true when the segment is proven free of self-contact (Eq. 10 holds on
+  /// every sub-segment), false at a contact or when a sub-segment's motion bound falls below
+  /// 1e-6 m without a proof (then the links are closer than a micrometre: conservative).
+  bool selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const;
+
   const ClearanceOptions& options() const { return options_; }
   const DistanceEngine& engine() const { return engine_; }
 

@@ -104,6 +104,16 @@ class DistanceEngine {
   /// where it is at qa. The derivation is at appendMotionCoefficients().
   double motionBound(std::size_t slot, const double* qa, const double* qb) const;
 
+  /// A lower bound on the distance of checked self pair `pair` (selfCollisionPairs() index)
+  /// at q: the FCL signed distance of the two links' primitives when their bounding spheres
+  /// come within `near` [m] of each other, the (smaller) bounding-sphere distance otherwise.
+  /// <= 0 means contact. For the continuous self-collision check.
+  double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double near = 0.05) const;
+
+  /// Eq. 10 for a self pair: the sum of both links' motion bounds (0 for a link that does
+  /// not move with the group).
+  double selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const;
+
   /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
   std::vector<std::pair<int, int>> selfCollidingPairs(const double* q, DistanceWorkspace& ws) const;
 
@@ -121,6 +131,7 @@ class DistanceEngine {
   std::vector<int> link_slots_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<double> motion_coefficients_;  // R_j per (slot, group joint), row per slot
+  std::vector<std::pair<int, int>> self_pair_slots_;  // slot of each self pair's links, -1 if static
   std::unique_ptr<Impl> impl_;
 };
 
