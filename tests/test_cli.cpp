@@ -80,6 +80,22 @@ TEST(Cli, DistancePrintsPairsAndTheClosestOne) {
   }
 }
 
+TEST(Cli, ClearancePrintsTheMostDangerousPairOfASegment) {
+  const std::string scene = safeplan::test::sourcePath("scenarios/default.yaml");
+  const auto r = run("clearance " + scene + " --from " + kNeutral + " --to right_s0=0.2,right_s1=-0.55,right_e1=0.75,right_w1=1.26");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["collision"].get<bool>());
+  EXPECT_GT(j["clearance"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["weighted_clearance"].get<double>(), j["clearance"].get<double>() * j["weight"].get<double>());
+  EXPECT_TRUE(j["link"].is_string());
+  EXPECT_TRUE(j["obstacle"].is_string());
+  EXPECT_GT(j["evaluations"].get<int>(), 0);
+  // The segment's clearance is at most the distance at its start state.
+  const auto d = nlohmann::json::parse(run("distance " + scene + " --q " + kNeutral).out);
+  EXPECT_LE(j["clearance"].get<double>(), d["min_distance"].get<double>() + 1e-12);
+}
+
 // Bad input: status 2, a single line on stderr naming the file and what is wrong.
 void expectBadInput(const std::string& args, const std::string& names_file, const std::string& says) {
   const auto r = run(args);
@@ -111,6 +127,10 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   std::ofstream(bad_urdf) << "<robot name='x'>\n<link name='a'>\n</robot>\n";
   expectBadInput("fk " + bad_urdf, bad_urdf + ":", "malformed XML");
   fs::remove_all(dir);
+
+  expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=0.1 --epsilon 0", scene, "--epsilon");
+  expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=9", urdf, "outside its limits");
+  expectBadInput("clearance " + scene + " --from left_s0=0.1 --to right_s0=0.1", scene, "not in the group");
 
   const auto r = run("distance " + scene + " --model fuzzy");
   EXPECT_EQ(r.status, 2);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 
+#include "safeplan/clearance.hpp"
 #include "safeplan/configuration.hpp"
 #include "safeplan/distance_engine.hpp"
 #include "safeplan/error.hpp"
@@ -88,6 +89,48 @@ int runDistance(const std::string& scene_path, const std::string& q_text, const 
   return 0;
 }
 
+int runClearance(const std::string& scene_path, const std::string& from, const std::string& to, double epsilon,
+                 const std::string& model_name) {
+  const safeplan::Scene scene = safeplan::loadScene(scene_path);
+  const auto& robot = *scene.robot;
+  const auto qa_all = safeplan::modelConfiguration(robot, safeplan::parseJointAssignments(from, scene_path, "--from"), "--from");
+  const auto qb_all = safeplan::modelConfiguration(robot, safeplan::parseJointAssignments(to, scene_path, "--to"), "--to");
+  // Joints outside the group stay where --from puts them.
+  for (Eigen::Index j = 0; j < qa_all.size(); ++j) {
+    const bool in_group = scene.group->indexOf(robot.joints()[static_cast<std::size_t>(j)].name) >= 0;
+    if (!in_group && qa_all[j] != qb_all[j]) {
+      throw safeplan::InputError(scene_path, 0, "--to",
+                                 "joint '" + robot.joints()[static_cast<std::size_t>(j)].name +
+                                     "' is not in the group and must keep its --from value");
+    }
+  }
+  if (!(epsilon > 0.0)) throw safeplan::InputError(scene_path, 0, "--epsilon", "expected a positive length in metres");
+  safeplan::DistanceEngineOptions options;
+  options.reference = qa_all;
+  const safeplan::DistanceEngine engine(robot, *scene.group, scene.obstacles, scene.self_collision_exemptions, options);
+  const auto model = model_name == "exact" ? safeplan::DistanceModel::Exact : safeplan::DistanceModel::Spheres;
+  const safeplan::SegmentClearance clearance(engine, {epsilon, model});
+  const auto ws = clearance.makeWorkspace();
+  const Eigen::VectorXd qa = safeplan::groupConfiguration(*scene.group, qa_all);
+  const Eigen::VectorXd qb = safeplan::groupConfiguration(*scene.group, qb_all);
+  const safeplan::ClearanceResult r = clearance.evaluate(qa.data(), qb.data(), *ws);
+  const bool self_free = clearance.selfCollisionFree(qa.data(), qb.data(), *ws);
+  const auto& links = robot.links();
+  json out = {{"model", safeplan::distanceModelName(model)},
+              {"epsilon", epsilon},
+              {"collision", r.collision || !self_free},
+              {"obstacle_collision", r.collision},
+              {"self_collision", !self_free},
+              {"clearance", number(r.clearance)},
+              {"weighted_clearance", number(r.weighted_clearance)},
+              {"weight", r.weight},
+              {"link", r.link_slot >= 0 ? json(links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(r.link_slot)])].name) : json(nullptr)},
+              {"obstacle", r.obstacle >= 0 ? json(engine.obstacles()[static_cast<std::size_t>(r.obstacle)].name) : json(nullptr)},
+              {"evaluations", r.evaluations}};
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +148,15 @@ int main(int argc, char** argv) {
   distance->add_option("--q", d_q, "joint values NAME=VALUE[,NAME=VALUE...]; others are 0");
   distance->add_option("--model", d_model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
 
+  std::string c_scene, c_from, c_to, c_model = "spheres";
+  double c_epsilon = 0.01;
+  auto* clearance = app.add_subcommand("clearance", "continuous clearance of a straight joint-space segment, as JSON");
+  clearance->add_option("scene", c_scene, "scene file (YAML)")->required();
+  clearance->add_option("--from", c_from, "start joint values NAME=VALUE[,...]; others are 0")->required();
+  clearance->add_option("--to", c_to, "end joint values NAME=VALUE[,...]; others are 0")->required();
+  clearance->add_option("--epsilon", c_epsilon, "admissible error of the estimate [m] (default 0.01)");
+  clearance->add_option("--model", c_model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -114,6 +166,7 @@ int main(int argc, char** argv) {
   try {
     if (*fk) return runFk(fk_urdf, fk_q);
     if (*distance) return runDistance(d_scene, d_q, d_model);
+    if (*clearance) return runClearance(c_scene, c_from, c_to, c_epsilon, c_model);
   } catch (const safeplan::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
