@@ -22,11 +22,13 @@
 
 #include <Eigen/Geometry>
 
+#include "safeplan/clearance.hpp"
 #include "safeplan/distance_engine.hpp"
 #include "safeplan/joint_group.hpp"
 #include "safeplan/kinematics.hpp"
 #include "safeplan/obstacle.hpp"
 #include "safeplan/robot_model.hpp"
+#include "safeplan/scene.hpp"
 #include "safeplan/self_collision.hpp"
 #include "safeplan/shapes.hpp"
 
@@ -42,6 +44,8 @@ constexpr std::uint64_t kBoxSeed = 0x5afe0002ULL;
 const char* const kFkName = "BM_ForwardKinematics/right_arm";
 const char* const kSpheresName = "BM_ObstacleDistances/spheres";
 const char* const kExactName = "BM_ObstacleDistances/exact";
+const char* const kClearanceSpheresName = "BM_SegmentClearance/spheres";
+const char* const kClearanceExactName = "BM_SegmentClearance/exact";
 
 // 20 boxes: edges 0.05-0.3 m, centres in x [0, 1.2], y [-1.2, 0.4], z [-0.4, 1.0] (the
 // region the right arm reaches), uniformly random orientations.
@@ -101,6 +105,61 @@ struct Setup {
 const Setup& setup() {
   static const Setup s;
   return s;
+}
+
+// The balloons scene (scenarios/balloons.yaml: two balloons on rods, two people) and a ring
+// of typical planner segments: 0.2 rad long in joint space, both ends free of contact.
+struct ClearanceSetup {
+  Scene scene = loadScene(SAFEPLAN_SOURCE_DIR "/scenarios/balloons.yaml");
+  DistanceEngine engine{*scene.robot, *scene.group, scene.obstacles, scene.self_collision_exemptions};
+  std::vector<Eigen::VectorXd> from, to;
+
+  ClearanceSetup() {
+    std::mt19937_64 rng(0x5afe0003ULL);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const JointGroup& g = *scene.group;
+    auto ws = engine.makeWorkspace();
+    DistanceReport r;
+    auto free = [&](const Eigen::VectorXd& q) {
+      engine.evaluate(q.data(), DistanceModel::Exact, *ws, r);
+      return !r.in_collision && !r.self_collision;
+    };
+    while (from.size() < 256) {
+      Eigen::VectorXd qa(static_cast<Eigen::Index>(g.dof())), dir(qa.size());
+      for (Eigen::Index i = 0; i < qa.size(); ++i) {
+        qa[i] = std::uniform_real_distribution<double>(g.lowerLimits()[i], g.upperLimits()[i])(rng);
+        dir[i] = gauss(rng);
+      }
+      const Eigen::VectorXd qb = (qa + 0.2 * dir.normalized()).cwiseMax(g.lowerLimits()).cwiseMin(g.upperLimits());
+      if (free(qa) && free(qb)) {
+        from.push_back(qa);
+        to.push_back(qb);
+      }
+    }
+  }
+};
+
+const ClearanceSetup& clearanceSetup() {
+  static const ClearanceSetup s;
+  return s;
+}
+
+void BM_SegmentClearance(benchmark::State& state, DistanceModel model) {
+  const ClearanceSetup& s = clearanceSetup();
+  const SegmentClearance clearance(s.engine, {0.01, model});
+  auto ws = clearance.makeWorkspace();
+  std::size_t k = 0, evaluations = 0, collisions = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % s.from.size();
+    const ClearanceResult r = clearance.evaluate(s.from[i].data(), s.to[i].data(), *ws);
+    benchmark::DoNotOptimize(r.weighted_clearance);
+    evaluations += r.evaluations;
+    collisions += r.collision ? 1 : 0;
+  }
+  const double n = state.iterations() > 0 ? static_cast<double>(state.iterations()) : 1.0;
+  state.counters["evaluations"] = static_cast<double>(evaluations) / n;  // pair distances per segment
+  state.counters["collision_frac"] = static_cast<double>(collisions) / n;
+  state.counters["pairs"] = static_cast<double>(s.engine.linkSlots().size() * s.engine.obstacles().size());
 }
 
 void BM_ForwardKinematics(benchmark::State& state) {
@@ -174,6 +233,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     out << "  spheres in the model: " << setup().engine.sphereCount()
         << ", link slots: " << setup().engine.linkSlots().size()
         << ", obstacles: " << setup().engine.obstacles().size() << "\n";
+    const double c_spheres = mean(kClearanceSpheresName), c_exact = mean(kClearanceExactName);
+    if (c_spheres > 0) out << "  segment clearance, spheres:    " << format("%.3f", c_spheres * 1e6) << " us\n";
+    if (c_exact > 0) out << "  segment clearance, exact:      " << format("%.3f", c_exact * 1e6) << " us\n";
+    if (c_spheres > 0 && c_exact > 0) {
+      out << "ratio clearance exact/spheres = " << format("%.2f", c_exact / c_spheres) << "\n";
+    }
     if (spheres > 0 && exact > 0) {
       out << "ratio exact/spheres = " << format("%.2f", exact / spheres) << "\n";
       out << "ratio exact/spheres (CPU time) = "
@@ -211,6 +276,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark(kSpheresName, BM_ObstacleDistances, DistanceModel::Spheres)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kExactName, BM_ObstacleDistances, DistanceModel::Exact)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kClearanceSpheresName, BM_SegmentClearance, DistanceModel::Spheres)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kClearanceExactName, BM_SegmentClearance, DistanceModel::Exact)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
@@ -218,7 +287,8 @@ int main(int argc, char** argv) {
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  setup();  // load the model and build the engine before any timing
+  setup();  // load the model and build the engines before any timing
+  clearanceSetup();
   RatioReporter reporter(benchmark::ConsoleReporter::OO_Tabular);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -244,7 +244,8 @@ TEST(SegmentClearance, NoObstacleAndEndStateCollisions) {
     const SegmentClearance clearance(engine);
     const auto r = clearance.evaluate(qa.data(), qb.data(), *clearance.makeWorkspace());
     EXPECT_TRUE(r.collision);
-    EXPECT_EQ(r.evaluations, 2 * engine.linkSlots().size());
+    EXPECT_GE(r.evaluations, 2u);  // found without evaluating every pair
+    EXPECT_LE(r.evaluations, 2 * engine.linkSlots().size());
   }
   const RightArm c;
   const DistanceEngine engine(c.model, c.group, {}, c.exemptions);

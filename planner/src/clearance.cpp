@@ -18,6 +18,7 @@ struct Entry {
   double delta;         // Eq. 11
   double weight;
   int slot, obstacle;
+  bool exact;  // eta_a, eta_b are real distances, not lower bounds
 };
 
 double estimate(double eta_a, double eta_b, double lambda) { return 0.5 * (eta_a + eta_b - lambda); }
@@ -41,7 +42,11 @@ bool heapLess(const Entry& a, const Entry& b) { return moreDangerous(b, a); }
 struct ClearanceWorkspace::Data {
   explicit Data(const DistanceEngine& engine) : distance(engine.makeWorkspace()) {}
   std::unique_ptr<DistanceWorkspace> distance;
-  DistanceReport at_a, at_b;
+  std::vector<double> bound_a, bound_b;
+  // Link-slot poses at the parameters t already visited: pairs bisected at the same t (and
+  // the two ends) share one forward kinematics. Flat: entry i holds slots [i * n, (i+1) * n).
+  std::vector<double> pose_t;
+  std::vector<Eigen::Isometry3d> poses;
   std::vector<Entry> heap;
   std::vector<Entry> stack;  // self-collision bisection
   Eigen::VectorXd q;
@@ -69,10 +74,31 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   const std::size_t n_slots = engine_.linkSlots().size();
   const std::size_t dof = engine_.group().dof();
   ClearanceResult result;
-
-  engine_.obstacleDistances(qa, options_.model, *d.distance, d.at_a);
-  engine_.obstacleDistances(qb, options_.model, *d.distance, d.at_b);
-  result.evaluations = 2 * n_slots * n_obs;
+  // Algorithm 4, first loop: every pair on the whole segment. The queue starts from cheap
+  // lower bounds of the end distances (a sphere around each link); an entry gets its real
+  // end distances only when it reaches the top. A lower bound only makes an entry look more
+  // dangerous, so every entry that can decide the result is made exact first, and the
+  // result is the one of Algorithm 4 run on real distances throughout.
+  d.pose_t.clear();
+  d.poses.clear();
+  auto remember = [&](double t) {  // the workspace's kinematics are at q(t)
+    d.pose_t.push_back(t);
+    for (int li : engine_.linkSlots()) d.poses.push_back(d.distance->kinematics().rootTLink(li));
+  };
+  // Pose of a slot at q(t), from the cache or from one forward kinematics of q(t).
+  auto slotPose = [&](double t, std::size_t slot) -> const Eigen::Isometry3d& {
+    for (std::size_t i = 0; i < d.pose_t.size(); ++i) {
+      if (d.pose_t[i] == t) return d.poses[i * n_slots + slot];
+    }
+    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + t * (qb[j] - qa[j]);  // Eq. 5
+    d.distance->kinematics().setConfiguration(d.q.data());
+    remember(t);
+    return d.poses[(d.pose_t.size() - 1) * n_slots + slot];
+  };
+  engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
+  remember(0.0);
+  engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
+  remember(1.0);
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
     result.collision = true;
     result.clearance = result.weighted_clearance = 0.0;
@@ -81,16 +107,13 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
     result.weight = engine_.obstacles()[obstacle].weight;
     return result;
   };
-
-  // Algorithm 4, first loop: every pair on the whole segment.
   d.heap.clear();
   for (std::size_t s = 0; s < n_slots; ++s) {
     const double lambda = engine_.motionBound(s, qa, qb);
     for (std::size_t o = 0; o < n_obs; ++o) {
-      const double eta_a = d.at_a.distance(s, o), eta_b = d.at_b.distance(s, o);
-      if (eta_a <= 0.0 || eta_b <= 0.0) return collide(s, o);
-      d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda),
-                        engine_.obstacles()[o].weight, static_cast<int>(s), static_cast<int>(o)});
+      const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
+      d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda), engine_.obstacles()[o].weight,
+                        static_cast<int>(s), static_cast<int>(o), false});
     }
   }
   if (d.heap.empty()) {
@@ -100,22 +123,29 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   std::make_heap(d.heap.begin(), d.heap.end(), heapLess);
 
   // Second loop: bisect the most dangerous entry until its bound is below epsilon.
-  while (d.heap.front().lambda > options_.epsilon) {
+  while (!d.heap.front().exact || d.heap.front().lambda > options_.epsilon) {
     std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
     const Entry e = d.heap.back();
     d.heap.pop_back();
-    const double tm = 0.5 * (e.ta + e.tb);
-    for (std::size_t j = 0; j < dof; ++j) {
-      d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);  // Eq. 5
+    const auto slot = static_cast<std::size_t>(e.slot), obstacle = static_cast<std::size_t>(e.obstacle);
+    if (!e.exact) {  // the whole segment of a pair not evaluated yet: its real end distances
+      const double eta_a = engine_.pairDistanceAt(slotPose(0.0, slot), slot, obstacle, options_.model, *d.distance);
+      const double eta_b = engine_.pairDistanceAt(slotPose(1.0, slot), slot, obstacle, options_.model, *d.distance);
+      result.evaluations += 2;
+      if (eta_a <= 0.0 || eta_b <= 0.0) return collide(slot, obstacle);
+      d.heap.push_back({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot,
+                        e.obstacle, true});
+      std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+      continue;
     }
-    const double eta_m = engine_.pairDistance(d.q.data(), static_cast<std::size_t>(e.slot),
-                                              static_cast<std::size_t>(e.obstacle), options_.model, *d.distance);
+    const double tm = 0.5 * (e.ta + e.tb);
+    const double eta_m = engine_.pairDistanceAt(slotPose(tm, slot), slot, obstacle, options_.model, *d.distance);
     ++result.evaluations;
-    if (eta_m <= 0.0) return collide(static_cast<std::size_t>(e.slot), static_cast<std::size_t>(e.obstacle));
+    if (eta_m <= 0.0) return collide(slot, obstacle);
     const double half = 0.5 * e.lambda;  // the bound is linear in the joint displacement
-    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, half, estimate(e.eta_a, eta_m, half), e.weight, e.slot, e.obstacle});
+    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, half, estimate(e.eta_a, eta_m, half), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
-    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, half, estimate(eta_m, e.eta_b, half), e.weight, e.slot, e.obstacle});
+    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, half, estimate(eta_m, e.eta_b, half), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   }
 
@@ -140,7 +170,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
     if (eta_a <= 0.0 || eta_b <= 0.0) return false;
     // Depth-first bisection of this pair until Eq. 10 holds on every piece.
     d.stack.clear();
-    d.stack.push_back({0.0, 1.0, eta_a, eta_b, lambda, 0.0, 1.0, 0, 0});
+    d.stack.push_back({0.0, 1.0, eta_a, eta_b, lambda, 0.0, 1.0, 0, 0, true});
     while (!d.stack.empty()) {
       const Entry e = d.stack.back();
       d.stack.pop_back();
@@ -151,8 +181,8 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
       const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pair, *d.distance);
       if (eta_m <= 0.0) return false;
       const double half = 0.5 * e.lambda;
-      d.stack.push_back({e.ta, tm, e.eta_a, eta_m, half, 0.0, 1.0, 0, 0});
-      d.stack.push_back({tm, e.tb, eta_m, e.eta_b, half, 0.0, 1.0, 0, 0});
+      d.stack.push_back({e.ta, tm, e.eta_a, eta_m, half, 0.0, 1.0, 0, 0, true});
+      d.stack.push_back({tm, e.tb, eta_m, e.eta_b, half, 0.0, 1.0, 0, 0, true});
     }
   }
   return true;

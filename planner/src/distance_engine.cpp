@@ -228,6 +228,8 @@ struct DistanceEngine::Impl {
   std::vector<std::size_t> group_begin;
   std::vector<double> group_radius;
   std::vector<std::size_t> slot_group_begin;  // slot s owns groups [slot_group_begin[s], [s+1])
+  std::vector<Eigen::Vector3d> slot_bound_centre;  // sphere enclosing a slot's spheres, link frame
+  std::vector<double> slot_bound_radius;
   std::vector<ObstacleKernel> kernels;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
@@ -284,6 +286,13 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       }
     }
     appendMotionCoefficients(model, group, li, spheres, motion_coefficients_);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const LocalSphere& s : spheres) centre += s.center;
+    centre /= static_cast<double>(std::max<std::size_t>(spheres.size(), 1));
+    double bound = 0.0;
+    for (const LocalSphere& s : spheres) bound = std::max(bound, (s.center - centre).norm() + s.radius);
+    im.slot_bound_centre.push_back(centre);
+    im.slot_bound_radius.push_back(bound);
     std::stable_sort(spheres.begin(), spheres.end(),
                      [](const LocalSphere& a, const LocalSphere& b) { return a.radius < b.radius; });
     for (std::size_t first = 0; first < spheres.size();) {
@@ -557,13 +566,17 @@ std::vector<std::pair<int, int>> DistanceEngine::selfCollidingPairs(const double
 
 double DistanceEngine::pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
                                     DistanceWorkspace& ws) const {
-  const Impl& im = *impl_;
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
+  return pairDistanceAt(fk.rootTLink(link_slots_[slot]), slot, obstacle, model, ws);
+}
+
+double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std::size_t slot, std::size_t obstacle,
+                                      DistanceModel model, DistanceWorkspace& ws) const {
+  const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
-  const int link = link_slots_[slot];
   if (model == DistanceModel::Spheres) {
-    placeSpheres(im, fk.rootTLink(link), slot, d);
+    placeSpheres(im, root_T_link, slot, d);
     const ObstacleKernel& k = im.kernels[obstacle];
     switch (k.type) {
       case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
@@ -573,13 +586,36 @@ double DistanceEngine::pairDistance(const double* q, std::size_t slot, std::size
     }
     return kInf;
   }
-  placePrimitives(im, fk, d, link);
+  const auto li = static_cast<std::size_t>(link_slots_[slot]);
   double m = kInf;
-  const auto li = static_cast<std::size_t>(link);
   for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
     m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[obstacle]));
   }
   return m;
+}
+
+void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  const std::size_t n_obs = obstacles_.size();
+  out.resize(link_slots_.size() * n_obs);
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
+    for (std::size_t o = 0; o < n_obs; ++o) {
+      const ObstacleKernel& k = im.kernels[o];
+      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
+      double centre = 0.0;
+      switch (k.type) {
+        case ShapeType::Box: centre = BoxKey::centreDistance(k, BoxKey::key(k, p)); break;
+        case ShapeType::Sphere: centre = SphereKey::centreDistance(k, SphereKey::key(k, p)); break;
+        case ShapeType::Cylinder: centre = CylinderKey::centreDistance(k, CylinderKey::key(k, p)); break;
+        case ShapeType::Capsule: centre = CapsuleKey::centreDistance(k, CapsuleKey::key(k, p)); break;
+      }
+      out[s * n_obs + o] = centre - im.slot_bound_radius[s];
+    }
+  }
 }
 
 double DistanceEngine::motionBound(std::size_t slot, const double* qa, const double* qb) const {

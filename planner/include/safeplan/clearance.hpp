@@ -28,7 +28,9 @@ struct ClearanceResult {
   double weight = 1.0;              ///< wf of the obstacle of that pair
   int link_slot = -1;               ///< DistanceEngine::linkSlots() index, -1 without pair
   int obstacle = -1;
-  std::size_t evaluations = 0;  ///< pair distance evaluations, the two end states included
+  /// Pair distance evaluations (of the chosen model), end states included; the cheap
+  /// enclosing-sphere bounds that rank the pairs first are not counted.
+  std::size_t evaluations = 0;
 };
 
 class ClearanceWorkspace;

@@ -98,6 +98,15 @@ class DistanceEngine {
   double pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
                       DistanceWorkspace& ws) const;
 
+  /// The same with the link's pose given (root frame) instead of q: no forward kinematics.
+  double pairDistanceAt(const Eigen::Isometry3d& root_T_link, std::size_t slot, std::size_t obstacle,
+                        DistanceModel model, DistanceWorkspace& ws) const;
+
+  /// Lower bounds on every (link slot, obstacle) distance at q, in pair_distance order:
+  /// the distance of a sphere enclosing all of the slot's spheres. About as cheap as
+  /// forward kinematics; for deciding which pairs need a real distance. `out` is resized.
+  void obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const;
+
   /// Appendix A, Eq. 10: an upper bound lambda on how far any point of link slot `slot`
   /// (its spheres, hence its primitives) moves along the straight joint-space segment from
   /// qa to qb; along q(t) = qa + t (qb - qa) no point moves farther than t * lambda from
