@@ -1,4 +1,5 @@
 add_library(safeplan_planner
+  src/awareness.cpp
   src/clearance.cpp
   src/configuration.cpp
   src/cost.cpp
@@ -6,6 +7,7 @@ add_library(safeplan_planner
   src/error.cpp
   src/joint_group.cpp
   src/kinematics.cpp
+  src/motion_bound.cpp
   src/obstacle.cpp
   src/robot_model.cpp
   src/scene.cpp
