@@ -8,6 +8,7 @@ add_library(safeplan_planner
   src/joint_group.cpp
   src/kinematics.cpp
   src/motion_bound.cpp
+  src/path_cost.cpp
   src/obstacle.cpp
   src/robot_model.cpp
   src/scene.cpp

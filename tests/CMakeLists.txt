@@ -20,3 +20,4 @@ target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
 safeplan_test(test_cost)
 safeplan_test(test_clearance)
 safeplan_test(test_awareness)
+safeplan_test(test_path_cost)
