@@ -5,6 +5,7 @@ add_library(safeplan_planner
   src/cost.cpp
   src/distance_engine.cpp
   src/error.cpp
+  src/inverse_kinematics.cpp
   src/joint_group.cpp
   src/kinematics.cpp
   src/motion_bound.cpp
