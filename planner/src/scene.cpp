@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
+#include "scene_parsing.hpp"
 #include "yaml_reader.hpp"
 
 namespace safeplan {
-namespace {
 
 Eigen::Isometry3d readPose(const yaml::Field& item) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -31,7 +31,7 @@ Eigen::Isometry3d readPose(const yaml::Field& item) {
   return pose;
 }
 
-double positive(const yaml::Field& f) {
+double readPositive(const yaml::Field& f) {
   const double v = f.asDouble();
   if (!(v > 0.0)) f.fail("expected a positive length in metres, found " + std::to_string(v));
   return v;
@@ -65,14 +65,14 @@ Obstacle readObstacle(const yaml::Field& item) {
     forbid("radius");
     forbid("length");
   } else if (type == "sphere") {
-    o.shape = Shape::sphere(positive(item.at("radius")));
+    o.shape = Shape::sphere(readPositive(item.at("radius")));
     forbid("size");
     forbid("length");
   } else if (type == "cylinder") {
-    o.shape = Shape::cylinder(positive(item.at("radius")), positive(item.at("length")));
+    o.shape = Shape::cylinder(readPositive(item.at("radius")), readPositive(item.at("length")));
     forbid("size");
   } else if (type == "capsule") {
-    o.shape = Shape::capsule(positive(item.at("radius")), positive(item.at("length")));
+    o.shape = Shape::capsule(readPositive(item.at("radius")), readPositive(item.at("length")));
     forbid("size");
   } else {
     shape.fail("unknown shape '" + type + "' (expected box, sphere, cylinder or capsule)");
@@ -81,20 +81,12 @@ Obstacle readObstacle(const yaml::Field& item) {
   return o;
 }
 
-}  // namespace
-
-Scene loadScene(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
-  root.requireMap({"robot", "obstacles"});
-  Scene scene;
-  scene.source = path;
-
-  const yaml::Field robot = root.at("robot");
+void readRobot(const yaml::Field& robot, Scene& scene) {
   robot.requireMap({"urdf", "base", "tips"});
   const yaml::Field urdf = robot.at("urdf");
   const std::filesystem::path urdf_rel(urdf.asString());
   const std::filesystem::path urdf_path =
-      urdf_rel.is_absolute() ? urdf_rel : std::filesystem::path(path).parent_path() / urdf_rel;
+      urdf_rel.is_absolute() ? urdf_rel : std::filesystem::path(scene.source).parent_path() / urdf_rel;
   if (!std::filesystem::exists(urdf_path)) urdf.fail("URDF file '" + urdf_path.string() + "' does not exist");
   scene.urdf_path = urdf_path.lexically_normal().string();
   auto model = std::make_shared<RobotModel>(RobotModel::fromUrdfFile(scene.urdf_path));
@@ -121,20 +113,33 @@ Scene loadScene(const std::string& path) {
                                         : adjacentLinkExemptions(*model);
   scene.robot = std::move(model);
 
-  if (root.has("obstacles")) {
-    const yaml::Field list = root.at("obstacles");
-    if (!list.node.IsNull()) {
-      list.requireSequence();
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const yaml::Field item = list.at(i);
-        Obstacle o = readObstacle(item);
-        for (const Obstacle& other : scene.obstacles) {
-          if (other.name == o.name) item.at("name").fail("duplicate obstacle name '" + o.name + "'");
-        }
-        scene.obstacles.push_back(std::move(o));
+}
+
+std::vector<Obstacle> readObstacles(const yaml::Field& list, std::vector<Obstacle> known) {
+  std::vector<Obstacle> out;
+  if (list.node.IsNull()) return out;
+  list.requireSequence();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const yaml::Field item = list.at(i);
+    Obstacle o = readObstacle(item);
+    for (const auto* group : {&known, &out}) {
+      for (const Obstacle& other : *group) {
+        if (other.name == o.name) item.at("name").fail("duplicate obstacle name '" + o.name + "'");
       }
     }
+    out.push_back(std::move(o));
   }
+  return out;
+}
+
+Scene loadScene(const std::string& path) {
+  const yaml::Field root = yaml::loadFile(path);
+  root.requireMap({"robot", "obstacles"});
+  Scene scene;
+  scene.source = path;
+
+  readRobot(root.at("robot"), scene);
+  if (root.has("obstacles")) scene.obstacles = readObstacles(root.at("obstacles"));
   return scene;
 }
 
