@@ -112,7 +112,6 @@ void readRobot(const yaml::Field& robot, Scene& scene) {
                                         ? loadSelfCollisionExemptions(exemption_path, *model)
                                         : adjacentLinkExemptions(*model);
   scene.robot = std::move(model);
-
 }
 
 std::vector<Obstacle> readObstacles(const yaml::Field& list, std::vector<Obstacle> known) {
