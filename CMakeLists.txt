@@ -40,6 +40,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(planner)
+add_subdirectory(humans)
 add_subdirectory(tools)
 
 if(SAFEPLAN_BUILD_TESTS)

@@ -24,3 +24,10 @@ target_link_libraries(safeplan_planner
   PRIVATE safeplan_warnings fcl urdfdom::urdfdom_model yaml-cpp tinyxml console_bridge)
 # errno is never read: let the compiler vectorize sqrt in the distance loops.
 target_compile_options(safeplan_planner PRIVATE -fno-math-errno)
+
+# The scenario reader sits above the planner and the human model (humans/ depends on the
+# planner library), so it is a library of its own.
+add_library(safeplan_scenario src/scenario.cpp)
+target_link_libraries(safeplan_scenario
+  PUBLIC safeplan_planner safeplan_humans
+  PRIVATE safeplan_warnings yaml-cpp)

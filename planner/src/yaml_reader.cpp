@@ -75,6 +75,20 @@ double Field::asDouble() const {
   return value;
 }
 
+long long Field::asInteger() const {
+  if (!node.IsScalar()) fail("expected a whole number, found " + std::string(typeName(node)));
+  long long value = 0;
+  if (!YAML::convert<long long>::decode(node, value)) fail("expected a whole number, found '" + node.Scalar() + "'");
+  return value;
+}
+
+bool Field::asBool() const {
+  if (!node.IsScalar()) fail("expected true or false, found " + std::string(typeName(node)));
+  bool value = false;
+  if (!YAML::convert<bool>::decode(node, value)) fail("expected true or false, found '" + node.Scalar() + "'");
+  return value;
+}
+
 std::vector<double> Field::asDoubles(std::size_t expected_size) const {
   requireSequence();
   if (expected_size != 0 && node.size() != expected_size) {

@@ -36,6 +36,8 @@ struct Field {
 
   std::string asString() const;
   double asDouble() const;  ///< finite numbers only
+  long long asInteger() const;  ///< whole numbers only
+  bool asBool() const;
   std::vector<double> asDoubles(std::size_t expected_size) const;  ///< 0: any size
   Eigen::Vector3d asVector3() const;
   std::vector<std::string> asStrings() const;

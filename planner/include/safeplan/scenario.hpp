@@ -1,0 +1,97 @@
+#pragma once
+// The scenario file (YAML): a scene (robot and obstacles, scene.hpp) extended with the task
+// and the people in it. All poses in the robot's root frame, metres, radians, seconds.
+//
+//   robot: {urdf: PATH, base: LINK, tips: [LINK, ...]}
+//   start: {JOINT: VALUE, ...}              # every joint of the group; others optional (else 0)
+//   goal:                                   # either joint values ...
+//     joints: {JOINT: VALUE, ...}
+//   goal:                                   # ... or an end-effector pose
+//     pose: {link: LINK (default: the first tip), position: [x, y, z], rpy: [r, p, y] | quaternion: [x, y, z, w],
+//            position_tolerance: 0.01, orientation_tolerance: 0.1}   # [m], [rad]; >= pi: any orientation
+//   obstacles: [...]                        # as in scene files
+//   floor_z: -0.92                          # floor height, for the people (default -0.92)
+//   humans:
+//     - name: alice                         # parametric: humans/ builds the parts
+//       height: 1.75
+//       feet: [x, y]
+//       heading: 3.14159                    # about +z, 0 = facing +x
+//       left_arm: {shoulder_flexion: 0, shoulder_abduction: 0, elbow_flexion: 0}
+//       right_arm: {...}
+//       head: {yaw: 0, pitch: 0}            # pitch > 0 looks down
+//       timeline:                           # optional keyframes, played by the simulation
+//         - {time: 0, feet: [x, y], heading: h, left_arm: {...}, right_arm: {...}, head: {...}}
+//     - name: bob                           # explicit: parts as obstacles, gaze = head +x
+//       parts: [{name: ..., category: head|torso|limb, shape: ..., ...}]
+//       head_pose: {position: [x, y, z], rpy: [r, p, y]}
+//   awareness: {threshold: 2.0, resolution: 0.02}
+//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 0, seed: 1, snapshot_time: 0}
+//   simulation: {duration: 0, camera: {position: [x, y, z], target: [x, y, z], fov: 0.9}}
+//
+// loadScenario() checks it strictly: unknown keys, wrong types, missing fields, joints out
+// of their limits, a start or goal in collision (with the obstacles, the people or the robot
+// itself), a goal pose no collision-free configuration of the group reaches. Each is an
+// InputError naming the file, the line and the field.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/awareness.hpp"
+#include "safeplan/humans/human_model.hpp"
+#include "safeplan/humans/timeline.hpp"
+#include "safeplan/inverse_kinematics.hpp"
+#include "safeplan/scene.hpp"
+
+namespace safeplan {
+
+struct GoalSpec {
+  enum class Kind { Joints, Pose };
+  Kind kind = Kind::Joints;
+  Eigen::VectorXd joints;  ///< group order; for a pose goal, the collision-free IK solution found
+  PoseGoal pose;           ///< Kind::Pose only
+};
+
+struct PlannerSettings {
+  double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
+  double alpha_awareness = 0.3;  ///< alpha_2, alpha_1 + alpha_2 = 1
+  double epsilon = 0.01;         ///< [m] clearance accuracy (Algorithm 4)
+  double time = 1.0;             ///< [s] planning time
+  int threads = 0;               ///< 0: one per core
+  std::uint64_t seed = 1;
+  double snapshot_time = 0.0;    ///< [s] the people's timelines are sampled here for planning
+};
+
+struct Camera {
+  Eigen::Vector3d position = Eigen::Vector3d(2.6, -2.2, 1.2);  ///< root frame [m]
+  Eigen::Vector3d target = Eigen::Vector3d(0.6, -0.5, 0.1);    ///< root frame [m]
+  double fov = 0.9;                                             ///< vertical field of view [rad]
+};
+
+struct SimulationSettings {
+  double duration = 0.0;  ///< [s]; 0: as long as the plan takes
+  Camera camera;
+};
+
+struct Scenario {
+  Scene scene;                ///< robot, group, self-collision exemptions, objects
+  Eigen::VectorXd reference;  ///< every robot joint: start values (joints outside the group too)
+  Eigen::VectorXd start;      ///< group order
+  GoalSpec goal;
+  std::vector<humans::HumanModel> humans;                 ///< at planner.snapshot_time
+  std::vector<std::optional<humans::Timeline>> timelines; ///< per human, when scripted
+  double floor_z = -0.92;
+  AwarenessOptions awareness;
+  PlannerSettings planner;
+  SimulationSettings simulation;
+
+  /// The objects and every person's parts: what the distance engine sees.
+  std::vector<Obstacle> allObstacles() const;
+  /// Head and gaze of every person, for the awareness objective.
+  std::vector<Viewer> viewers() const;
+};
+
+Scenario loadScenario(const std::string& path);
+
+}  // namespace safeplan
