@@ -1,40 +1,44 @@
-# The paper's validation scene (§6.3, Fig. 11): Baxter's right arm works between two
-# balloons tethered to the floor by thin rods, with two people standing in the workspace.
+# The paper's validation scenario (§6.3, Fig. 11): Baxter's right arm moves between two
+# joint configurations on the sides of two balloons tethered to the floor by thin rods,
+# with two people standing in the workspace. The rods are obstacles too.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
-#
-# This is the scene part of the scenario (robot and obstacles); the scenario format of
-# issue 3 adds the start and goal configurations, the humans as parametric models with
-# their gaze, and the planner settings. Until then the people are given part by part
-# (head sphere, torso and limb capsules, proportions of Drillis & Contini for a 1.75 m
-# person standing with the arms down): alice faces the robot 1.25 m in front of it, bob
-# stands at the right of the workspace facing +y.
 robot:
   urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 
+# The gripper starts left of the near balloon (at about (0.72, -0.32, 0.22)) and ends right
+# of the far one (about (0.60, -1.10, 0.30)); both configurations were found by inverse
+# kinematics as the free ones with the largest clearance.
+start: {right_s0: 0.187764, right_s1: -0.974003, right_e0: 0.799217, right_e1: 2.16558,
+        right_w0: -2.17295, right_w1: 0.749765, right_w2: -1.38327}
+goal:
+  joints: {right_s0: -0.482604, right_s1: 0.110577, right_e0: 2.32471, right_e1: 0.0406302,
+           right_w0: -1.06678, right_w1: 0.868917, right_w2: 0.74015}
+
 obstacles:
-  - {name: balloon_near, category: object, shape: sphere, radius: 0.12, position: [0.90, -0.45, 0.20]}
-  - {name: rod_near, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.90, -0.45, -0.42]}
-  - {name: balloon_far, category: object, shape: sphere, radius: 0.12, position: [0.90, -1.00, 0.20]}
-  - {name: rod_far, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.90, -1.00, -0.42]}
-  - {name: alice/head, category: head, shape: sphere, radius: 0.11, position: [1.25, -0.6, 0.716]}
-  - {name: alice/torso, category: torso, shape: capsule, radius: 0.14, length: 0.40, position: [1.25, -0.6, 0.2595]}
-  - {name: alice/left_upper_arm, category: limb, shape: capsule, radius: 0.045, length: 0.235, position: [1.25, -0.81, 0.3485]}
-  - {name: alice/left_forearm, category: limb, shape: capsule, radius: 0.04, length: 0.365, position: [1.25, -0.81, -0.036]}
-  - {name: alice/left_thigh, category: limb, shape: capsule, radius: 0.07, length: 0.289, position: [1.25, -0.69, -0.207]}
-  - {name: alice/left_shank, category: limb, shape: capsule, radius: 0.05, length: 0.33, position: [1.25, -0.69, -0.637]}
-  - {name: alice/right_upper_arm, category: limb, shape: capsule, radius: 0.045, length: 0.235, position: [1.25, -0.39, 0.3485]}
-  - {name: alice/right_forearm, category: limb, shape: capsule, radius: 0.04, length: 0.365, position: [1.25, -0.39, -0.036]}
-  - {name: alice/right_thigh, category: limb, shape: capsule, radius: 0.07, length: 0.289, position: [1.25, -0.51, -0.207]}
-  - {name: alice/right_shank, category: limb, shape: capsule, radius: 0.05, length: 0.33, position: [1.25, -0.51, -0.637]}
-  - {name: bob/head, category: head, shape: sphere, radius: 0.11, position: [0.45, -1.45, 0.716]}
-  - {name: bob/torso, category: torso, shape: capsule, radius: 0.14, length: 0.40, position: [0.45, -1.45, 0.2595]}
-  - {name: bob/left_upper_arm, category: limb, shape: capsule, radius: 0.045, length: 0.235, position: [0.24, -1.45, 0.3485]}
-  - {name: bob/left_forearm, category: limb, shape: capsule, radius: 0.04, length: 0.365, position: [0.24, -1.45, -0.036]}
-  - {name: bob/left_thigh, category: limb, shape: capsule, radius: 0.07, length: 0.289, position: [0.36, -1.45, -0.207]}
-  - {name: bob/left_shank, category: limb, shape: capsule, radius: 0.05, length: 0.33, position: [0.36, -1.45, -0.637]}
-  - {name: bob/right_upper_arm, category: limb, shape: capsule, radius: 0.045, length: 0.235, position: [0.66, -1.45, 0.3485]}
-  - {name: bob/right_forearm, category: limb, shape: capsule, radius: 0.04, length: 0.365, position: [0.66, -1.45, -0.036]}
-  - {name: bob/right_thigh, category: limb, shape: capsule, radius: 0.07, length: 0.289, position: [0.54, -1.45, -0.207]}
-  - {name: bob/right_shank, category: limb, shape: capsule, radius: 0.05, length: 0.33, position: [0.54, -1.45, -0.637]}
+  - {name: balloon_near, category: object, shape: sphere, radius: 0.12, position: [0.75, -0.55, 0.20]}
+  - {name: rod_near, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.75, -0.55, -0.42]}
+  - {name: balloon_far, category: object, shape: sphere, radius: 0.12, position: [0.75, -0.95, 0.20]}
+  - {name: rod_far, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.75, -0.95, -0.42]}
+
+floor_z: -0.92
+humans:
+  # Facing the robot 1.3 m in front of it, looking slightly down at the workspace.
+  - {name: alice, height: 1.70, feet: [1.30, -0.60], heading: 3.14159, head: {yaw: 0.0, pitch: 0.35}}
+  # At the right of the workspace, facing +y; walks a little closer and turns her head.
+  - name: bob
+    height: 1.80
+    feet: [0.35, -1.75]
+    heading: 1.5708
+    head: {yaw: 0.0, pitch: 0.3}
+    timeline:
+      - {time: 0.0, feet: [0.35, -1.75], heading: 1.5708, head: {yaw: 0.0, pitch: 0.3}}
+      - {time: 4.0, feet: [0.45, -1.55], heading: 1.5708, head: {yaw: 0.5, pitch: 0.3}}
+      - {time: 8.0, feet: [0.45, -1.55], heading: 1.2, head: {yaw: 0.0, pitch: 0.2}}
+
+awareness: {threshold: 2.0, resolution: 0.02}
+planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 2, seed: 1}
+simulation:
+  duration: 0
+  camera: {position: [2.6, -2.4, 1.1], target: [0.6, -0.7, 0.0], fov: 0.9}
