@@ -4,5 +4,5 @@
 add_executable(bench_distance bench_distance.cpp)
 # bench_distance has its own main (a reporter that prints the ratio exact/spheres), so it
 # links benchmark::benchmark rather than benchmark::benchmark_main.
-target_link_libraries(bench_distance PRIVATE safeplan_planner benchmark::benchmark safeplan_warnings)
+target_link_libraries(bench_distance PRIVATE safeplan_scenario benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_distance PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,7 @@
 #include "safeplan/kinematics.hpp"
 #include "safeplan/obstacle.hpp"
 #include "safeplan/robot_model.hpp"
-#include "safeplan/scene.hpp"
+#include "safeplan/scenario.hpp"
 #include "safeplan/self_collision.hpp"
 #include "safeplan/shapes.hpp"
 
@@ -107,11 +107,13 @@ const Setup& setup() {
   return s;
 }
 
-// The balloons scene (scenarios/balloons.yaml: two balloons on rods, two people) and a ring
-// of typical planner segments: 0.2 rad long in joint space, both ends free of contact.
+// The balloons scenario (scenarios/balloons.yaml: two balloons on rods, two people, their
+// parts included) and a ring of typical planner segments: 0.2 rad long in joint space, both
+// ends free of contact.
 struct ClearanceSetup {
-  Scene scene = loadScene(SAFEPLAN_SOURCE_DIR "/scenarios/balloons.yaml");
-  DistanceEngine engine{*scene.robot, *scene.group, scene.obstacles, scene.self_collision_exemptions};
+  World world = loadWorld(SAFEPLAN_SOURCE_DIR "/scenarios/balloons.yaml");
+  const Scene& scene = world.scene;
+  DistanceEngine engine{*scene.robot, *scene.group, world.obstacles, scene.self_collision_exemptions};
   std::vector<Eigen::VectorXd> from, to;
 
   ClearanceSetup() {

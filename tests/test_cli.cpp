@@ -96,6 +96,61 @@ TEST(Cli, ClearancePrintsTheMostDangerousPairOfASegment) {
   EXPECT_LE(j["clearance"].get<double>(), d["min_distance"].get<double>() + 1e-12);
 }
 
+// The path the tests give `cost`: the balloons scenario's start, a waypoint, its goal.
+std::string writePath(const std::string& rows) {
+  const fs::path p = fs::temp_directory_path() / ("safeplan-path-" + std::to_string(::getpid()) + ".json");
+  std::ofstream(p) << "{\"joint_names\": [\"right_s0\",\"right_s1\",\"right_e0\",\"right_e1\",\"right_w0\","
+                      "\"right_w1\",\"right_w2\"], \"path\": " << rows << "}";
+  return p.string();
+}
+const std::string kBalloonsPath =
+    "[[0.187764,-0.974003,0.799217,2.16558,-2.17295,0.749765,-1.38327],[0.0,-0.6,1.2,1.5,-1.6,0.8,-0.3],"
+    "[-0.482604,0.110577,2.32471,0.0406302,-1.06678,0.868917,0.74015]]";
+
+TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
+  const std::string path = writePath(kBalloonsPath);
+  const auto r = run("cost " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --path " + path);
+  fs::remove(path);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["valid"].get<bool>());
+  ASSERT_EQ(j["states"].size(), 3u);
+  ASSERT_EQ(j["segments"].size(), 2u);
+  double worst_c = 1e9, worst_a = 0.0;
+  for (const auto& s : j["segments"]) {
+    worst_c = std::min(worst_c, s["cost"]["clearance"].get<double>());
+    worst_a = std::max(worst_a, s["cost"]["awareness"].get<double>());
+  }
+  EXPECT_DOUBLE_EQ(j["cost"]["clearance"].get<double>(), worst_c);
+  EXPECT_DOUBLE_EQ(j["cost"]["awareness"].get<double>(), worst_a);
+  EXPECT_GT(worst_a, 0.0);  // alice and bob are within 2 m and do not see every state head on
+  EXPECT_TRUE(j["cost"].contains("clearance_layer2"));
+  EXPECT_TRUE(j["cost"].contains("awareness_layer2"));
+}
+
+TEST(Cli, AwarenessGridWritesOneColumnPerPersonAndTheWorst) {
+  const fs::path out = fs::temp_directory_path() / ("safeplan-grid-" + std::to_string(::getpid()) + ".csv");
+  const auto r = run("awareness-grid " + safeplan::test::sourcePath("scenarios/balloons.yaml") +
+                     " --resolution 0.2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "x,y,z,alice,bob,worst");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 6u);
+    EXPECT_DOUBLE_EQ(v[5], std::max(v[3], v[4]));
+    EXPECT_GE(v[5], 0.0);
+    EXPECT_LE(v[5], 3.1416);
+  }
+  EXPECT_EQ(rows, nlohmann::json::parse(r.out)["points"].get<std::size_t>());
+  fs::remove(out);
+}
+
 // Bad input: status 2, a single line on stderr naming the file and what is wrong.
 void expectBadInput(const std::string& args, const std::string& names_file, const std::string& says) {
   const auto r = run(args);
@@ -131,6 +186,16 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=0.1 --epsilon 0", scene, "--epsilon");
   expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=9", urdf, "outside its limits");
   expectBadInput("clearance " + scene + " --from left_s0=0.1 --to right_s0=0.1", scene, "not in the group");
+
+  const std::string balloons = safeplan::test::sourcePath("scenarios/balloons.yaml");
+  std::string path = writePath("[[0.1,0.2]]");
+  expectBadInput("cost " + balloons + " --path " + path, path + ": path[0]", "expected 7 joint values");
+  path = writePath("[[0.1,0.2,0.3,0.4,0.5,0.6,9.0]]");
+  expectBadInput("cost " + balloons + " --path " + path, path + ": path[0][6]", "outside its limits");
+  fs::remove(path);
+  expectBadInput("cost " + balloons + " --path /nonexistent/path.json", "/nonexistent/path.json", "cannot open");
+  expectBadInput("awareness-grid " + balloons + " --out /nonexistent/dir/grid.csv", "/nonexistent/dir/grid.csv",
+                 "cannot write");
 
   const auto r = run("distance " + scene + " --model fuzzy");
   EXPECT_EQ(r.status, 2);

@@ -275,4 +275,20 @@ Scenario loadScenario(const std::string& path) {
   return sc;
 }
 
+World loadWorld(const std::string& path) {
+  const yaml::Field root = yaml::loadFile(path);
+  World w;
+  if (root.has("start")) {
+    w.scenario = loadScenario(path);
+    w.scene = w.scenario->scene;
+    w.obstacles = w.scenario->allObstacles();
+    w.viewers = w.scenario->viewers();
+    w.awareness = w.scenario->awareness;
+  } else {
+    w.scene = loadScene(path);
+    w.obstacles = w.scene.obstacles;
+  }
+  return w;
+}
+
 }  // namespace safeplan

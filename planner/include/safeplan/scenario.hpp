@@ -94,4 +94,17 @@ struct Scenario {
 
 Scenario loadScenario(const std::string& path);
 
+/// What the command-line tools need from either kind of file: the robot and its group,
+/// everything to keep clear of (objects and people's parts), the people as viewers.
+struct World {
+  Scene scene;
+  std::vector<Obstacle> obstacles;  ///< objects and human parts
+  std::vector<Viewer> viewers;
+  AwarenessOptions awareness;
+  std::optional<Scenario> scenario;  ///< set when the file is a scenario
+};
+
+/// A scenario file (one with a `start` key) or a scene file.
+World loadWorld(const std::string& path);
+
 }  // namespace safeplan

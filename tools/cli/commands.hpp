@@ -1,0 +1,17 @@
+#pragma once
+// One function per subcommand; each registers its options and returns the runner.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace safeplan::cli {
+
+using Runner = std::function<int()>;
+
+Runner addFk(CLI::App& app);
+Runner addDistance(CLI::App& app);
+Runner addClearance(CLI::App& app);
+Runner addCost(CLI::App& app);
+Runner addAwarenessGrid(CLI::App& app);
+
+}  // namespace safeplan::cli

@@ -1,0 +1,34 @@
+#pragma once
+// Shared bits of the command-line tool's subcommands (JSON helpers, exit codes, output).
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace safeplan::cli {
+
+using nlohmann::json;
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+
+inline json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+/// Quaternion [x, y, z, w] with w >= 0 (the sign convention of the Baxter facts sheet).
+inline json quat(const Eigen::Matrix3d& r) {
+  Eigen::Quaterniond q(r);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  return json::array({q.x(), q.y(), q.z(), q.w()});
+}
+
+/// Infinite distances (no obstacle) are written as null: JSON has no infinity.
+inline json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// Writes `text` to `path` through a temporary file in the same folder and a rename, so
+/// that the file is either complete or absent. Throws InputError when it cannot.
+void writeWhole(const std::string& path, const std::string& text, const std::string& field);
+
+}  // namespace safeplan::cli

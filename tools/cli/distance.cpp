@@ -1,0 +1,64 @@
+// safeplan distance SCENE --q ... [--model spheres|exact]: link-obstacle distances.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "safeplan/configuration.hpp"
+#include "safeplan/distance_engine.hpp"
+#include "safeplan/scenario.hpp"
+
+namespace safeplan::cli {
+
+Runner addDistance(CLI::App& app) {
+  struct Args {
+    std::string scene, q, model = "spheres";
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("distance", "link-obstacle distances and self-collision, as JSON");
+  cmd->add_option("scene", a->scene, "scene or scenario file (YAML)")->required();
+  cmd->add_option("--q", a->q, "joint values NAME=VALUE[,NAME=VALUE...]; others are 0");
+  cmd->add_option("--model", a->model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
+  return [cmd, a]() -> int {
+    if (!*cmd) return -1;
+    const World world = loadWorld(a->scene);
+    const RobotModel& robot = *world.scene.robot;
+    const auto values = modelConfiguration(robot, parseJointAssignments(a->q, a->scene, "--q"), "--q");
+    DistanceEngineOptions options;
+    options.reference = values;  // joints outside the group keep the values given
+    const DistanceEngine engine(robot, *world.scene.group, world.obstacles, world.scene.self_collision_exemptions, options);
+    const auto ws = engine.makeWorkspace();
+    DistanceReport report;
+    const Eigen::VectorXd q = groupConfiguration(*world.scene.group, values);
+    const auto model = a->model == "exact" ? DistanceModel::Exact : DistanceModel::Spheres;
+    engine.evaluate(q.data(), model, *ws, report);
+
+    const auto& links = robot.links();
+    auto linkName = [&](int slot) { return links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(slot)])].name; };
+    json pairs = json::array();
+    for (std::size_t s = 0; s < engine.linkSlots().size(); ++s) {
+      for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
+        pairs.push_back({{"link", linkName(static_cast<int>(s))},
+                         {"obstacle", engine.obstacles()[o].name},
+                         {"distance", report.distance(s, o)},
+                         {"in_collision", report.distance(s, o) <= 0.0}});
+      }
+    }
+    json closest = nullptr;
+    if (report.closest_link_slot >= 0) {
+      closest = {{"link", linkName(report.closest_link_slot)},
+                 {"obstacle", engine.obstacles()[static_cast<std::size_t>(report.closest_obstacle)].name}};
+    }
+    json out = {{"model", distanceModelName(model)}, {"min_distance", number(report.min_distance)},
+                {"closest", closest},                {"pairs", pairs},
+                {"self_collision", report.self_collision}, {"in_collision", report.in_collision}};
+    if (report.self_collision) {
+      out["self_collision_pair"] = {links[static_cast<std::size_t>(report.self_collision_pair.first)].name,
+                                    links[static_cast<std::size_t>(report.self_collision_pair.second)].name};
+    }
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  };
+}
+
+}  // namespace safeplan::cli
