@@ -12,11 +12,7 @@
 namespace safeplan {
 namespace {
 
-struct RightArm {
-  RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
-  JointGroup group{model, "base", {"right_gripper"}};
-  std::vector<SelfCollisionExemption> exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), model);
-};
+using RightArm = test::BaxterRightArm;
 
 // A segment of joint-space length `length` from a random state, kept within the limits.
 std::pair<Eigen::VectorXd, Eigen::VectorXd> randomSegment(const JointGroup& g, std::mt19937_64& rng, double length) {

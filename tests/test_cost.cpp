@@ -113,7 +113,7 @@ TEST(Cost, FloorsKeepEquation2FiniteAtZeroCost) {
   EXPECT_FALSE(preferred(no_obstacle, Cost::of(std::numeric_limits<double>::infinity(), 0.1), w));
 }
 
-// The cycle given in DEVELOPERS.md: at alpha = (0.7, 0.3), a >_g b, b >_g c and c >_g a.
+// The known cycle of Eq. 2: at alpha = (0.7, 0.3), a >_g b, b >_g c and c >_g a.
 TEST(Cost, PreferenceIsNotTransitiveSoCostsAreSortedByAScalarKey) {
   const CostWeights w;
   const Cost a = Cost::of(0.4018, 1.2491), b = Cost::of(0.1676, 0.2838), c = Cost::of(0.4574, 1.6378);

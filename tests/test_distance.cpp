@@ -11,10 +11,8 @@
 namespace safeplan {
 namespace {
 
-struct Baxter {
-  RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
-  JointGroup right_arm{model, "base", {"right_gripper"}};
-  std::vector<SelfCollisionExemption> exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), model);
+struct Baxter : test::BaxterRightArm {
+  const JointGroup& right_arm = group;
 };
 
 TEST(DistanceEngine, SphereModelIsConservativeAndWithinToleranceOnRandomScenes) {

@@ -8,12 +8,21 @@
 
 #include "safeplan/joint_group.hpp"
 #include "safeplan/obstacle.hpp"
+#include "safeplan/robot_model.hpp"
+#include "safeplan/self_collision.hpp"
 
 namespace safeplan::test {
 
 inline std::string sourcePath(const std::string& relative) { return std::string(SAFEPLAN_SOURCE_DIR) + "/" + relative; }
 inline std::string baxterUrdf() { return sourcePath("scenarios/robots/baxter/baxter.urdf"); }
 inline std::string baxterExemptions() { return sourcePath("scenarios/robots/baxter/baxter.self_collision.yaml"); }
+
+/// The project's Baxter with its right-arm group and its self-collision exemptions.
+struct BaxterRightArm {
+  RobotModel model = RobotModel::fromUrdfFile(baxterUrdf());
+  JointGroup group{model, "base", {"right_gripper"}};
+  std::vector<SelfCollisionExemption> exemptions = loadSelfCollisionExemptions(baxterExemptions(), model);
+};
 
 inline Eigen::VectorXd randomConfiguration(const JointGroup& group, std::mt19937_64& rng) {
   Eigen::VectorXd q(static_cast<Eigen::Index>(group.dof()));

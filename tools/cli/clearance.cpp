@@ -23,7 +23,7 @@ Runner addClearance(CLI::App& app) {
   cmd->add_option("--from", a->from, "start joint values NAME=VALUE[,...]; others are 0")->required();
   cmd->add_option("--to", a->to, "end joint values NAME=VALUE[,...]; others are 0")->required();
   cmd->add_option("--epsilon", a->epsilon, "admissible error of the estimate [m] (default 0.01)");
-  cmd->add_option("--model", a->model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
+  addModelOption(cmd, a->model);
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
     const World world = loadWorld(a->scene);
@@ -41,7 +41,7 @@ Runner addClearance(CLI::App& app) {
     DistanceEngineOptions options;
     options.reference = qa_all;
     const DistanceEngine engine(robot, group, world.obstacles, world.scene.self_collision_exemptions, options);
-    const auto model = a->model == "exact" ? DistanceModel::Exact : DistanceModel::Spheres;
+    const auto model = modelFrom(a->model);
     const SegmentClearance clearance(engine, {a->epsilon, model});
     const auto ws = clearance.makeWorkspace();
     const Eigen::VectorXd qa = groupConfiguration(group, qa_all), qb = groupConfiguration(group, qb_all);

@@ -1,11 +1,14 @@
 #pragma once
 // Shared bits of the command-line tool's subcommands (JSON helpers, exit codes, output).
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <string>
 
 #include <Eigen/Geometry>
+
+#include "safeplan/distance_engine.hpp"
 
 namespace safeplan::cli {
 
@@ -26,6 +29,15 @@ inline json quat(const Eigen::Matrix3d& r) {
 
 /// Infinite distances (no obstacle) are written as null: JSON has no infinity.
 inline json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// The --model option of the commands that measure distances ("spheres" or "exact").
+inline void addModelOption(CLI::App* cmd, std::string& model) {
+  cmd->add_option("--model", model, "distance model: spheres (default) or exact (FCL)")
+      ->check(CLI::IsMember({"spheres", "exact"}));
+}
+inline DistanceModel modelFrom(const std::string& name) {
+  return name == "exact" ? DistanceModel::Exact : DistanceModel::Spheres;
+}
 
 /// Writes `text` to `path` through a temporary file in the same folder and a rename, so
 /// that the file is either complete or absent. Throws InputError when it cannot.

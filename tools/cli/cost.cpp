@@ -92,7 +92,7 @@ Runner addCost(CLI::App& app) {
   cmd->add_option("scenario", a->scene, "scenario or scene file (YAML)")->required();
   cmd->add_option("--path", a->path, "PATH.json: {\"joint_names\": [...], \"path\": [[...], ...]}")->required();
   cmd->add_option("--epsilon", a->epsilon, "clearance accuracy [m] (default: the scenario's, else 0.01)");
-  cmd->add_option("--model", a->model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
+  addModelOption(cmd, a->model);
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
     const World world = loadWorld(a->scene);
@@ -103,7 +103,7 @@ Runner addCost(CLI::App& app) {
     DistanceEngineOptions options;
     if (world.scenario) options.reference = world.scenario->reference;
     const DistanceEngine engine(robot, group, world.obstacles, world.scene.self_collision_exemptions, options);
-    const SegmentClearance clearance(engine, {epsilon, a->model == "exact" ? DistanceModel::Exact : DistanceModel::Spheres});
+    const SegmentClearance clearance(engine, {epsilon, modelFrom(a->model)});
     const SegmentAwareness awareness(robot, group, world.viewers, world.awareness);
     const CostEvaluator evaluator(clearance, awareness);
     const auto ws = evaluator.makeWorkspace();

@@ -18,7 +18,7 @@ Runner addDistance(CLI::App& app) {
   auto* cmd = app.add_subcommand("distance", "link-obstacle distances and self-collision, as JSON");
   cmd->add_option("scene", a->scene, "scene or scenario file (YAML)")->required();
   cmd->add_option("--q", a->q, "joint values NAME=VALUE[,NAME=VALUE...]; others are 0");
-  cmd->add_option("--model", a->model, "distance model")->check(CLI::IsMember({"spheres", "exact"}));
+  addModelOption(cmd, a->model);
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
     const World world = loadWorld(a->scene);
@@ -30,7 +30,7 @@ Runner addDistance(CLI::App& app) {
     const auto ws = engine.makeWorkspace();
     DistanceReport report;
     const Eigen::VectorXd q = groupConfiguration(*world.scene.group, values);
-    const auto model = a->model == "exact" ? DistanceModel::Exact : DistanceModel::Spheres;
+    const auto model = modelFrom(a->model);
     engine.evaluate(q.data(), model, *ws, report);
 
     const auto& links = robot.links();

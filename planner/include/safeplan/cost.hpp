@@ -66,8 +66,10 @@ struct CostWeights {
 /// empty(); weights as documented.
 double g(const Cost& v1, const Cost& v2, const CostWeights& weights);
 
-/// v1 >_g v2: g(v1, v2) > g(v2, v1). Not transitive (DEVELOPERS.md gives a cycle): never
-/// use it as a sort comparator; pick a best element by a linear scan, or sort by scalarKey().
+/// v1 >_g v2: g(v1, v2) > g(v2, v1). Not transitive: at alpha = (0.7, 0.3) the costs
+/// (clearance, deviation) a = (0.4018, 1.2491), b = (0.1676, 0.2838), c = (0.4574, 1.6378)
+/// give a > b, b > c and c > a. So never use it as a sort comparator (std::sort needs a
+/// strict weak ordering); pick a best element by a linear scan, or sort by scalarKey().
 bool preferred(const Cost& v1, const Cost& v2, const CostWeights& weights);
 
 /// A scalar for sorting (larger is better): g(v, reference) on layer 1, which increases
