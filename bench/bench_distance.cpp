@@ -46,6 +46,8 @@ const char* const kSpheresName = "BM_ObstacleDistances/spheres";
 const char* const kExactName = "BM_ObstacleDistances/exact";
 const char* const kClearanceSpheresName = "BM_SegmentClearance/spheres";
 const char* const kClearanceExactName = "BM_SegmentClearance/exact";
+const char* const kClearanceExactAllName = "BM_SegmentClearance/exact_every_pair";
+const char* const kClearanceSpheresAllName = "BM_SegmentClearance/spheres_every_pair";
 
 // 20 boxes: edges 0.05-0.3 m, centres in x [0, 1.2], y [-1.2, 0.4], z [-0.4, 1.0] (the
 // region the right arm reaches), uniformly random orientations.
@@ -146,9 +148,11 @@ const ClearanceSetup& clearanceSetup() {
   return s;
 }
 
-void BM_SegmentClearance(benchmark::State& state, DistanceModel model) {
+// `ranked`: pairs ranked by enclosing-sphere bounds (the default); otherwise every pair is
+// evaluated at both ends first, as Algorithm 4 is written.
+void BM_SegmentClearance(benchmark::State& state, DistanceModel model, bool ranked) {
   const ClearanceSetup& s = clearanceSetup();
-  const SegmentClearance clearance(s.engine, {0.01, model});
+  const SegmentClearance clearance(s.engine, {0.01, model, ranked});
   auto ws = clearance.makeWorkspace();
   std::size_t k = 0, evaluations = 0, collisions = 0;
   for (auto _ : state) {
@@ -238,8 +242,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const double c_spheres = mean(kClearanceSpheresName), c_exact = mean(kClearanceExactName);
     if (c_spheres > 0) out << "  segment clearance, spheres:    " << format("%.3f", c_spheres * 1e6) << " us\n";
     if (c_exact > 0) out << "  segment clearance, exact:      " << format("%.3f", c_exact * 1e6) << " us\n";
+    const double c_exact_all = mean(kClearanceExactAllName), c_spheres_all = mean(kClearanceSpheresAllName);
+    if (c_spheres_all > 0) out << "  segment clearance, spheres, every pair at the ends: " << format("%.3f", c_spheres_all * 1e6) << " us\n";
+    if (c_exact_all > 0) out << "  segment clearance, exact, every pair at the ends:   " << format("%.3f", c_exact_all * 1e6) << " us\n";
     if (c_spheres > 0 && c_exact > 0) {
-      out << "ratio clearance exact/spheres = " << format("%.2f", c_exact / c_spheres) << "\n";
+      out << "ratio clearance exact/spheres (both ranked) = " << format("%.2f", c_exact / c_spheres) << "\n";
+    }
+    if (c_spheres_all > 0 && c_exact_all > 0) {
+      out << "ratio clearance exact/spheres (both every pair) = " << format("%.2f", c_exact_all / c_spheres_all) << "\n";
+    }
+    if (c_spheres > 0 && c_exact_all > 0) {
+      out << "ratio clearance exact every pair / spheres ranked = " << format("%.2f", c_exact_all / c_spheres) << "\n";
     }
     if (spheres > 0 && exact > 0) {
       out << "ratio exact/spheres = " << format("%.2f", exact / spheres) << "\n";
@@ -278,9 +291,13 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark(kSpheresName, BM_ObstacleDistances, DistanceModel::Spheres)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kExactName, BM_ObstacleDistances, DistanceModel::Exact)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark(kClearanceSpheresName, BM_SegmentClearance, DistanceModel::Spheres)
+  benchmark::RegisterBenchmark(kClearanceSpheresName, BM_SegmentClearance, DistanceModel::Spheres, true)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark(kClearanceExactName, BM_SegmentClearance, DistanceModel::Exact)
+  benchmark::RegisterBenchmark(kClearanceExactName, BM_SegmentClearance, DistanceModel::Exact, true)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kClearanceSpheresAllName, BM_SegmentClearance, DistanceModel::Spheres, false)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kClearanceExactAllName, BM_SegmentClearance, DistanceModel::Exact, false)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);

@@ -336,3 +336,38 @@ TEST(SelfCollisionGuard, FoldingIntoTheTorsoIsRejected) {
 
 }  // namespace
 }  // namespace safeplan
+
+namespace safeplan {
+namespace {
+
+// Ranking the pairs by bounds is an optimisation: the result must be the one of Algorithm 4
+// with every pair evaluated at both ends, for both distance models.
+TEST(SegmentClearance, RankingByBoundsChangesNothingButTheWork) {
+  const test::BaxterRightArm b;
+  std::mt19937_64 rng(16);
+  std::size_t ranked_evaluations = 0, full_evaluations = 0;
+  for (int scene = 0; scene < 20; ++scene) {
+    const DistanceEngine engine(b.model, b.group, randomScene(rng, 5), b.exemptions);
+    for (const DistanceModel model : {DistanceModel::Spheres, DistanceModel::Exact}) {
+      const SegmentClearance ranked(engine, {0.01, model, true});
+      const SegmentClearance full(engine, {0.01, model, false});
+      const auto ws = ranked.makeWorkspace();
+      for (int k = 0; k < (model == DistanceModel::Spheres ? 50 : 5); ++k) {
+        const auto [qa, qb] = randomSegment(b.group, rng, 0.2);
+        const ClearanceResult r = ranked.evaluate(qa.data(), qb.data(), *ws);
+        const ClearanceResult f = full.evaluate(qa.data(), qb.data(), *ws);
+        ASSERT_EQ(r.collision, f.collision) << "scene " << scene << " segment " << k;
+        if (r.collision) continue;
+        EXPECT_EQ(r.link_slot, f.link_slot);
+        EXPECT_EQ(r.obstacle, f.obstacle);
+        EXPECT_NEAR(r.weighted_clearance, f.weighted_clearance, 1e-12);
+        ranked_evaluations += r.evaluations;
+        full_evaluations += f.evaluations;
+      }
+    }
+  }
+  EXPECT_LT(ranked_evaluations * 3, full_evaluations);  // the point of ranking
+}
+
+}  // namespace
+}  // namespace safeplan

@@ -43,6 +43,7 @@ struct ClearanceWorkspace::Data {
   explicit Data(const DistanceEngine& engine) : distance(engine.makeWorkspace()) {}
   std::unique_ptr<DistanceWorkspace> distance;
   std::vector<double> bound_a, bound_b;
+  DistanceReport ends_a, ends_b;  // without ranking: every pair at the two ends
   // Link-slot poses at the parameters t already visited: pairs bisected at the same t (and
   // the two ends) share one forward kinematics. Flat: entry i holds slots [i * n, (i+1) * n).
   std::vector<double> pose_t;
@@ -95,10 +96,23 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
     remember(t);
     return d.poses[(d.pose_t.size() - 1) * n_slots + slot];
   };
-  engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
-  remember(0.0);
-  engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
-  remember(1.0);
+  // With ranking, the end distances start as bounds; without, every pair is evaluated at
+  // both ends first, as Algorithm 4 is written.
+  const bool exact_ends = !options_.rank_pairs_by_bounds;
+  if (exact_ends) {
+    engine_.obstacleDistances(qa, options_.model, *d.distance, d.ends_a);
+    remember(0.0);
+    engine_.obstacleDistances(qb, options_.model, *d.distance, d.ends_b);
+    remember(1.0);
+    d.bound_a = d.ends_a.pair_distance;
+    d.bound_b = d.ends_b.pair_distance;
+    result.evaluations = 2 * n_slots * n_obs;
+  } else {
+    engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
+    remember(0.0);
+    engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
+    remember(1.0);
+  }
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
     result.collision = true;
     result.clearance = result.weighted_clearance = 0.0;
@@ -112,8 +126,9 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
     const double lambda = engine_.motionBound(s, qa, qb);
     for (std::size_t o = 0; o < n_obs; ++o) {
       const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
+      if (exact_ends && (eta_a <= 0.0 || eta_b <= 0.0)) return collide(s, o);
       d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda), engine_.obstacles()[o].weight,
-                        static_cast<int>(s), static_cast<int>(o), false});
+                        static_cast<int>(s), static_cast<int>(o), exact_ends});
     }
   }
   if (d.heap.empty()) {

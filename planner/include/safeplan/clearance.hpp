@@ -16,6 +16,10 @@ namespace safeplan {
 struct ClearanceOptions {
   double epsilon = 0.01;                        ///< [m] stop when the top's lambda <= epsilon
   DistanceModel model = DistanceModel::Spheres;  ///< distance model of the estimates
+  /// Rank the pairs by enclosing-sphere lower bounds of their end distances and evaluate a
+  /// pair's real distances only when it reaches the top of the queue (same result, far fewer
+  /// evaluations). Off: every pair is evaluated at both ends first, as Algorithm 4 reads.
+  bool rank_pairs_by_bounds = true;
 };
 
 struct ClearanceResult {
