@@ -5,6 +5,7 @@
 
 #include "safeplan/configuration.hpp"
 #include "safeplan/distance_engine.hpp"
+#include "safeplan/humans/awareness.hpp"
 #include "safeplan/humans/human_parameters.hpp"
 #include "scene_parsing.hpp"
 #include "yaml_reader.hpp"
@@ -134,11 +135,7 @@ std::vector<Obstacle> Scenario::allObstacles() const {
   return all;
 }
 
-std::vector<Viewer> Scenario::viewers() const {
-  std::vector<Viewer> out;
-  for (const auto& h : humans) out.push_back({h.name(), h.headCentre(), h.gazeDirection()});
-  return out;
-}
+std::vector<Viewer> Scenario::viewers() const { return humans::viewersOf(humans); }
 
 Scenario loadScenario(const std::string& path) {
   const yaml::Field root = yaml::loadFile(path);
