@@ -302,6 +302,12 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->primitives.reserve(im.primitives.size());
   for (const auto& p : im.primitives) data_->primitives.emplace_back(p.geometry);
   data_->primitive_centre.resize(im.primitives.size());
+  // Links that do not move with the group keep these poses (the reference configuration).
+  for (std::size_t p = 0; p < im.primitives.size(); ++p) {
+    const Eigen::Isometry3d pose = kinematics_.rootTLink(im.primitives[p].link) * im.primitives[p].link_T_shape;
+    data_->primitives[p].setTransform(pose);
+    data_->primitive_centre[p] = pose.translation();
+  }
   data_->obstacles.reserve(engine.obstacles().size());
   for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
     data_->obstacles.emplace_back(im.obstacle_geometry[o], engine.obstacles()[o].root_T_obstacle);
@@ -444,12 +450,8 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
   DistanceWorkspace::Data& d = ws.data();
-  // Place every primitive (static ones too: cheap, and it keeps the workspace stateless).
-  for (std::size_t p = 0; p < im.primitives.size(); ++p) {
-    const Eigen::Isometry3d pose = fk.rootTLink(im.primitives[p].link) * im.primitives[p].link_T_shape;
-    d.primitives[p].setTransform(pose);
-    d.primitive_centre[p] = pose.translation();
-  }
+  // Only the links that move: the others were placed once, with the workspace.
+  for (int li : link_slots_) placePrimitives(im, fk, d, li);
   for (const auto& [a, b] : self_pairs_) {
     bool contact = false;
     for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)];
@@ -473,8 +475,8 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   fk.setConfiguration(q);
   DistanceWorkspace::Data& d = ws.data();
   const auto [a, b] = self_pairs_[pair];
-  placePrimitives(im, fk, d, a);
-  placePrimitives(im, fk, d, b);
+  if (group_.moves(a)) placePrimitives(im, fk, d, a);  // static links stay where the workspace put them
+  if (group_.moves(b)) placePrimitives(im, fk, d, b);
   double bound = kInf;
   for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
     for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
