@@ -32,6 +32,12 @@ TEST(Scenario, BalloonsLoadsWithItsPeopleAndTheirGaze) {
   EXPECT_LT(viewers[0].gaze.z(), 0.0);
   EXPECT_DOUBLE_EQ(s.planner.alpha_clearance, 0.7);
   EXPECT_EQ(s.planner.threads, 2);
+  // The two balloons are dynamic in the simulation, each held by its rod.
+  ASSERT_EQ(s.simulation.balloons.size(), 2u);
+  EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[0].balloon].name, "balloon_near");
+  EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[0].rod].name, "rod_near");
+  EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[1].balloon].name, "balloon_far");
+  EXPECT_DOUBLE_EQ(s.simulation.balloons[1].mass, 0.02);
 }
 
 TEST(Scenario, PoseGoalsGetAFreeConfigurationThatReachesThem) {
@@ -85,6 +91,12 @@ TEST_P(ScenarioErrors, NameFileLineAndField) {
 }
 
 const std::string kBoth = std::string(kStart) + kGoal;
+// Behind the robot, clear of the start and goal: a balloon on a rod and a rod too short for it.
+const std::string kBalloonObstacles =
+    "obstacles:\n"
+    "  - {name: ball, category: object, shape: sphere, radius: 0.1, position: [-1.5, 0.0, 0.1]}\n"
+    "  - {name: rod, category: object, shape: cylinder, radius: 0.005, length: 0.92, position: [-1.5, 0.0, -0.46]}\n"
+    "  - {name: low, category: object, shape: cylinder, radius: 0.005, length: 0.5, position: [-1.5, 0.0, -0.67]}\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioErrors,
@@ -127,7 +139,20 @@ INSTANTIATE_TEST_SUITE_P(
                 (kBoth + "humans:\n  - {name: eve, feet: [1.5, 0.0]}\n  - {name: eve, feet: [1.5, 1.0]}\n"),
                 "humans[1].name", 6, "duplicate"},
         BadCase{"camera_fov", (kBoth + "simulation: {camera: {fov: 4.0}}\n"), "simulation.camera.fov", 4,
-                "below pi"}),
+                "below pi"},
+        BadCase{"balloon_not_sphere", (kBoth + kBalloonObstacles + "simulation: {balloons: [{balloon: rod, rod: rod}]}\n"),
+                "simulation.balloons[0].balloon", 8, "not a sphere"},
+        BadCase{"balloon_unknown", (kBoth + kBalloonObstacles + "simulation: {balloons: [{balloon: ball, rod: stick}]}\n"),
+                "simulation.balloons[0].rod", 8, "no obstacle named 'stick'"},
+        BadCase{"balloon_twice",
+                (kBoth + kBalloonObstacles +
+                 "simulation:\n  balloons:\n    - {balloon: ball, rod: rod}\n    - {balloon: ball, rod: rod}\n"),
+                "simulation.balloons[1].balloon", 11, "already part of a balloon"},
+        BadCase{"balloon_mass", (kBoth + kBalloonObstacles + "simulation: {balloons: [{balloon: ball, rod: rod, mass: 0}]}\n"),
+                "simulation.balloons[0].mass", 8, "positive value in kg"},
+        BadCase{"balloon_rod_short",
+                (kBoth + kBalloonObstacles + "simulation: {balloons: [{balloon: ball, rod: low}]}\n"),
+                "simulation.balloons[0].rod", 8, "does not reach the balloon"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -127,6 +127,53 @@ std::string contactAt(const DistanceEngine& engine, const Eigen::VectorXd& q) {
   return "";
 }
 
+// simulation.balloons: each names a sphere obstacle and the cylinder that holds it up.
+std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector<Obstacle>& obstacles) {
+  list.requireSequence();
+  std::vector<BalloonSpec> out;
+  std::vector<std::size_t> used;
+  const auto find = [&](const yaml::Field& f, ShapeType type) {
+    const std::string name = f.asString();
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (obstacles[i].name != name) continue;
+      if (obstacles[i].shape.type != type) f.fail("obstacle '" + name + "' is not a " + shapeTypeName(type));
+      for (const std::size_t u : used) {
+        if (u == i) f.fail("obstacle '" + name + "' is already part of a balloon");
+      }
+      used.push_back(i);
+      return i;
+    }
+    f.fail("no obstacle named '" + name + "'");
+  };
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const yaml::Field item = list.at(i);
+    item.requireMap({"balloon", "rod", "mass", "stiffness", "damping"});
+    BalloonSpec b;
+    b.balloon = find(item.at("balloon"), ShapeType::Sphere);
+    b.rod = find(item.at("rod"), ShapeType::Cylinder);
+    const auto positive = [&](const char* key, const char* unit) {
+      const yaml::Field v = item.at(key);
+      const double x = v.asDouble();
+      if (!(x > 0.0)) v.fail("expected a positive value in " + std::string(unit) + ", found " + std::to_string(x));
+      return x;
+    };
+    if (item.has("mass")) b.mass = positive("mass", "kg");
+    if (item.has("stiffness")) b.stiffness = positive("stiffness", "N m/rad");
+    if (item.has("damping")) b.damping = positive("damping", "N m s/rad");
+    // The rod holds the balloon: its upper end must reach the balloon's surface (1 cm slack).
+    const Obstacle& ball = obstacles[b.balloon];
+    const Obstacle& rod = obstacles[b.rod];
+    const Eigen::Vector3d axis = rod.root_T_obstacle.linear().col(2) * (0.5 * rod.shape.length);
+    const Eigen::Vector3d c = rod.root_T_obstacle.translation();
+    const Eigen::Vector3d top = (axis.z() >= 0) ? Eigen::Vector3d(c + axis) : Eigen::Vector3d(c - axis);
+    if ((top - ball.root_T_obstacle.translation()).norm() - ball.shape.radius > 0.01) {
+      item.at("rod").fail("the rod's upper end does not reach the balloon (more than 1 cm from its surface)");
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Obstacle> Scenario::allObstacles() const {
@@ -181,7 +228,7 @@ Scenario loadScenario(const std::string& path) {
   }
   if (root.has("simulation")) {
     const yaml::Field f = root.at("simulation");
-    f.requireMap({"duration", "camera"});
+    f.requireMap({"duration", "camera", "balloons"});
     if (f.has("duration")) {
       sc.simulation.duration = f.at("duration").asDouble();
       if (sc.simulation.duration < 0) f.at("duration").fail("expected a duration >= 0 s");
@@ -199,6 +246,7 @@ Scenario loadScenario(const std::string& path) {
         c.fail("the camera position and target coincide");
       }
     }
+    if (f.has("balloons")) sc.simulation.balloons = readBalloons(f.at("balloons"), sc.scene.obstacles);
   }
 
   if (root.has("humans")) {

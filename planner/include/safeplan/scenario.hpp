@@ -27,6 +27,8 @@
 //   awareness: {threshold: 2.0, resolution: 0.02}
 //   planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 0, seed: 1, snapshot_time: 0}
 //   simulation: {duration: 0, camera: {position: [x, y, z], target: [x, y, z], fov: 0.9}}
+//     balloons: [{balloon: OBSTACLE, rod: OBSTACLE, mass: 0.02, stiffness: 1.0, damping: 0.05}]
+//                                           # a sphere held by a cylinder; dynamic in the simulation
 //
 // loadScenario() checks it strictly: unknown keys, wrong types, missing fields, joints out
 // of their limits, a start or goal in collision (with the obstacles, the people or the robot
@@ -69,9 +71,21 @@ struct Camera {
   double fov = 0.9;                                             ///< vertical field of view [rad]
 };
 
+/// A balloon of the scene held up by a rod (issue 5). The planner sees two fixed obstacles;
+/// the simulation makes them one light dynamic body hinged at the rod's lower end, which a
+/// torsional spring holds upright, so that the balloon swings when touched.
+struct BalloonSpec {
+  std::size_t balloon = 0;  ///< index into Scene::obstacles: a sphere
+  std::size_t rod = 0;      ///< index into Scene::obstacles: a cylinder whose upper end reaches the balloon
+  double mass = 0.02;       ///< [kg], balloon and rod together
+  double stiffness = 1.0;   ///< [N m / rad] of the spring that holds the rod upright
+  double damping = 0.05;    ///< [N m s / rad]
+};
+
 struct SimulationSettings {
   double duration = 0.0;  ///< [s]; 0: as long as the plan takes
   Camera camera;
+  std::vector<BalloonSpec> balloons;
 };
 
 struct Scenario {
