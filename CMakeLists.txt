@@ -38,9 +38,17 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The physics harness (sim/): Bullet through CMake's FindBullet module (float build), OSMesa
+# and GLU through pkg-config, libpng. See shared notes: never link OpenGL::GL before OSMesa.
+find_package(Bullet REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+find_package(PNG REQUIRED)
 
 add_subdirectory(planner)
 add_subdirectory(humans)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(SAFEPLAN_BUILD_TESTS)

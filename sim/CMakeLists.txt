@@ -1,0 +1,10 @@
+# The physics harness (issue 5): time parameterization, plan files, the Bullet world,
+# measurement, SIM.json and the OSMesa renderer.
+add_library(safeplan_sim STATIC
+  src/plan_file.cpp
+  src/time_parameterization.cpp
+)
+target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(safeplan_sim
+  PUBLIC safeplan_scenario
+  PRIVATE safeplan_warnings nlohmann_json::nlohmann_json)
