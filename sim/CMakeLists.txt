@@ -1,6 +1,7 @@
 # The physics harness (issue 5): time parameterization, plan files, the Bullet world,
 # measurement, SIM.json and the OSMesa renderer.
 add_library(safeplan_sim STATIC
+  src/physics_world.cpp
   src/plan_file.cpp
   src/time_parameterization.cpp
 )
@@ -8,3 +9,6 @@ target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(safeplan_sim
   PUBLIC safeplan_scenario
   PRIVATE safeplan_warnings nlohmann_json::nlohmann_json)
+# Third-party headers are SYSTEM so that their warnings do not fail the project's build.
+target_include_directories(safeplan_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(safeplan_sim PRIVATE ${BULLET_LIBRARIES})
