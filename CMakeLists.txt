@@ -38,6 +38,8 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Threads REQUIRED)
 # The physics harness (sim/): Bullet through CMake's FindBullet module (float build), OSMesa
 # and GLU through pkg-config, libpng. See shared notes: never link OpenGL::GL before OSMesa.
 find_package(Bullet REQUIRED)

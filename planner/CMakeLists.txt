@@ -12,6 +12,7 @@ add_library(safeplan_planner
   src/path_cost.cpp
   src/obstacle.cpp
   src/robot_model.cpp
+  src/safety_model.cpp
   src/scene.cpp
   src/self_collision.cpp
   src/shapes.cpp
@@ -31,3 +32,19 @@ add_library(safeplan_scenario src/scenario.cpp)
 target_link_libraries(safeplan_scenario
   PUBLIC safeplan_planner safeplan_humans
   PRIVATE safeplan_warnings yaml-cpp)
+
+# Planning: the OMPL glue (joint space, validity checker, motion validator, objective), the
+# paper's BiRRTStar planner, and planning a scenario with it or with OMPL's planners.
+add_library(safeplan_planning
+  src/ompl/birrt_instance.cpp
+  src/ompl/birrt_star.cpp
+  src/ompl/joint_space.cpp
+  src/ompl/motion_validator.cpp
+  src/ompl/safety_objective.cpp
+  src/ompl/solution_board.cpp
+  src/ompl/validity_checker.cpp
+  src/planning.cpp)
+target_include_directories(safeplan_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(safeplan_planning
+  PUBLIC safeplan_scenario ${OMPL_LIBRARIES} Threads::Threads
+  PRIVATE safeplan_warnings)

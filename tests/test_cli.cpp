@@ -118,13 +118,15 @@ TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
   ASSERT_EQ(j["segments"].size(), 2u);
   double worst_c = 1e9, worst_a = 0.0;
   for (const auto& s : j["segments"]) {
-    worst_c = std::min(worst_c, s["cost"]["clearance"].get<double>());
+    worst_c = std::min(worst_c, s["cost"]["weighted_clearance"].get<double>());
     worst_a = std::max(worst_a, s["cost"]["awareness"].get<double>());
   }
-  EXPECT_DOUBLE_EQ(j["cost"]["clearance"].get<double>(), worst_c);
+  EXPECT_DOUBLE_EQ(j["cost"]["weighted_clearance"].get<double>(), worst_c);
+  EXPECT_DOUBLE_EQ(j["cost"]["weighted_clearance"].get<double>(),
+                   j["cost"]["clearance"].get<double>() * j["cost"]["weight"].get<double>());
   EXPECT_DOUBLE_EQ(j["cost"]["awareness"].get<double>(), worst_a);
   EXPECT_GT(worst_a, 0.0);  // alice and bob are within 2 m and do not see every state head on
-  EXPECT_TRUE(j["cost"].contains("clearance_layer2"));
+  EXPECT_TRUE(j["cost"].contains("weighted_clearance_layer2"));
   EXPECT_TRUE(j["cost"].contains("awareness_layer2"));
 }
 

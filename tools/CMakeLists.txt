@@ -5,6 +5,7 @@ add_executable(safeplan
   cli/common.cpp
   cli/cost.cpp
   cli/distance.cpp
-  cli/fk.cpp)
+  cli/fk.cpp
+  cli/plan.cpp)
 target_include_directories(safeplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(safeplan PRIVATE safeplan_scenario CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)
+target_link_libraries(safeplan PRIVATE safeplan_planning safeplan_scenario CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)

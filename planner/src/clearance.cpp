@@ -49,7 +49,20 @@ struct ClearanceWorkspace::Data {
   std::vector<double> pose_t;
   std::vector<Eigen::Isometry3d> poses;
   std::vector<Entry> heap;
-  std::vector<Entry> stack;  // self-collision bisection
+  // Self-collision bisection: the pairs still unproven on each interval (records in a flat
+  // pool, intervals as ranges of it), so that all pairs share one forward kinematics per
+  // visited state.
+  struct SelfRecord {
+    std::size_t pair;
+    double eta_a, eta_b, lambda;
+  };
+  struct SelfInterval {
+    double ta, tb;
+    std::size_t begin, end;
+  };
+  std::vector<SelfRecord> self_pool;
+  std::vector<SelfInterval> self_stack;
+  std::vector<double> self_eta_m;
   Eigen::VectorXd q;
 };
 
@@ -177,27 +190,54 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
 bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
   ClearanceWorkspace::Data& d = ws.data();
   const std::size_t dof = engine_.group().dof();
+  const std::size_t pairs = engine_.selfCollisionPairs().size();
   constexpr double kSmallest = 1e-6;  // [m] give up proving below this motion bound
-  for (std::size_t pair = 0; pair < engine_.selfCollisionPairs().size(); ++pair) {
-    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
+  auto& pool = d.self_pool;
+  pool.clear();
+  d.self_stack.clear();
+  // The ends: every pair at qa, then every pair at qb (one forward kinematics each).
+  for (std::size_t pair = 0; pair < pairs; ++pair) {
     const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance);
-    const double eta_b = engine_.selfPairDistanceBound(qb, pair, *d.distance);
-    if (eta_a <= 0.0 || eta_b <= 0.0) return false;
-    // Depth-first bisection of this pair until Eq. 10 holds on every piece.
-    d.stack.clear();
-    d.stack.push_back({0.0, 1.0, eta_a, eta_b, lambda, 0.0, 1.0, 0, 0, true});
-    while (!d.stack.empty()) {
-      const Entry e = d.stack.back();
-      d.stack.pop_back();
-      if (e.eta_a + e.eta_b > e.lambda) continue;  // Eq. 10: free on [ta, tb]
-      if (e.lambda < kSmallest) return false;
-      const double tm = 0.5 * (e.ta + e.tb);
-      for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);
-      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pair, *d.distance);
+    if (eta_a <= 0.0) return false;
+    pool.push_back({pair, eta_a, 0.0, engine_.selfPairMotionBound(pair, qa, qb)});
+  }
+  std::size_t unproven = 0;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    ClearanceWorkspace::Data::SelfRecord r = pool[i];
+    r.eta_b = engine_.selfPairDistanceBound(qb, r.pair, *d.distance);
+    if (r.eta_b <= 0.0) return false;
+    if (r.eta_a + r.eta_b <= r.lambda) pool[unproven++] = r;  // Eq. 10 does not hold yet
+  }
+  pool.resize(unproven);
+  if (unproven > 0) d.self_stack.push_back({0.0, 1.0, 0, unproven});
+  // Depth-first bisection of the intervals; on each, only the pairs Eq. 10 has not proven
+  // free, all evaluated at the one midpoint.
+  while (!d.self_stack.empty()) {
+    const ClearanceWorkspace::Data::SelfInterval iv = d.self_stack.back();
+    d.self_stack.pop_back();
+    const double tm = 0.5 * (iv.ta + iv.tb);
+    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);
+    d.self_eta_m.resize(iv.end - iv.begin);
+    for (std::size_t i = iv.begin; i < iv.end; ++i) {
+      if (pool[i].lambda < kSmallest) return false;
+      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance);
       if (eta_m <= 0.0) return false;
-      const double half = 0.5 * e.lambda;
-      d.stack.push_back({e.ta, tm, e.eta_a, eta_m, half, 0.0, 1.0, 0, 0, true});
-      d.stack.push_back({tm, e.tb, eta_m, e.eta_b, half, 0.0, 1.0, 0, 0, true});
+      d.self_eta_m[i - iv.begin] = eta_m;
+    }
+    // Children: [ta, tm] then [tm, tb], each with the pairs still unproven there.
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t begin = pool.size();
+      for (std::size_t i = iv.begin; i < iv.end; ++i) {
+        const ClearanceWorkspace::Data::SelfRecord r = pool[i];
+        const double eta_m = d.self_eta_m[i - iv.begin];
+        const double half = 0.5 * r.lambda;  // the bound is linear in the joint displacement
+        const double ea = side == 0 ? r.eta_a : eta_m, eb = side == 0 ? eta_m : r.eta_b;
+        if (ea + eb <= half) pool.push_back({r.pair, ea, eb, half});
+      }
+      if (pool.size() > begin) {
+        d.self_stack.push_back(side == 0 ? ClearanceWorkspace::Data::SelfInterval{iv.ta, tm, begin, pool.size()}
+                                         : ClearanceWorkspace::Data::SelfInterval{tm, iv.tb, begin, pool.size()});
+      }
     }
   }
   return true;

@@ -41,8 +41,8 @@ ObjectiveValue extendValue(Sense sense, const ObjectiveValue& path, const Object
 }
 
 // The value of one objective that Eq. 2 compares: layer 1, unless both costs share it.
-std::pair<double, double> compared(const ObjectiveValue& a, const ObjectiveValue& b) {
-  if (a.layer1 == b.layer1) return {a.layer2, b.layer2};
+std::pair<double, double> compared(const ObjectiveValue& a, const ObjectiveValue& b, bool use_layer2) {
+  if (use_layer2 && a.layer1 == b.layer1) return {a.layer2, b.layer2};
   return {a.layer1, b.layer1};
 }
 
@@ -76,13 +76,19 @@ Cost extend(const Cost& path, const Cost& next) {
 
 double g(const Cost& v1, const Cost& v2, const CostWeights& weights) {
   assert(!v1.empty() && !v2.empty());
-  const auto [c1, c2] = compared(v1.clearance, v2.clearance);
-  const auto [a1, a2] = compared(v1.awareness, v2.awareness);
+  const auto [c1, c2] = compared(v1.clearance, v2.clearance, weights.use_layer2);
+  const auto [a1, a2] = compared(v1.awareness, v2.awareness, weights.use_layer2);
   return gOf(c1, a1, c2, a2, weights);
 }
 
 bool preferred(const Cost& v1, const Cost& v2, const CostWeights& weights) {
   return g(v1, v2, weights) > g(v2, v1, weights);
+}
+
+bool preferredOnLayer1(const Cost& v1, const Cost& v2, const CostWeights& weights) {
+  const double a = gOf(v1.clearance.layer1, v1.awareness.layer1, v2.clearance.layer1, v2.awareness.layer1, weights);
+  const double b = gOf(v2.clearance.layer1, v2.awareness.layer1, v1.clearance.layer1, v1.awareness.layer1, weights);
+  return a > b;
 }
 
 double scalarKey(const Cost& v, const Cost& reference, const CostWeights& weights) {

@@ -18,7 +18,13 @@ GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& grou
 
 void GroupKinematics::setConfiguration(const double* q) {
   const auto& joints = group_.modelJointIndices();
+  // Callers often ask again for the configuration they set last (one state's pairs, one
+  // segment end's self pairs): the poses are still those.
+  bool same = valid_;
+  for (std::size_t i = 0; same && i < joints.size(); ++i) same = joint_values_[joints[i]] == q[i];
+  if (same) return;
   for (std::size_t i = 0; i < joints.size(); ++i) joint_values_[joints[i]] = q[i];
+  valid_ = true;
   const auto& links = model_.links();
   for (int li : group_.movingLinks()) {
     const Link& link = links[static_cast<std::size_t>(li)];

@@ -37,6 +37,19 @@ Cost CostEvaluator::stateCost(const double* q, CostWorkspace& ws) const {
   return Cost::of(weighted, awareness_.state(q, d.kinematics));
 }
 
+bool CostEvaluator::stateValid(const double* q, CostWorkspace& ws) const {
+  const DistanceEngine& engine = clearance_.engine();
+  const JointGroup& group = engine.group();
+  for (std::size_t j = 0; j < group.dof(); ++j) {
+    const auto e = static_cast<Eigen::Index>(j);
+    if (!(q[j] >= group.lowerLimits()[e] && q[j] <= group.upperLimits()[e])) return false;
+  }
+  CostWorkspace::Data& d = ws.data();
+  engine.obstacleDistances(q, clearance_.options().model, *d.distance, d.report);
+  if (d.report.in_collision) return false;
+  return !engine.selfCollision(q, *d.distance);
+}
+
 SegmentCost CostEvaluator::segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const {
   CostWorkspace::Data& d = ws.data();
   SegmentCost out;

@@ -13,5 +13,6 @@ Runner addDistance(CLI::App& app);
 Runner addClearance(CLI::App& app);
 Runner addCost(CLI::App& app);
 Runner addAwarenessGrid(CLI::App& app);
+Runner addPlan(CLI::App& app);
 
 }  // namespace safeplan::cli

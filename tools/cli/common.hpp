@@ -8,7 +8,9 @@
 
 #include <Eigen/Geometry>
 
+#include "safeplan/cost.hpp"
 #include "safeplan/distance_engine.hpp"
+#include "safeplan/path_cost.hpp"
 
 namespace safeplan::cli {
 
@@ -38,6 +40,15 @@ inline void addModelOption(CLI::App* cmd, std::string& model) {
 inline DistanceModel modelFrom(const std::string& name) {
   return name == "exact" ? DistanceModel::Exact : DistanceModel::Spheres;
 }
+
+/// A state's or segment's cost (Eq. 3, 4), both layers: weighted clearance wf * delta [m]
+/// and awareness deviation [rad].
+json costJson(const Cost& c);
+
+/// A valid path's cost (Eq. 7), both layers, and the pair that sets its weighted clearance:
+/// "clearance" is that pair's distance delta [m], "weighted_clearance" = weight * clearance.
+/// null for a path without segments.
+json pathCostJson(const PathCost& c, const DistanceEngine& engine);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a rename, so
 /// that the file is either complete or absent. Throws InputError when it cannot.

@@ -13,13 +13,6 @@
 namespace safeplan::cli {
 namespace {
 
-json costJson(const Cost& c) {
-  return {{"clearance", number(c.clearance.layer1)},
-          {"clearance_layer2", number(c.clearance.layer2)},
-          {"awareness", number(c.awareness.layer1)},
-          {"awareness_layer2", number(c.awareness.layer2)}};
-}
-
 // PATH.json: {"joint_names": [...], "path": [[...], ...]}; rows are reordered into the
 // group's joint order. Every problem names the file and the field.
 std::vector<Eigen::VectorXd> readPath(const std::string& file, const RobotModel& robot, const JointGroup& group) {
@@ -117,7 +110,7 @@ Runner addCost(CLI::App& app) {
       segments.push_back(seg);
     }
     json out = {{"valid", c.valid}, {"states", states}, {"segments", segments}, {"epsilon", epsilon}};
-    out["cost"] = c.valid && !c.total.empty() ? costJson(c.total) : json(nullptr);
+    out["cost"] = pathCostJson(c, engine);
     if (!c.valid) out["first_invalid_segment"] = c.first_invalid_segment;
     std::cout << out.dump(2) << "\n";
     return kExitOk;

@@ -59,6 +59,9 @@ struct CostWeights {
   /// A clearance is infinite when there is no obstacle; beyond this it counts as this, so
   /// that two such costs compare as equal instead of infinity / infinity.
   double clearance_ceiling = 1e3;  ///< [m]
+  /// §5.1.5's tie rule: compare layer 2 when both costs share the layer-1 value. Off: layer 1
+  /// only (the planner's "layer2" feature switched off).
+  bool use_layer2 = true;
 };
 
 /// Eq. 2 on the values the tie rule of §5.1.5 selects for each objective: layer 1, or
@@ -71,6 +74,13 @@ double g(const Cost& v1, const Cost& v2, const CostWeights& weights);
 /// give a > b, b > c and c > a. So never use it as a sort comparator (std::sort needs a
 /// strict weak ordering); pick a best element by a linear scan, or sort by scalarKey().
 bool preferred(const Cost& v1, const Cost& v2, const CostWeights& weights);
+
+/// Eq. 2 on the layer-1 values only: v1 >_g v2 without the tie rule. Used by the pruning
+/// tests of the planner (heuristic rejection, fast estimation, pruning), whose optimistic
+/// bounds hold for the worst values (layer 1) only: if `bound` is componentwise no worse
+/// than a cost c on layer 1 and `best` is preferred over `bound` here, then it is preferred
+/// over c too, because Eq. 2 is monotone in each component.
+bool preferredOnLayer1(const Cost& v1, const Cost& v2, const CostWeights& weights);
 
 /// A scalar for sorting (larger is better): g(v, reference) on layer 1, which increases
 /// with the clearance and decreases with the deviation, so it orders costs strictly and

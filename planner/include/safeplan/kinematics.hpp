@@ -19,7 +19,8 @@ class GroupKinematics {
   GroupKinematics(const RobotModel& model, const JointGroup& group,
                   Eigen::VectorXd reference = Eigen::VectorXd());
 
-  /// q has group.dof() entries, in group order. No allocation.
+  /// q has group.dof() entries, in group order. No allocation; nothing to compute when q is
+  /// the configuration set last.
   void setConfiguration(const double* q);
   void setConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) { setConfiguration(q.data()); }
 
@@ -34,6 +35,7 @@ class GroupKinematics {
   const JointGroup& group_;
   Eigen::VectorXd joint_values_;            // all model joints
   std::vector<Eigen::Isometry3d> poses_;    // all links, root frame
+  bool valid_ = false;                      // poses_ are those of the group values in joint_values_
 };
 
 }  // namespace safeplan

@@ -42,6 +42,9 @@ class CostEvaluator {
   /// Eq. 3 for the state q on its own: the smallest wf * distance over the pairs, and the
   /// worst deviation. (Along a tree, Cost(q) is the path cost, pathCost().)
   Cost stateCost(const double* q, CostWorkspace& ws) const;
+  /// True when q is within the joint limits, no link touches an obstacle (distance > 0 in
+  /// the clearance's distance model) and no checked self pair is in contact.
+  bool stateValid(const double* q, CostWorkspace& ws) const;
   /// Eq. 4 for the straight segment qa -> qb.
   SegmentCost segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const;
   /// Eq. 7 along a path of waypoints (each of dof values, group order). A path of one

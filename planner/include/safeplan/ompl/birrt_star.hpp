@@ -1,0 +1,135 @@
+#pragma once
+// safeplan::BiRRTStar: the paper's bi-directional RRT* (§5) as an OMPL planner.
+//
+// Algorithm 2 (choose parent and rewire by >_g of Eq. 2) in a start tree and a goal tree
+// set (several goal roots, e.g. inverse-kinematics solutions of an end-effector pose, in one
+// shared structure, §5), grown RRT-Connect style: extend one side toward a sample, then
+// connect the other side to the new state (Fig. 5). Every heuristic of §5.1 is a feature
+// that is on by default and can be switched off by name:
+//
+//   rejection        §5.1.1  reject a sample whose optimistic cost (Eq. 8) cannot beat the best
+//   fast_estimation  §5.1.2  Algorithm 3: neighbours ranked by Eq. 9, exact costs only while useful
+//   local_biasing    §5.1.3  sample in the ball through the ends of the best path's worst segment
+//   anytime          §5.1.4  plain RRT-Connect (nearest parent, no rewiring) until a first solution
+//   layer2           §5.1.5  the layer-2 tie rule against minimax side effects
+//   cforest          §5.1.6  N instances in threads share the states of the best solution
+//   pruning          §5.1.7  remove tree states whose optimistic cost cannot beat the best
+//
+// The problem definition's optimization objective must be a safeplan::omplx::SafetyObjective
+// (it carries the bi-objective cost); the space must be the joint space of its group
+// (joint_space.hpp). Segment validity comes from the objective's segment cost, which is the
+// same continuous check as ClearanceMotionValidator (Algorithm 4 and the self-collision
+// bisection), computed once per segment together with the cost.
+//
+// Stops on the termination condition (time), on an iteration budget, or when a cost target
+// is met; the best solution so far is available at any moment (bestSolution()). With one
+// thread, a fixed seed and an iteration budget, a run is reproducible.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+
+#include "safeplan/cost.hpp"
+
+namespace safeplan::omplx {
+
+struct BiRRTStarFeatures {
+  bool rejection = true;
+  bool fast_estimation = true;
+  bool local_biasing = true;
+  bool anytime = true;
+  bool layer2 = true;
+  bool cforest = true;
+  bool pruning = true;
+
+  /// The feature names above, in that order.
+  static const std::vector<std::string>& names();
+  /// The flag of a feature by name; nullptr for an unknown name.
+  bool* flag(const std::string& name);
+  bool value(const std::string& name) const;
+};
+
+struct BiRRTStarSettings {
+  BiRRTStarFeatures features;
+  double range = 0.4;                  ///< [rad] steering step, joint-space Euclidean length
+  unsigned int threads = 1;            ///< planner instances (C-Forest or independent); 0: one per core
+  std::uint64_t seed = 1;              ///< instance i draws from seed + i
+  std::uint64_t max_iterations = 0;    ///< iteration budget over all instances; 0: none
+  double local_bias_probability = 0.25;  ///< share of samples drawn by local biasing once solved
+  /// Stop as soon as the best solution has at least this weighted clearance [m] and at most
+  /// this deviation [rad] (layer 1). Unset: no cost target.
+  std::optional<double> target_clearance, target_awareness;
+  /// The reference of the g-score in the timeline (Eq. 2: g(best, reference)); unset: the
+  /// first solution's cost.
+  std::optional<Cost> reference;
+  double timeline_period = 0.01;  ///< [s] between timeline samples (and at each improvement)
+};
+
+/// One sample of the statistics over time.
+struct ProgressSample {
+  double time = 0.0;        ///< [s] since solve() started
+  bool solved = false;
+  bool improvement = false; ///< taken at an improvement of the best solution
+  Cost best;                ///< best solution's cost (both objectives, both layers); when solved
+  double g_score = 0.0;     ///< g(best, reference) of Eq. 2; when solved
+  std::uint64_t states = 0;        ///< states in all trees of all instances
+  std::uint64_t rewire_tests = 0;  ///< exact segment costs computed for choose-parent and rewire options
+  std::uint64_t rejected = 0;      ///< samples rejected by §5.1.1
+  std::uint64_t pruned = 0;        ///< states removed by §5.1.7
+  std::uint64_t iterations = 0;
+};
+
+struct BiRRTStarCounters {
+  std::uint64_t iterations = 0, states = 0, rewire_tests = 0, rejected = 0, pruned = 0;
+  std::uint64_t segment_evaluations = 0;  ///< every exact segment cost computed
+  std::uint64_t connections = 0;          ///< times the two sides met
+  std::uint64_t shared_received = 0;      ///< C-Forest solutions taken from other instances
+};
+
+struct BiRRTStarSolution {
+  std::vector<Eigen::VectorXd> path;  ///< waypoints, start to goal, group order
+  std::vector<Cost> segments;         ///< Eq. 4 of each segment
+  Cost cost;                          ///< Eq. 7 folded from the start
+  double time = 0.0;                  ///< [s] since solve() started, when found
+  int instance = 0;                   ///< which planner instance found it
+};
+
+class SolutionBoard;
+
+class BiRRTStar : public ompl::base::Planner {
+ public:
+  explicit BiRRTStar(const ompl::base::SpaceInformationPtr& si, BiRRTStarSettings settings = {});
+  ~BiRRTStar() override;
+
+  const BiRRTStarSettings& settings() const { return settings_; }
+  void setSettings(const BiRRTStarSettings& settings) { settings_ = settings; }
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  /// The vertices and edges of instance 0's trees after solve().
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// The best solution so far (thread-safe; during solve() too).
+  std::optional<BiRRTStarSolution> bestSolution() const;
+  /// Timeline of the last solve() (thread-safe).
+  std::vector<ProgressSample> timeline() const;
+  BiRRTStarCounters counters() const;
+  /// Time of the first solution of the last solve(), -1 if none [s].
+  double firstSolutionTime() const;
+
+  struct Instance;
+
+ private:
+  BiRRTStarSettings settings_;
+  std::shared_ptr<SolutionBoard> board_;
+  std::vector<std::unique_ptr<Instance>> instances_;
+};
+
+}  // namespace safeplan::omplx

@@ -1,0 +1,93 @@
+#pragma once
+// Planning a scenario with a named planner: safeplan::BiRRTStar or one of OMPL's planners as
+// a baseline, all on the same problem (the same joint space, validity checker and motion
+// validator), every resulting path scored with the same bi-objective cost. The command line's
+// `safeplan plan` is a thin layer over plan().
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/ompl/birrt_star.hpp"
+#include "safeplan/path_cost.hpp"
+#include "safeplan/safety_model.hpp"
+#include "safeplan/scenario.hpp"
+
+namespace safeplan {
+
+/// The planners plan() knows, by name:
+///   birrtstar          safeplan::BiRRTStar, the bi-objective cost (paper §5)
+///   rrtconnect         OMPL RRTConnect (feasibility only)
+///   rrtstar            OMPL RRTstar minimising path length (the paper's comparison, §6.3.1)
+///   rrtstar-clearance  OMPL RRTstar with MaximizeMinClearanceObjective on the weighted clearance
+///   bitrrt-clearance   OMPL BiTRRT with the same objective
+///   informedrrtstar    OMPL InformedRRTstar, path length
+///   bitstar            OMPL BITstar, path length
+const std::vector<std::string>& plannerNames();
+
+struct PlanRequest {
+  std::string planner = "birrtstar";
+  std::optional<double> time;               ///< [s]; unset: the scenario's planner.time
+  std::uint64_t iterations = 0;             ///< 0: no iteration limit (whichever of time and iterations ends first)
+  std::optional<unsigned int> threads;      ///< unset: the scenario's (0 there: one per core); birrtstar only
+  std::optional<double> alpha_clearance;    ///< alpha_1; alpha_2 = 1 - alpha_1; unset: the scenario's
+  std::optional<std::uint64_t> seed;        ///< unset: the scenario's
+  std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name
+  double range = 0.4;                       ///< [rad] steering step of every RRT-family planner
+  int goal_configurations = 8;              ///< pose goals: IK solutions to root goal trees at
+};
+
+/// Every setting the run used, resolved (scenario defaults applied).
+struct PlanSettings {
+  std::string planner;
+  double time = 0.0;
+  std::uint64_t iterations = 0;
+  unsigned int threads = 1;
+  double alpha_clearance = 0.7, alpha_awareness = 0.3;
+  double epsilon = 0.01;
+  std::uint64_t seed = 1;
+  double range = 0.4;
+  omplx::BiRRTStarFeatures features;  ///< birrtstar only
+  std::size_t goal_states = 1;
+};
+
+/// One timeline sample. For birrtstar all fields; for the OMPL planners the time, whether
+/// solved and the planner's own scalar cost of its current solution.
+struct PlanSample {
+  double time = 0.0;
+  bool solved = false;
+  std::optional<omplx::ProgressSample> birrt;
+  double ompl_cost = 0.0;
+};
+
+struct PlanOutcome {
+  PlanSettings settings;
+  bool solved = false;
+  double first_solution_time = -1.0;      ///< [s], -1 when not solved
+  double planning_time = 0.0;             ///< [s] the planner's solve() call
+  std::vector<std::string> joint_names;   ///< group order
+  std::vector<Eigen::VectorXd> path;      ///< start to goal; empty when not solved
+  PathCost cost;                          ///< the path scored with the bi-objective cost (Eq. 7)
+  double path_length = 0.0;               ///< joint-space length [rad]
+  std::vector<PlanSample> timeline;
+  std::map<std::string, std::uint64_t> counters;
+};
+
+/// The scenario's safety model: obstacles and people's parts, the viewers, epsilon, the
+/// awareness options and the weights (alpha from the request, or the scenario's).
+std::shared_ptr<SafetyModel> makeSafetyModel(const Scenario& scenario, double alpha_clearance);
+
+/// The goal configurations: the scenario's goal joints, plus for a pose goal up to
+/// `count - 1` more distinct, valid inverse-kinematics solutions (seeded by `seed`).
+std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const SafetyModel& model, int count,
+                                                std::uint64_t seed);
+
+/// Plans the scenario. Throws std::invalid_argument for an unknown planner or feature name,
+/// or settings out of range (the message names the setting).
+PlanOutcome plan(const Scenario& scenario, const PlanRequest& request);
+
+}  // namespace safeplan
