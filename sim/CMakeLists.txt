@@ -1,13 +1,16 @@
 # The physics harness (issue 5): time parameterization, plan files, the Bullet world,
 # measurement, SIM.json and the OSMesa renderer.
 add_library(safeplan_sim STATIC
+  src/measurement.cpp
   src/physics_world.cpp
   src/plan_file.cpp
+  src/sim_report.cpp
+  src/simulation.cpp
   src/time_parameterization.cpp
 )
 target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(safeplan_sim
-  PUBLIC safeplan_scenario
+  PUBLIC safeplan_scenario nlohmann_json::nlohmann_json
   PRIVATE safeplan_warnings nlohmann_json::nlohmann_json)
 # Third-party headers are SYSTEM so that their warnings do not fail the project's build.
 target_include_directories(safeplan_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

@@ -88,6 +88,7 @@ struct PhysicsWorld::Impl {
   PhysicsOptions options;
   double h = 0.001;
   double time = 0.0;
+  long long steps = 0;  // time = steps * h, without accumulating rounding
 
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -187,12 +188,20 @@ void PhysicsWorld::Impl::buildRobot() {
   std::vector<int> owner(n, 0);
   std::vector<Eigen::Isometry3d> owner_T_link(n, Eigen::Isometry3d::Identity());  // in the owner's URDF link frame
   std::vector<int> body_link = {0};
+  // Joints outside the group (Baxter's other arm, the head pan) stay at the reference: no plan
+  // moves them, so they are fixed at it, which keeps the multibody to the group's joints (half
+  // the links and motors, and a solver that works on the joints that matter).
+  const JointGroup& group = *scenario.scene.group;
+  Eigen::VectorXd reference = scenario.reference;
+  if (reference.size() == 0) reference = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.joints().size()));
   for (std::size_t l = 1; l < n; ++l) {
     const Link& link = links[l];
     const auto p = static_cast<std::size_t>(link.parent);
-    if (link.joint_type == JointType::Fixed) {
+    const bool moves = link.joint_type != JointType::Fixed && group.indexOf(link.joint_name) >= 0;
+    if (!moves) {
       owner[l] = owner[p];
-      owner_T_link[l] = owner_T_link[p] * link.parent_T_joint;
+      const double q = link.joint >= 0 ? reference[link.joint] : 0.0;
+      owner_T_link[l] = owner_T_link[p] * model.parentTLink(static_cast<int>(l), q);
     } else {
       owner[l] = static_cast<int>(body_link.size());
       body_link.push_back(static_cast<int>(l));
@@ -538,7 +547,7 @@ void PhysicsWorld::setTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& q
 
 void PhysicsWorld::step() {
   Impl& m = *impl_;
-  const double t_next = m.time + m.h;
+  const double t_next = static_cast<double>(m.steps + 1) * m.h;
   m.updatePeople(t_next);
   for (std::size_t b = 1; b < m.motors.size(); ++b) {
     m.motors[b]->setPositionTarget(static_cast<btScalar>(m.target_q[b]), static_cast<btScalar>(m.options.motor_position_gain));
@@ -555,6 +564,7 @@ void PhysicsWorld::step() {
     body->applyTorque(toBt(torque));
   }
   m.world.stepSimulation(static_cast<btScalar>(m.h), 0);
+  ++m.steps;
   m.time = t_next;
   m.updateLinkPoses();
   m.collectContacts();

@@ -13,6 +13,7 @@ Runner addDistance(CLI::App& app);
 Runner addClearance(CLI::App& app);
 Runner addCost(CLI::App& app);
 Runner addAwarenessGrid(CLI::App& app);
+Runner addSimulate(CLI::App& app);
 Runner addPlan(CLI::App& app);
 
 }  // namespace safeplan::cli

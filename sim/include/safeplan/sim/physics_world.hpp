@@ -5,10 +5,11 @@
 //  - Robot: a btMultiBody with a fixed base built from the project's RobotModel (Debian's
 //    Bullet has no URDF importer). Links joined by fixed joints are merged into one body
 //    (masses, centres of mass and inertias combined with the parallel-axis theorem, collision
-//    primitives in one compound), so the multibody has one link per movable joint; each keeps
-//    the URDF mass and inertia. Every joint has a motor (btMultiBodyJointMotor, impulse
-//    bounded by the URDF effort) tracking targets; joints outside the group hold the
-//    scenario's reference; the URDF joint damping acts as a torque -d qdot.
+//    primitives in one compound), so the multibody has one link per joint of the group; each
+//    keeps the URDF mass and inertia. Joints outside the group (no plan moves them) are fixed
+//    at the scenario's reference. Every group joint has a motor (btMultiBodyJointMotor,
+//    impulse bounded by the URDF effort) tracking targets; the URDF joint damping acts as a
+//    torque -d qdot. Joint limits are not enforced: the trajectory stays within them.
 //  - Floor: a static plane at the scenario's floor_z.
 //  - Objects: static, except the balloons the scenario names (simulation.balloons): the
 //    balloon sphere and its rod are one light dynamic body, hinged at the rod's lower end

@@ -1,0 +1,70 @@
+#pragma once
+// What the simulation measures at every control step (issue 5): the distance of every robot
+// link to every obstacle and human part, the minimum per category (object, limb, torso, head)
+// and weighted (paper §4.2), and each person's awareness deviation from their current gaze
+// (paper §4.3).
+//
+// Distance source: the project's distance engine (distance_engine.hpp), Exact (FCL) by
+// default, at the links' simulated poses and the obstacles' current poses (balloons swing,
+// people walk). The engine is immutable with obstacles where it was built, so it is built with
+// every obstacle at the origin and asked about the link in the obstacle's frame,
+// obstacle_T_link = root_T_obstacle^-1 root_T_link: one engine serves any pose of either.
+// Bullet's closest points are not used for measuring (physics_world.hpp says why).
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "safeplan/distance_engine.hpp"
+#include "safeplan/scenario.hpp"
+#include "safeplan/sim/physics_world.hpp"
+
+namespace safeplan::sim {
+
+/// A distance and the pair it belongs to (-1: no pair).
+struct PairDistance {
+  double distance = std::numeric_limits<double>::infinity();  ///< [m]
+  int link = -1;      ///< URDF link index
+  int obstacle = -1;  ///< PhysicsWorld::obstacles() index
+};
+
+struct StepMeasurement {
+  /// Minimum distance per ObstacleCategory (index = static_cast<int>(category)).
+  std::array<PairDistance, 4> category_min;
+  /// Minimum of weight * distance over every pair (the weighted clearance); distance holds the
+  /// weighted value.
+  PairDistance weighted;
+  /// Per person (Scenario::humans order): the worst deviation [rad] over the group's tips
+  /// between their current gaze and the direction to the tip; 0 beyond the awareness threshold.
+  std::vector<double> awareness;
+};
+
+class Measurement {
+ public:
+  /// `scenario` must outlive this.
+  explicit Measurement(const Scenario& scenario, DistanceModel model = DistanceModel::Exact);
+  ~Measurement();
+
+  DistanceModel model() const { return model_; }
+  /// The measured links: those that move with the group and have collision geometry.
+  const std::vector<int>& linkSlots() const;
+
+  /// The minima are exact: a pair is evaluated unless a lower bound from enclosing spheres
+  /// shows that it cannot lower its category's minimum or the weighted one.
+  void measure(const PhysicsWorld& world, StepMeasurement& out) const;
+  /// Every (link slot, obstacle) distance now, slot-major, none skipped.
+  std::vector<double> allPairDistances(const PhysicsWorld& world) const;
+
+ private:
+  double pair(const PhysicsWorld& world, std::size_t slot, std::size_t obstacle) const;
+  const Scenario& scenario_;
+  DistanceModel model_;
+  std::unique_ptr<DistanceEngine> engine_;  // obstacles at the origin of their own frames
+  std::unique_ptr<DistanceWorkspace> ws_;
+  std::vector<Eigen::Vector3d> slot_centre_;  // enclosing sphere of each slot, link frame
+  std::vector<double> slot_radius_;
+  std::vector<double> obstacle_radius_;
+  mutable std::vector<std::pair<double, std::size_t>> order_;  // (lower bound, pair) scratch
+};
+
+}  // namespace safeplan::sim

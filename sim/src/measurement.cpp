@@ -1,0 +1,93 @@
+#include "safeplan/sim/measurement.hpp"
+
+#include <algorithm>
+
+#include "safeplan/awareness.hpp"
+#include "safeplan/humans/awareness.hpp"
+
+namespace safeplan::sim {
+
+Measurement::Measurement(const Scenario& scenario, DistanceModel model) : scenario_(scenario), model_(model) {
+  std::vector<Obstacle> at_origin = scenario.allObstacles();
+  for (Obstacle& o : at_origin) o.root_T_obstacle = Eigen::Isometry3d::Identity();
+  DistanceEngineOptions options;
+  options.reference = scenario.reference;
+  engine_ = std::make_unique<DistanceEngine>(*scenario.scene.robot, *scenario.scene.group, std::move(at_origin),
+                                             scenario.scene.self_collision_exemptions, options);
+  ws_ = engine_->makeWorkspace();
+  const auto& links = scenario.scene.robot->links();
+  for (const int l : engine_->linkSlots()) {
+    const auto& prims = links[static_cast<std::size_t>(l)].collisions;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& p : prims) c += p.link_T_shape.translation();
+    c /= static_cast<double>(prims.size());
+    double r = 0.0;
+    for (const auto& p : prims) r = std::max(r, (p.link_T_shape.translation() - c).norm() + p.shape.boundingRadius());
+    slot_centre_.push_back(c);
+    slot_radius_.push_back(r);
+  }
+  for (const Obstacle& o : engine_->obstacles()) obstacle_radius_.push_back(o.shape.boundingRadius());
+}
+
+Measurement::~Measurement() = default;
+
+const std::vector<int>& Measurement::linkSlots() const { return engine_->linkSlots(); }
+
+double Measurement::pair(const PhysicsWorld& world, std::size_t slot, std::size_t obstacle) const {
+  const Eigen::Isometry3d& root_T_link = world.linkPoses()[static_cast<std::size_t>(engine_->linkSlots()[slot])];
+  const Eigen::Isometry3d& root_T_obstacle = world.obstacles()[obstacle].root_T_obstacle;
+  return engine_->pairDistanceAt(root_T_obstacle.inverse() * root_T_link, slot, obstacle, model_, *ws_);
+}
+
+std::vector<double> Measurement::allPairDistances(const PhysicsWorld& world) const {
+  const std::size_t n_obs = engine_->obstacles().size();
+  std::vector<double> out(engine_->linkSlots().size() * n_obs);
+  for (std::size_t s = 0; s < engine_->linkSlots().size(); ++s) {
+    for (std::size_t o = 0; o < n_obs; ++o) out[s * n_obs + o] = pair(world, s, o);
+  }
+  return out;
+}
+
+void Measurement::measure(const PhysicsWorld& world, StepMeasurement& out) const {
+  const auto& obstacles = world.obstacles();
+  const std::size_t n_obs = obstacles.size();
+  const auto& slots = engine_->linkSlots();
+  // The spheres model may come out smaller than the exact distance by its tolerance.
+  const double slack = model_ == DistanceModel::Spheres ? engine_->sphereTolerance() : 0.0;
+  order_.clear();
+  for (std::size_t s = 0; s < slots.size(); ++s) {
+    const Eigen::Vector3d c = world.linkPoses()[static_cast<std::size_t>(slots[s])] * slot_centre_[s];
+    for (std::size_t o = 0; o < n_obs; ++o) {
+      const double bound =
+          (c - obstacles[o].root_T_obstacle.translation()).norm() - slot_radius_[s] - obstacle_radius_[o] - slack;
+      order_.emplace_back(bound, s * n_obs + o);
+    }
+  }
+  // Nearest bounds first, so the minima fall early and most far pairs are skipped.
+  std::sort(order_.begin(), order_.end());
+  out.category_min.fill(PairDistance{});
+  out.weighted = PairDistance{};
+  for (const auto& [bound, index] : order_) {
+    const std::size_t s = index / n_obs, o = index % n_obs;
+    const Obstacle& ob = obstacles[o];
+    PairDistance& cat = out.category_min[static_cast<std::size_t>(ob.category)];
+    const bool may_matter = bound <= 0.0 || bound < cat.distance || ob.weight * bound < out.weighted.distance;
+    if (!may_matter) continue;
+    const double d = pair(world, s, o);
+    const int link = slots[s];
+    if (d < cat.distance) cat = {d, link, static_cast<int>(o)};
+    if (ob.weight * d < out.weighted.distance) out.weighted = {ob.weight * d, link, static_cast<int>(o)};
+  }
+  // Awareness: each person's current gaze against every tip of the group.
+  const auto& people = world.humans();
+  out.awareness.assign(people.size(), 0.0);
+  for (std::size_t h = 0; h < people.size(); ++h) {
+    const Viewer viewer = humans::viewerOf(people[h]);
+    for (const int tip : scenario_.scene.group->tipLinkIndices()) {
+      const Eigen::Vector3d ee = world.linkPoses()[static_cast<std::size_t>(tip)].translation();
+      out.awareness[h] = std::max(out.awareness[h], gazeDeviation(viewer, ee, scenario_.awareness.threshold));
+    }
+  }
+}
+
+}  // namespace safeplan::sim

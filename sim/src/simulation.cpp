@@ -1,0 +1,157 @@
+#include "safeplan/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "safeplan/error.hpp"
+
+namespace safeplan::sim {
+namespace {
+
+TrajectoryLimits limitsFor(const JointGroup& group, const SimulationOptions& o) {
+  if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) throw std::invalid_argument("velocity scale must be in (0, 1]");
+  if (!(o.acceleration_per_velocity > 0.0)) throw std::invalid_argument("acceleration per velocity must be positive");
+  TrajectoryLimits l;
+  l.velocity = group.velocityLimits() * o.velocity_scale;
+  for (Eigen::Index j = 0; j < l.velocity.size(); ++j) {
+    // A joint the URDF gives no velocity limit gets a slow one rather than an unbounded one.
+    if (!(l.velocity[j] > 0.0)) l.velocity[j] = 1.0 * o.velocity_scale;
+  }
+  l.acceleration = l.velocity * o.acceleration_per_velocity;
+  return l;
+}
+
+const Plan& checkedPlan(const Plan& plan, const Scenario& sc) {
+  if (plan.path.empty()) throw InputError(plan.source, 0, "path", "expected a non-empty list of waypoints");
+  const double off = (plan.path.front() - sc.start).lpNorm<Eigen::Infinity>();
+  if (off > 1e-4) {
+    throw InputError(plan.source, 0, "path[0]",
+                     "the first waypoint is not the scenario's start (" + std::to_string(off) + " rad away)");
+  }
+  return plan;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, const Plan& plan, SimulationOptions options)
+    : scenario_(scenario),
+      options_(options),
+      trajectory_(checkedPlan(plan, scenario).path, limitsFor(*scenario.scene.group, options)),
+      world_(scenario, options.physics),
+      measurement_(scenario, options.distance_model) {
+  if (!(options_.control_rate > 0.0) || options_.control_rate > options_.physics.physics_rate) {
+    throw std::invalid_argument("the control rate must be positive and at most the physics rate");
+  }
+  if (!(options_.proximity_threshold > 0.0)) throw std::invalid_argument("the proximity threshold must be positive");
+  if (options_.duration >= 0.0) {
+    duration_ = options_.duration;
+  } else if (scenario.simulation.duration > 0.0) {
+    duration_ = scenario.simulation.duration;
+  } else {
+    duration_ = trajectory_.duration() + std::max(0.0, options_.settle_time);
+  }
+  max_balloon_displacement_.assign(scenario.simulation.balloons.size(), 0.0);
+  world_.resetRobot(plan.path.front());
+  record({});
+}
+
+bool Simulation::finished() const {
+  return static_cast<double>(control_steps_) / options_.control_rate >= duration_ - 1e-12;
+}
+
+void Simulation::advance() {
+  if (finished()) return;
+  ++control_steps_;
+  const double t_control = static_cast<double>(control_steps_) / options_.control_rate;
+  const auto target_steps = static_cast<long long>(std::llround(t_control * options_.physics.physics_rate));
+  std::map<std::pair<std::string, std::string>, double> contacts;
+  while (physics_steps_ < target_steps) {
+    ++physics_steps_;
+    // Targets for the end of this physics step.
+    trajectory_.sample(static_cast<double>(physics_steps_) * world_.timeStep(), target_);
+    world_.setTargets(target_.position, target_.velocity);
+    world_.step();
+    for (const Contact& c : world_.contacts()) contacts[{c.link, c.other}] += c.impulse;
+  }
+  std::vector<ContactRecord> list;
+  for (const auto& [key, impulse] : contacts) list.push_back({world_.time(), key.first, key.second, impulse});
+  record(std::move(list));
+}
+
+void Simulation::run() {
+  while (!finished()) advance();
+}
+
+void Simulation::record(std::vector<ContactRecord> contacts) {
+  StepRecord r;
+  r.time = world_.time();
+  r.q = world_.groupPositions();
+  r.q_desired = trajectory_.at(r.time).position;
+  r.tracking_error = (r.q - r.q_desired).lpNorm<Eigen::Infinity>();
+  measurement_.measure(world_, r.measurement);
+  r.contacts = std::move(contacts);
+  for (std::size_t b = 0; b < max_balloon_displacement_.size(); ++b) {
+    max_balloon_displacement_[b] =
+        std::max(max_balloon_displacement_[b], (world_.balloonCentre(b) - world_.balloonRestCentre(b)).norm());
+  }
+  steps_.push_back(std::move(r));
+}
+
+SimulationSummary Simulation::summary() const {
+  SimulationSummary s;
+  s.duration = world_.time();
+  s.trajectory_duration = trajectory_.duration();
+  s.max_awareness_per_human.assign(scenario_.humans.size(), 0.0);
+  std::map<std::pair<std::string, std::string>, ContactSummary> contacts;
+  double squared = 0.0;
+  std::size_t terms = 0;
+  for (std::size_t k = 0; k < steps_.size(); ++k) {
+    const StepRecord& r = steps_[k];
+    const StepMeasurement& m = r.measurement;
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (m.category_min[c].distance < s.min_clearance[c].distance) {
+        s.min_clearance[c] = m.category_min[c];
+        s.min_clearance_time[c] = r.time;
+      }
+    }
+    if (m.weighted.distance < s.min_weighted.distance) {
+      s.min_weighted = m.weighted;
+      s.min_weighted_time = r.time;
+    }
+    for (std::size_t h = 0; h < m.awareness.size(); ++h) {
+      s.max_awareness_per_human[h] = std::max(s.max_awareness_per_human[h], m.awareness[h]);
+      s.max_awareness = std::max(s.max_awareness, m.awareness[h]);
+    }
+    // Time near a person: the interval up to this step counts when this step is near.
+    const double nearest_person = std::min({m.category_min[1].distance, m.category_min[2].distance, m.category_min[3].distance});
+    if (k > 0 && nearest_person < options_.proximity_threshold) s.time_near_humans += r.time - steps_[k - 1].time;
+    for (const ContactRecord& c : r.contacts) {
+      auto [it, fresh] = contacts.try_emplace({c.link, c.other});
+      ContactSummary& cs = it->second;
+      if (fresh) {
+        cs.link = c.link;
+        cs.other = c.other;
+        cs.first_time = c.time;
+      }
+      cs.last_time = c.time;
+      cs.total_impulse += c.impulse;
+      ++cs.steps;
+    }
+    squared += (r.q - r.q_desired).squaredNorm();
+    terms += static_cast<std::size_t>(r.q.size());
+    s.tracking_max = std::max(s.tracking_max, r.tracking_error);
+  }
+  s.tracking_rms = terms ? std::sqrt(squared / static_cast<double>(terms)) : 0.0;
+  for (auto& [key, cs] : contacts) s.contacts.push_back(cs);
+  for (std::size_t b = 0; b < max_balloon_displacement_.size(); ++b) {
+    s.balloons.push_back({scenario_.scene.obstacles[scenario_.simulation.balloons[b].balloon].name, max_balloon_displacement_[b],
+                          (world_.balloonCentre(b) - world_.balloonRestCentre(b)).norm()});
+  }
+  s.goal_error = (steps_.back().q - scenario_.goal.joints).lpNorm<Eigen::Infinity>();
+  s.goal_reached = s.goal_error <= options_.goal_tolerance;
+  return s;
+}
+
+}  // namespace safeplan::sim

@@ -1,0 +1,61 @@
+// safeplan simulate SCENARIO --plan PLAN.json --out SIM.json [--frames DIR] [--fps F]
+//   [--size WxH] [--duration S]: executes a plan in the Bullet harness (issue 5), writes
+// SIM.json (settings, per-step series, summary) whole or not at all, prints the summary.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "safeplan/error.hpp"
+#include "safeplan/scenario.hpp"
+#include "safeplan/sim/plan_file.hpp"
+#include "safeplan/sim/sim_report.hpp"
+#include "safeplan/sim/simulation.hpp"
+
+namespace safeplan::cli {
+
+Runner addSimulate(CLI::App& app) {
+  struct Args {
+    std::string scenario, plan, out, model = "exact";
+    double duration = -1.0, control_rate = 240.0, physics_rate = 1000.0, velocity_scale = 1.0, threshold = 0.2;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("simulate", "execute a plan in the Bullet physics harness; writes SIM.json");
+  cmd->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--plan", a->plan, "PLAN.json: {\"joint_names\": [...], \"path\": [[...], ...]}")->required();
+  cmd->add_option("--out", a->out, "SIM.json to write (through a temporary file and a rename)")->required();
+  cmd->add_option("--duration", a->duration, "simulated time [s] (default: the scenario's, else the plan's + 0.5 s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--control-rate", a->control_rate, "measurement rate [Hz] (default 240)")->check(CLI::PositiveNumber);
+  cmd->add_option("--physics-rate", a->physics_rate, "physics rate [Hz] (default 1000)")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity-scale", a->velocity_scale, "share of the URDF velocity limits, (0, 1] (default 1)")
+      ->check(CLI::Range(1e-3, 1.0));
+  cmd->add_option("--threshold", a->threshold, "proximity threshold for the time near people [m] (default 0.2)")
+      ->check(CLI::PositiveNumber);
+  addModelOption(cmd, a->model);
+  return [cmd, a]() -> int {
+    if (!*cmd) return -1;
+    const Scenario scenario = loadScenario(a->scenario);
+    const sim::Plan plan = sim::readPlanFile(a->plan, *scenario.scene.group);
+    if (a->control_rate > a->physics_rate) {
+      throw InputError("command line", 0, "--control-rate", "must not exceed the physics rate");
+    }
+    sim::SimulationOptions options;
+    options.duration = a->duration;
+    options.control_rate = a->control_rate;
+    options.physics.physics_rate = a->physics_rate;
+    options.velocity_scale = a->velocity_scale;
+    options.proximity_threshold = a->threshold;
+    options.distance_model = modelFrom(a->model);
+    sim::Simulation simulation(scenario, plan, options);
+    simulation.run();
+    const json report = sim::simReportJson(simulation, a->scenario, a->plan);
+    writeWhole(a->out, report.dump(1) + "\n", "--out");
+    std::cout << report["summary"].dump(2) << "\n";
+    return kExitOk;
+  };
+}
+
+}  // namespace safeplan::cli
