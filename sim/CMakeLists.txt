@@ -1,9 +1,12 @@
 # The physics harness (issue 5): time parameterization, plan files, the Bullet world,
 # measurement, SIM.json and the OSMesa renderer.
 add_library(safeplan_sim STATIC
+  src/frame_recorder.cpp
   src/measurement.cpp
   src/physics_world.cpp
   src/plan_file.cpp
+  src/png_writer.cpp
+  src/renderer.cpp
   src/sim_report.cpp
   src/simulation.cpp
   src/time_parameterization.cpp
@@ -15,3 +18,5 @@ target_link_libraries(safeplan_sim
 # Third-party headers are SYSTEM so that their warnings do not fail the project's build.
 target_include_directories(safeplan_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(safeplan_sim PRIVATE ${BULLET_LIBRARIES})
+# Off-screen rendering: OSMesa only (never libGL before it, see the Debian stack notes), GLU, libpng.
+target_link_libraries(safeplan_sim PRIVATE PkgConfig::OSMESA PkgConfig::GLU PNG::PNG)

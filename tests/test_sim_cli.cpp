@@ -98,6 +98,47 @@ TEST_F(SimCli, WritesTheSeriesAndTheSummary) {
   EXPECT_TRUE(strayFiles({"plan.json", "SIM.json", "stdout", "stderr"}).empty());
 }
 
+TEST_F(SimCli, WritesFramesAtTheRateAndSizeAndAVideo) {
+  const std::string plan = writePlan("plan.json", R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart + "," + kGoal + "]}");
+  const fs::path frames = dir_ / "frames";
+  const RunResult r = run("simulate " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --plan " + plan +
+                          " --out " + (dir_ / "SIM.json").string() + " --duration 0.4 --frames " + frames.string() +
+                          " --fps 10 --size 160x120");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Frames at t = 0, 0.1, ..., 0.4 s.
+  for (int k = 0; k < 5; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    const std::string png = slurp(frames / name);
+    ASSERT_GT(png.size(), 24u) << name;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+    // IHDR: width and height, big-endian, at bytes 16 and 20.
+    const auto be32 = [&](std::size_t at) {
+      return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+             (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint32_t(std::uint8_t(png[at + 3]));
+    };
+    EXPECT_EQ(be32(16), 160u);
+    EXPECT_EQ(be32(20), 120u);
+  }
+  EXPECT_FALSE(fs::exists(frames / "frame_00005.png"));
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames"]["count"], 5);
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    EXPECT_GT(fs::file_size(frames / "video.mp4"), 0u);
+    EXPECT_EQ(j["frames"]["video"], (frames / "video.mp4").string());
+  }
+}
+
+TEST_F(SimCli, RendersOneFrame) {
+  const std::string out = (dir_ / "frame.png").string();
+  const RunResult r = run("render " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --t 0.1 --size 200x100 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(out).substr(1, 3), "PNG");
+  const RunResult bad = run("render " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --size 200by100 --out " + out);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--size"), std::string::npos) << bad.err;
+}
+
 struct BadPlan {
   const char* name;
   std::string text;

@@ -7,6 +7,7 @@ add_executable(safeplan
   cli/distance.cpp
   cli/fk.cpp
   cli/plan.cpp
+  cli/render.cpp
   cli/simulate.cpp)
 target_include_directories(safeplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(safeplan PRIVATE safeplan_planning safeplan_scenario CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)

@@ -14,6 +14,7 @@ Runner addClearance(CLI::App& app);
 Runner addCost(CLI::App& app);
 Runner addAwarenessGrid(CLI::App& app);
 Runner addSimulate(CLI::App& app);
+Runner addRender(CLI::App& app);
 Runner addPlan(CLI::App& app);
 
 }  // namespace safeplan::cli

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/error.hpp"
 #include "safeplan/scenario.hpp"
+#include "safeplan/sim/frame_recorder.hpp"
 #include "safeplan/sim/plan_file.hpp"
 #include "safeplan/sim/sim_report.hpp"
 #include "safeplan/sim/simulation.hpp"
@@ -18,8 +20,10 @@ namespace safeplan::cli {
 
 Runner addSimulate(CLI::App& app) {
   struct Args {
-    std::string scenario, plan, out, model = "exact";
+    std::string scenario, plan, out, model = "exact", frames, size = "640x480";
     double duration = -1.0, control_rate = 240.0, physics_rate = 1000.0, velocity_scale = 1.0, threshold = 0.2;
+    double fps = 25.0;
+    bool clearance_colours = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("simulate", "execute a plan in the Bullet physics harness; writes SIM.json");
@@ -34,9 +38,14 @@ Runner addSimulate(CLI::App& app) {
       ->check(CLI::Range(1e-3, 1.0));
   cmd->add_option("--threshold", a->threshold, "proximity threshold for the time near people [m] (default 0.2)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", a->frames, "folder for PNG frames (and video.mp4 when ffmpeg is present)");
+  cmd->add_option("--fps", a->fps, "frame rate [1/s] (default 25)")->check(CLI::PositiveNumber);
+  cmd->add_option("--size", a->size, "frame size WxH in pixels (default 640x480)");
+  cmd->add_flag("--clearance-colours", a->clearance_colours, "colour the robot by its current weighted clearance");
   addModelOption(cmd, a->model);
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
+    const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
     const sim::Plan plan = sim::readPlanFile(a->plan, *scenario.scene.group);
     if (a->control_rate > a->physics_rate) {
@@ -50,10 +59,26 @@ Runner addSimulate(CLI::App& app) {
     options.proximity_threshold = a->threshold;
     options.distance_model = modelFrom(a->model);
     sim::Simulation simulation(scenario, plan, options);
-    simulation.run();
-    const json report = sim::simReportJson(simulation, a->scenario, a->plan);
+    std::optional<sim::FrameRecorder> recorder;
+    if (!a->frames.empty()) {
+      recorder.emplace(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
+                       sim::plannedPath(scenario, plan.path));
+      recorder->capture(simulation);
+    }
+    while (!simulation.finished()) {
+      simulation.advance();
+      if (recorder) recorder->capture(simulation);
+    }
+    json report = sim::simReportJson(simulation, a->scenario, a->plan);
+    if (recorder) {
+      const auto video = recorder->encodeVideo();
+      report["settings"]["frames"] = {{"folder", a->frames}, {"count", recorder->frames()}, {"fps", a->fps},
+                                      {"size", {width, height}}, {"video", video ? json(*video) : json(nullptr)}};
+    }
     writeWhole(a->out, report.dump(1) + "\n", "--out");
-    std::cout << report["summary"].dump(2) << "\n";
+    json printed = report["summary"];
+    if (recorder) printed["frames"] = report["settings"]["frames"];
+    std::cout << printed.dump(2) << "\n";
     return kExitOk;
   };
 }

@@ -1,0 +1,47 @@
+#pragma once
+// Frames of a simulation run (issue 5): PNG images at a chosen rate and size, and an MP4 made
+// of them when ffmpeg is on the PATH.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/sim/renderer.hpp"
+#include "safeplan/sim/simulation.hpp"
+
+namespace safeplan::sim {
+
+/// "WxH" (e.g. "640x480") -> (W, H), each 1..8192. Throws InputError naming `field`.
+std::pair<int, int> parseImageSize(const std::string& text, const std::string& field);
+
+struct FrameOptions {
+  double fps = 25.0;
+  int width = 640, height = 480;
+  bool colour_by_clearance = false;  ///< robot coloured by its weighted clearance at the frame
+};
+
+class FrameRecorder {
+ public:
+  /// Creates `folder` if needed (InputError naming it when it cannot). `path` is the planned
+  /// end-effector path drawn as a line (root frame).
+  FrameRecorder(std::string folder, FrameOptions options, std::vector<Eigen::Vector3d> path);
+
+  /// Writes every frame due by the simulation's current time (frame k at k / fps), from the
+  /// world as it is now. Call after each control step (and once before the first).
+  void capture(const Simulation& sim);
+  std::size_t frames() const { return frames_; }
+  /// Encodes folder/video.mp4 (H.264) from the frames when ffmpeg is on the PATH; the path of
+  /// the video, or nullopt without ffmpeg or frames. Throws InputError when ffmpeg fails.
+  std::optional<std::string> encodeVideo() const;
+
+ private:
+  std::string folder_;
+  FrameOptions options_;
+  std::vector<Eigen::Vector3d> path_;
+  Renderer renderer_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace safeplan::sim

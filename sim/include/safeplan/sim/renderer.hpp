@@ -1,0 +1,103 @@
+#pragma once
+// Off-screen rendering of the simulated scene (issue 5) with OSMesa (software OpenGL, no
+// display, no X server): the floor, the robot's collision primitives, rods and balloons, the
+// people part by part, the planned end-effector path as a line; the robot optionally coloured
+// by its current weighted clearance. Camera and every position in the robot's root frame.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "safeplan/obstacle.hpp"
+#include "safeplan/robot_model.hpp"
+#include "safeplan/scenario.hpp"
+
+namespace safeplan::sim {
+
+class PhysicsWorld;
+
+/// An RGB colour, components in [0, 1].
+using Colour = std::array<float, 3>;
+
+/// The fixed palette (a test finds objects on the image by these).
+namespace palette {
+inline constexpr Colour kBackground{0.86f, 0.90f, 0.95f};
+inline constexpr Colour kFloorLight{0.62f, 0.62f, 0.60f};
+inline constexpr Colour kFloorDark{0.52f, 0.52f, 0.50f};
+inline constexpr Colour kRobot{0.20f, 0.32f, 0.78f};
+inline constexpr Colour kBalloon{0.92f, 0.12f, 0.12f};
+inline constexpr Colour kRod{0.45f, 0.32f, 0.18f};
+inline constexpr Colour kObject{0.75f, 0.62f, 0.38f};
+inline constexpr Colour kHead{0.93f, 0.74f, 0.58f};
+inline constexpr Colour kTorso{0.20f, 0.62f, 0.32f};
+inline constexpr Colour kLimb{0.38f, 0.38f, 0.45f};
+inline constexpr Colour kPath{1.00f, 0.55f, 0.00f};
+}  // namespace palette
+
+/// Red at contact (weighted clearance <= 0) through yellow to green at `full` metres and beyond.
+Colour clearanceColour(double weighted_clearance, double full = 0.3);
+
+/// An 8-bit RGBA image, rows from the top.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  std::array<std::uint8_t, 4> at(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
+  }
+};
+
+/// What to draw.
+struct SceneView {
+  const RobotModel* robot = nullptr;
+  std::vector<Eigen::Isometry3d> link_poses;  ///< every URDF link, root frame
+  std::vector<Obstacle> obstacles;            ///< objects, balloons, rods, people's parts
+  std::vector<bool> is_balloon;               ///< per obstacle: drawn in the balloon colour
+  std::vector<bool> is_rod;                   ///< per obstacle: drawn in the rod colour
+  double floor_z = -0.92;
+  std::vector<Eigen::Vector3d> path;          ///< planned end-effector path, root frame
+  std::optional<double> weighted_clearance;   ///< set: the robot is coloured by it
+  Camera camera;
+};
+
+/// The scene of a simulation as it is now (no path, robot in its own colour).
+SceneView viewOf(const PhysicsWorld& world);
+
+/// The first tip's path (root frame) along the straight joint-space segments of `path`,
+/// `samples` points per segment: the line drawn for the planned end-effector path.
+std::vector<Eigen::Vector3d> plannedPath(const Scenario& scenario, const std::vector<Eigen::VectorXd>& path, int samples = 20);
+
+class Renderer {
+ public:
+  /// Throws std::runtime_error when OSMesa cannot make a context. `marker`: the colour the
+  /// buffer is filled with before each frame, so that a frame GL never drew is recognisable.
+  Renderer(int width, int height, std::array<std::uint8_t, 4> marker = {255, 0, 255, 255});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const Image& render(const SceneView& view);
+
+  /// Where a root-frame point lands on the image (pixel x to the right, y down, from the top
+  /// left corner), with the same camera model as render(); nullopt behind the camera.
+  std::optional<Eigen::Vector2d> project(const Camera& camera, const Eigen::Vector3d& point) const;
+
+ private:
+  struct Impl;
+  int width_, height_;
+  std::array<std::uint8_t, 4> marker_;
+  Image image_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes the image as an RGB PNG through a temporary file and a rename. Throws InputError
+/// naming the file when it cannot.
+void writePng(const std::string& path, const Image& image);
+
+}  // namespace safeplan::sim

@@ -1,0 +1,70 @@
+// PNG output through libpng, written to a temporary file and renamed into place.
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include <unistd.h>
+
+#include "safeplan/error.hpp"
+#include "safeplan/sim/renderer.hpp"
+
+namespace safeplan::sim {
+namespace {
+
+// libpng reports errors by longjmp: nothing with a destructor lives in this frame.
+bool writeRgb(std::FILE* file, const std::uint8_t* rgb, int width, int height) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, info ? &info : nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  // Fast compression: frames are written at video rates; size matters less.
+  png_set_compression_level(png, 1);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(rgb + static_cast<std::size_t>(y) * static_cast<std::size_t>(width) * 3));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& image) {
+  namespace fs = std::filesystem;
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  for (std::size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
+    rgb[j] = image.rgba[i];
+    rgb[j + 1] = image.rgba[i + 1];
+    rgb[j + 2] = image.rgba[i + 2];
+  }
+  const fs::path target(path);
+  std::string tmp_name = ".";  // appended piece by piece: GCC 12 -O3 reports a false -Wrestrict otherwise
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = target.parent_path() / tmp_name;
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (!file) throw InputError(path, 0, "", "cannot write the image (does its folder exist?)");
+  const bool ok = writeRgb(file, rgb.data(), image.width, image.height);
+  if (std::fclose(file) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw InputError(path, 0, "", "writing the PNG image failed");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw InputError(path, 0, "", "cannot move the image into place: " + ec.message());
+  }
+}
+
+}  // namespace safeplan::sim
