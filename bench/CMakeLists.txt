@@ -6,3 +6,8 @@ add_executable(bench_distance bench_distance.cpp)
 # links benchmark::benchmark rather than benchmark::benchmark_main.
 target_link_libraries(bench_distance PRIVATE safeplan_scenario benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_distance PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench_sim: the physics harness's real-time factor and rendering rate (issue 5); its own
+# main prints the figures.
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE safeplan_sim benchmark::benchmark safeplan_warnings)
+target_compile_definitions(bench_sim PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
