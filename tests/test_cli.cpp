@@ -12,38 +12,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_support.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-RunResult run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("safeplan-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(SAFEPLAN_CLI) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
-  const int raw = std::system(cmd.c_str());
-  RunResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
+using safeplan::test::expectBadInput;
+using safeplan::test::run;
 
 const std::string kNeutral = "right_s0=0,right_s1=-0.55,right_e0=0,right_e1=0.75,right_w0=0,right_w1=1.26,right_w2=0";
 
@@ -151,16 +127,6 @@ TEST(Cli, AwarenessGridWritesOneColumnPerPersonAndTheWorst) {
   }
   EXPECT_EQ(rows, nlohmann::json::parse(r.out)["points"].get<std::size_t>());
   fs::remove(out);
-}
-
-// Bad input: status 2, a single line on stderr naming the file and what is wrong.
-void expectBadInput(const std::string& args, const std::string& names_file, const std::string& says) {
-  const auto r = run(args);
-  EXPECT_EQ(r.status, 2) << args;
-  EXPECT_TRUE(r.out.empty()) << "partial output on error: " << r.out;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(names_file), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
 }
 
 TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
