@@ -178,6 +178,14 @@ struct DistanceEngine::Impl {
   std::vector<Eigen::Vector3d> slot_bound_centre;  // sphere enclosing a slot's spheres, link frame
   std::vector<double> slot_bound_radius;
   std::vector<ObstacleKernel> kernels;
+  // Self pairs with one link that does not move with the group: that link's primitives as
+  // obstacle kernels (root frame, at the reference configuration), so that the moving
+  // link's spheres give a cheap lower bound on the pair's distance. Pair p owns
+  // static_kernels[static_begin[p], static_begin[p + 1]) and moves slot static_slot[p]
+  // (-1 when both links move or neither does).
+  std::vector<ObstacleKernel> static_kernels;
+  std::vector<std::size_t> static_begin;
+  std::vector<int> static_slot;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
   struct Primitive {
@@ -194,6 +202,9 @@ struct DistanceEngine::Impl {
 struct DistanceWorkspace::Data {
   std::vector<double> wx, wy, wz;
   std::vector<double> group_key, group_distance;  // per group, for the current obstacle
+  // placed_version[slot]: the kinematics version the slot's spheres in wx/wy/wz were placed
+  // at (0: placed at some other pose).
+  std::vector<std::uint64_t> placed_version;
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
   std::vector<fcl::CollisionObjectd> obstacles;
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
@@ -267,6 +278,23 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   im.slot_group_begin.push_back(im.group_count);
   im.group_begin.push_back(im.lx.size());
   while (im.group_radius.size() % 4 != 0) im.group_radius.push_back(0.0);
+  {
+    GroupKinematics reference(model, group, options_.reference);
+    for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+      im.static_begin.push_back(im.static_kernels.size());
+      const auto [sa, sb] = self_pair_slots_[p];
+      const int fixed_link = sa >= 0 && sb < 0 ? self_pairs_[p].second : (sb >= 0 && sa < 0 ? self_pairs_[p].first : -1);
+      im.static_slot.push_back(fixed_link < 0 ? -1 : (sa >= 0 ? sa : sb));
+      if (fixed_link < 0) continue;
+      for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(fixed_link)].collisions) {
+        Obstacle o;
+        o.shape = prim.shape;
+        o.root_T_obstacle = reference.rootTLink(fixed_link) * prim.link_T_shape;
+        im.static_kernels.push_back(makeKernel(o));
+      }
+    }
+    im.static_begin.push_back(im.static_kernels.size());
+  }
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
@@ -297,6 +325,7 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->wx.resize(im.lx.size());
   data_->wy.resize(im.lx.size());
   data_->wz.resize(im.lx.size());
+  data_->placed_version.assign(engine.linkSlots().size(), 0);
   data_->group_key.assign(im.group_radius.size(), 0.0);
   data_->group_distance.assign(im.group_radius.size(), 0.0);
   data_->primitives.reserve(im.primitives.size());
@@ -407,7 +436,10 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.pair_distance.resize(n_slots * n_obs);
 
   if (model == DistanceModel::Spheres) {
-    for (std::size_t s = 0; s < n_slots; ++s) placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
+      d.placed_version[s] = fk.version();
+    }
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
       switch (k.type) {
@@ -475,6 +507,28 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   fk.setConfiguration(q);
   DistanceWorkspace::Data& d = ws.data();
   const auto [a, b] = self_pairs_[pair];
+  if (const int slot = im.static_slot[pair]; slot >= 0) {
+    // One link is fixed (torso, pedestal, head, the other arm at its reference): the
+    // moving link's spheres enclose it, so their distance to the fixed primitives is a lower
+    // bound on the pair's distance, cheaper than FCL. Only when it cannot prove the pair
+    // apart does FCL decide below.
+    const auto s = static_cast<std::size_t>(slot);
+    if (d.placed_version[s] != fk.version()) {  // a slot's fixed partners share one placement
+      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
+      d.placed_version[s] = fk.version();
+    }
+    double bound = kInf;
+    for (std::size_t k = im.static_begin[pair]; k < im.static_begin[pair + 1]; ++k) {
+      const ObstacleKernel& kernel = im.static_kernels[k];
+      switch (kernel.type) {
+        case ShapeType::Box: bound = std::min(bound, slotDistance<BoxKey>(im, s, kernel, d)); break;
+        case ShapeType::Sphere: bound = std::min(bound, slotDistance<SphereKey>(im, s, kernel, d)); break;
+        case ShapeType::Cylinder: bound = std::min(bound, slotDistance<CylinderKey>(im, s, kernel, d)); break;
+        case ShapeType::Capsule: bound = std::min(bound, slotDistance<CapsuleKey>(im, s, kernel, d)); break;
+      }
+    }
+    if (bound > 0.0) return bound;
+  }
   if (group_.moves(a)) placePrimitives(im, fk, d, a);  // static links stay where the workspace put them
   if (group_.moves(b)) placePrimitives(im, fk, d, b);
   double bound = kInf;
@@ -526,6 +580,7 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   DistanceWorkspace::Data& d = ws.data();
   if (model == DistanceModel::Spheres) {
     placeSpheres(im, root_T_link, slot, d);
+    d.placed_version[slot] = 0;  // a pose given by the caller, not the kinematics'
     const ObstacleKernel& k = im.kernels[obstacle];
     switch (k.type) {
       case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);

@@ -25,6 +25,7 @@ void GroupKinematics::setConfiguration(const double* q) {
   if (same) return;
   for (std::size_t i = 0; i < joints.size(); ++i) joint_values_[joints[i]] = q[i];
   valid_ = true;
+  ++version_;
   const auto& links = model_.links();
   for (int li : group_.movingLinks()) {
     const Link& link = links[static_cast<std::size_t>(li)];

@@ -114,9 +114,11 @@ class DistanceEngine {
   double motionBound(std::size_t slot, const double* qa, const double* qb) const;
 
   /// A lower bound on the distance of checked self pair `pair` (selfCollisionPairs() index)
-  /// at q: the FCL signed distance of the two links' primitives when their bounding spheres
-  /// come within `near` [m] of each other, the (smaller) bounding-sphere distance otherwise.
-  /// <= 0 means contact. For the continuous self-collision check.
+  /// at q; <= 0 means contact (decided exactly). For a pair with one link fixed to the base
+  /// (at the reference configuration), the moving link's spheres against the fixed link's
+  /// primitives when that is positive; otherwise, per primitive pair, the bounding-sphere
+  /// distance when it exceeds `near` [m], else the FCL signed distance. For the continuous
+  /// self-collision check.
   double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double near = 0.05) const;
 
   /// Eq. 10 for a self pair: the sum of both links' motion bounds (0 for a link that does

@@ -3,6 +3,7 @@
 // The joints outside the group stay at a reference configuration; the links they carry
 // are computed once. setConfiguration() recomputes only the links that move with the
 // group and never allocates (the hot path of distance and clearance queries).
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -29,6 +30,8 @@ class GroupKinematics {
   const std::vector<Eigen::Isometry3d>& rootTLinks() const { return poses_; }
   const RobotModel& model() const { return model_; }
   const JointGroup& group() const { return group_; }
+  /// Changes whenever the poses change (never 0), for caches of values derived from them.
+  std::uint64_t version() const { return version_; }
 
  private:
   const RobotModel& model_;
@@ -36,6 +39,7 @@ class GroupKinematics {
   Eigen::VectorXd joint_values_;            // all model joints
   std::vector<Eigen::Isometry3d> poses_;    // all links, root frame
   bool valid_ = false;                      // poses_ are those of the group values in joint_values_
+  std::uint64_t version_ = 1;
 };
 
 }  // namespace safeplan
