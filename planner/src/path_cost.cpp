@@ -50,7 +50,7 @@ bool CostEvaluator::stateValid(const double* q, CostWorkspace& ws) const {
   return !engine.selfCollision(q, *d.distance);
 }
 
-SegmentCost CostEvaluator::segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const {
+SegmentCost CostEvaluator::segmentValidity(const double* qa, const double* qb, CostWorkspace& ws) const {
   CostWorkspace::Data& d = ws.data();
   SegmentCost out;
   out.clearance = clearance_.evaluate(qa, qb, *d.clearance);
@@ -60,7 +60,17 @@ SegmentCost CostEvaluator::segmentCost(const double* qa, const double* qb, CostW
     return out;
   }
   out.valid = true;
-  out.cost = Cost::of(out.clearance.weighted_clearance, awareness_.segment(qa, qb, d.kinematics));
+  out.cost = Cost::of(out.clearance.weighted_clearance, 0.0);
+  return out;
+}
+
+double CostEvaluator::segmentAwareness(const double* qa, const double* qb, CostWorkspace& ws) const {
+  return awareness_.segment(qa, qb, ws.data().kinematics);
+}
+
+SegmentCost CostEvaluator::segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const {
+  SegmentCost out = segmentValidity(qa, qb, ws);
+  if (out.valid) out.cost = Cost::of(out.clearance.weighted_clearance, segmentAwareness(qa, qb, ws));
   return out;
 }
 

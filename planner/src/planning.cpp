@@ -94,6 +94,8 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
     if (flag == nullptr) throw std::invalid_argument("disable: unknown feature '" + f + "'");
     *flag = false;
   }
+  s.target_clearance = request.target_clearance;
+  s.target_awareness = request.target_awareness;
   if (s.planner != "birrtstar") s.threads = 1;  // OMPL's planners here are single-threaded
   return s;
 }
@@ -106,6 +108,8 @@ ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr&
     b.threads = s.threads;
     b.seed = s.seed;
     b.max_iterations = s.iterations;
+    b.target_clearance = s.target_clearance;
+    b.target_awareness = s.target_awareness;
     return std::make_shared<omplx::BiRRTStar>(si, b);
   }
   if (s.planner == "rrtconnect") {

@@ -1,5 +1,6 @@
 // safeplan plan SCENARIO [--planner P] [--time S] [--iterations N] [--threads N] [--alpha A1,A2]
-//                        [--seed K] [--disable FEATURE,...] [--range R] --out PLAN.json
+//                        [--seed K] [--disable FEATURE,...] [--range R]
+//                        [--target-clearance M] [--target-awareness RAD] --out PLAN.json
 // Plans the scenario with the named planner and writes PLAN.json (whole or not at all).
 // Exit status: 0 solved, 3 no solution found in time, 2 bad input.
 #include <cmath>
@@ -70,7 +71,7 @@ json sampleJson(const PlanSample& s) {
 Runner addPlan(CLI::App& app) {
   struct Args {
     std::string scenario, out, planner = "birrtstar", alpha, disable;
-    double time = 0.0, range = 0.4;
+    double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0;
     std::uint64_t iterations = 0, seed = 0;
     int threads = -1;
   };
@@ -89,6 +90,10 @@ Runner addPlan(CLI::App& app) {
     return names;
   }());
   cmd->add_option("--range", a->range, "steering step [rad] of the RRT-family planners (default 0.4)");
+  auto* target_c = cmd->add_option("--target-clearance", a->target_clearance,
+                                   "birrtstar: stop once the weighted clearance reaches this [m]");
+  auto* target_a = cmd->add_option("--target-awareness", a->target_awareness,
+                                   "birrtstar: stop once the awareness deviation is at most this [rad]");
   cmd->add_option("--out", a->out, "PLAN.json to write")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
@@ -114,6 +119,11 @@ Runner addPlan(CLI::App& app) {
     }
     if (!(a->range > 0.0)) throw InputError("command line", 0, "--range", "expected a positive joint-space distance [rad]");
     request.range = a->range;
+    if (*target_c) request.target_clearance = a->target_clearance;
+    if (*target_a) {
+      if (!(a->target_awareness >= 0.0)) throw InputError("command line", 0, "--target-awareness", "expected an angle >= 0 [rad]");
+      request.target_awareness = a->target_awareness;
+    }
 
     const PlanOutcome r = plan(scenario, request);
     const PlanSettings& s = r.settings;
@@ -123,7 +133,11 @@ Runner addPlan(CLI::App& app) {
                      {"alpha", {s.alpha_clearance, s.alpha_awareness}},            {"epsilon", s.epsilon},
                      {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
                      {"awareness_resolution", scenario.awareness.resolution}};
-    if (s.planner == "birrtstar") settings["features"] = features;
+    if (s.planner == "birrtstar") {
+      settings["features"] = features;
+      settings["target_clearance"] = s.target_clearance ? json(*s.target_clearance) : json(nullptr);
+      settings["target_awareness"] = s.target_awareness ? json(*s.target_awareness) : json(nullptr);
+    }
     json path = json::array();
     for (const auto& q : r.path) path.push_back(std::vector<double>(q.data(), q.data() + q.size()));
     json timeline = json::array();

@@ -47,6 +47,11 @@ class CostEvaluator {
   bool stateValid(const double* q, CostWorkspace& ws) const;
   /// Eq. 4 for the straight segment qa -> qb.
   SegmentCost segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// The first half of segmentCost(): validity and clearance (Algorithm 4 and the
+  /// self-collision bisection); `cost` holds the weighted clearance and a deviation of 0.
+  SegmentCost segmentValidity(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// The second half: the worst awareness deviation along the segment.
+  double segmentAwareness(const double* qa, const double* qb, CostWorkspace& ws) const;
   /// Eq. 7 along a path of waypoints (each of dof values, group order). A path of one
   /// waypoint has no segment and costs identity().
   PathCost pathCost(const std::vector<Eigen::VectorXd>& waypoints, CostWorkspace& ws) const;

@@ -38,6 +38,9 @@ struct PlanRequest {
   std::optional<std::uint64_t> seed;        ///< unset: the scenario's
   std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name
   double range = 0.4;                       ///< [rad] steering step of every RRT-family planner
+  /// birrtstar: stop once the best solution has at least this weighted clearance [m] and at
+  /// most this deviation [rad] (either may be unset; both unset: no cost target).
+  std::optional<double> target_clearance, target_awareness;
   int goal_configurations = 8;              ///< pose goals: IK solutions to root goal trees at
 };
 
@@ -52,6 +55,7 @@ struct PlanSettings {
   std::uint64_t seed = 1;
   double range = 0.4;
   omplx::BiRRTStarFeatures features;  ///< birrtstar only
+  std::optional<double> target_clearance, target_awareness;  ///< birrtstar only
   std::size_t goal_states = 1;
 };
 

@@ -160,9 +160,12 @@ BiRRTStar::Instance::StepResult BiRRTStar::Instance::steer(Tree& tree, const omp
   } else {
     si_->getStateSpace()->interpolate(nearest->state, target, settings_.range / d, q);
   }
-  const Cost state_cost = objective_.stateCostOf(values(q), *ws_);
+  // Until a first solution the tree's costs decide nothing (§5.1.4: RRT-Connect), so the
+  // state cost waits, like the segments' awareness (completeCosts()).
+  const bool defer = !optimizing();
+  const Cost state_cost = defer ? Cost::identity() : objective_.stateCostOf(values(q), *ws_);
   StepResult result;
-  if (!(state_cost.clearance.layer1 > 0.0)) {
+  if (!defer && !(state_cost.clearance.layer1 > 0.0)) {
     // In contact with an obstacle: no segment to it can be free.
   } else if (may_reject && settings_.features.rejection && cannotImprove(optimisticCost(state_cost))) {
     counters_.add(counters_.rejected);  // §5.1.1
@@ -180,12 +183,14 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
   std::vector<Motion*> neighbours;
   std::vector<SegmentCost> known;
   std::vector<bool> have;
-  if (!optimizing()) {
-    // §5.1.4 anytime: until a first solution, RRT-Connect: the nearest state is the parent.
-    parent_segment = segmentCost(nearest, q);
+  const bool defer = !optimizing();
+  if (defer) {
+    // §5.1.4 anytime: until a first solution, RRT-Connect: the nearest state is the parent,
+    // and only the segment's validity (and clearance) is needed now.
+    counters_.add(counters_.segment_evaluations);
+    parent_segment = objective_.segmentValidityOf(values(nearest->state), values(q), *ws_);
     if (!parent_segment.valid) return nullptr;
     parent = nearest;
-    parent_cost = extend(nearest->cost, parent_segment.cost);
   } else {
     Motion probe;
     probe.state = q;
@@ -244,6 +249,10 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
   parent->children.push_back(m);
   m->segment = parent_segment.cost;
   m->cost = parent_cost;
+  if (defer) {
+    m->pending = true;
+    pending_costs_ = true;
+  }
   tree.nn->add(m);
   counters_.add(counters_.states);
   if (optimizing()) rewire(tree, m, neighbours, known, have);
@@ -321,6 +330,7 @@ void BiRRTStar::Instance::recordConnection(Motion* a, Motion* b) {
   Motion* g = a->start_tree ? b : a;
   connections_.emplace_back(s, g);
   counters_.add(counters_.connections);
+  completeCosts();
   auto solution = solutionThrough(s, g);
   if (solution && (!own_best_ || preferred(solution->cost, own_best_->cost, weights_))) improve(std::move(*solution));
 }
@@ -361,11 +371,36 @@ void BiRRTStar::Instance::improve(BiRRTStarSolution solution) {
   solution.instance = static_cast<int>(index_);
   own_best_ = solution;
   if (!bound_ || preferred(solution.cost, *bound_, weights_)) {
-    bound_ = solution.cost;
+    setBound(solution.cost);
     bias_solution_ = solution;
   }
   board_.offer(std::move(solution));
   if (settings_.features.pruning) prune();
+}
+
+void BiRRTStar::Instance::setBound(const Cost& bound) {
+  bound_ = bound;
+  completeCosts();  // from now on the search optimises: every cost must be known
+}
+
+// The deferred part of the anytime phase: the state costs, the segments' awareness and the
+// path costs of the motions added before a first solution (parents before children).
+void BiRRTStar::Instance::completeCosts() {
+  if (!pending_costs_) return;
+  pending_costs_ = false;
+  for (const auto& owned : motions_) {
+    Motion* m = owned.get();
+    if (!m->pending) continue;
+    m->pending = false;
+    m->state_cost = objective_.stateCostOf(values(m->state), *ws_);
+    if (m->parent != nullptr) {
+      m->segment = Cost::of(m->segment.clearance.layer1,
+                            objective_.segmentAwarenessOf(values(m->parent->state), values(m->state), *ws_));
+    }
+  }
+  for (Tree* t : {&start_tree_, &goal_tree_}) {
+    for (Motion* root : t->roots) propagate(root);
+  }
 }
 
 void BiRRTStar::Instance::pullShared() {
@@ -379,7 +414,7 @@ void BiRRTStar::Instance::pullShared() {
   // §5.1.6: the shared solution's cost bounds this instance's search, and its states are
   // inserted into this instance's trees (the ends are the roots already).
   counters_.add(counters_.shared_received);
-  bound_ = shared->cost;
+  setBound(shared->cost);
   for (std::size_t i = 1; i + 1 < shared->path.size(); ++i) {
     forced_.emplace_back(shared->path[i].data(), shared->path[i].data() + dof_);
   }

@@ -27,6 +27,9 @@ struct BiRRTStar::Instance {
     Cost state_cost;                  ///< Eq. 3: this state alone
     bool start_tree = true;
     bool removed = false;
+    /// Added in the anytime phase (§5.1.4): only the segment's validity and clearance are
+    /// known; its awareness, the state cost and the path cost wait for completeCosts().
+    bool pending = false;
   };
   struct Tree {
     bool start = true;
@@ -73,6 +76,8 @@ struct BiRRTStar::Instance {
   std::optional<BiRRTStarSolution> solutionThrough(Motion* start_side, Motion* goal_side) const;
   void reevaluateConnections();
   void improve(BiRRTStarSolution solution);
+  void completeCosts();
+  void setBound(const Cost& bound);
   void pullShared();
   void prune();
   void removeSubtree(Tree& tree, Motion* m);
@@ -99,6 +104,7 @@ struct BiRRTStar::Instance {
   std::uint64_t seen_version_ = 0;
   std::deque<std::vector<double>> forced_;  // C-Forest: shared states still to insert
   bool rewired_since_reevaluation_ = false;
+  bool pending_costs_ = false;  // some motions are pending
   std::uint64_t iteration_ = 0;
   std::size_t dof_;
 };

@@ -33,6 +33,13 @@ class SafetyObjective : public ompl::base::OptimizationObjective {
   SegmentCost segmentCostOf(const double* qa, const double* qb, CostWorkspace& ws) const {
     return model_->evaluator().segmentCost(qa, qb, ws);
   }
+  /// segmentCostOf() in two halves (path_cost.hpp): validity and clearance, then awareness.
+  SegmentCost segmentValidityOf(const double* qa, const double* qb, CostWorkspace& ws) const {
+    return model_->evaluator().segmentValidity(qa, qb, ws);
+  }
+  double segmentAwarenessOf(const double* qa, const double* qb, CostWorkspace& ws) const {
+    return model_->evaluator().segmentAwareness(qa, qb, ws);
+  }
 
   // --- OMPL's scalar interface (see above) ---
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
