@@ -31,7 +31,16 @@ add_dependencies(test_cli_plan safeplan)
 safeplan_test(test_time_parameterization safeplan_sim)
 safeplan_test(test_sim_world safeplan_sim)
 safeplan_test(test_sim safeplan_sim safeplan_scenario)
-safeplan_test(test_sim_cli nlohmann_json::nlohmann_json)
+# Tests that render with OSMesa: as safeplan_test, with LeakSanitizer told to ignore what Mesa
+# itself keeps allocated (lsan-mesa.supp says what); the suppression applies inside libOSMesa only.
+function(safeplan_render_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE safeplan_planner GTest::gtest_main safeplan_warnings ${ARGN})
+  target_compile_definitions(${name} PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-mesa.supp")
+endfunction()
+safeplan_render_test(test_sim_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sim_cli PRIVATE SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
 add_dependencies(test_sim_cli safeplan)
-safeplan_test(test_render safeplan_sim PNG::PNG)
+safeplan_render_test(test_render safeplan_sim PNG::PNG)

@@ -95,7 +95,7 @@ TEST(Sim, APathThatKeepsClearRecordsNoContact) {
   EXPECT_TRUE(s.contacts.empty()) << s.contacts.front().link << " / " << s.contacts.front().other;
   for (const BalloonSummary& b : s.balloons) EXPECT_LT(b.max_displacement, 1e-4) << b.name;
   EXPECT_GT(s.min_clearance[0].distance, 0.0);
-  EXPECT_TRUE(s.goal_reached == false);  // it came back to the start, which is not the goal
+  EXPECT_FALSE(s.goal_reached);  // it came back to the start, which is not the goal
   EXPECT_LT(s.tracking_rms, 0.01);
 }
 
