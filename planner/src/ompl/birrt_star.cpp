@@ -104,22 +104,18 @@ ompl::base::PlannerStatus BiRRTStar::solve(const ompl::base::PlannerTerminationC
   weights.use_layer2 = settings_.features.layer2;
   board_ = std::make_shared<SolutionBoard>(n, weights, settings_);
   instances_.clear();
-  for (unsigned int i = 0; i < n; ++i) {
-    instances_.push_back(std::make_unique<Instance>(si_, *objective, settings_, i, *board_, starts, goals));
-  }
-  for (ompl::base::State* s : goal_storage) si_->freeState(s);
-  if (instances_.front()->startTree().roots.empty()) return ompl::base::PlannerStatus::INVALID_START;
-  if (instances_.front()->goalTree().roots.empty()) return ompl::base::PlannerStatus::INVALID_GOAL;
+  instances_.resize(n);
 
-  // The instances run in threads; this thread watches the termination condition (OMPL's
-  // condition objects are not meant to be polled from several threads), samples the
-  // timeline and hands improvements to the problem definition.
+  // The instances are built and run in threads (each builds its own workspaces, in
+  // parallel); this thread watches the termination condition (OMPL's condition objects are
+  // not meant to be polled from several threads) and samples the timeline.
   std::atomic<unsigned int> running{n};
   std::vector<std::exception_ptr> errors(n);
   std::vector<std::thread> threads;
   for (unsigned int i = 0; i < n; ++i) {
-    threads.emplace_back([this, i, &running, &errors] {
+    threads.emplace_back([this, i, objective, &starts, &goals, &running, &errors] {
       try {
+        instances_[i] = std::make_unique<Instance>(si_, *objective, settings_, i, *board_, starts, goals);
         instances_[i]->run();
       } catch (...) {
         errors[i] = std::current_exception();
@@ -140,9 +136,13 @@ ompl::base::PlannerStatus BiRRTStar::solve(const ompl::base::PlannerTerminationC
   }
   for (std::thread& t : threads) t.join();
   board_->sample();
+  for (ompl::base::State* s : goal_storage) si_->freeState(s);
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+  // An instance whose roots are invalid returns at once (the same for every instance).
+  if (instances_.front()->startTree().roots.empty()) return ompl::base::PlannerStatus::INVALID_START;
+  if (instances_.front()->goalTree().roots.empty()) return ompl::base::PlannerStatus::INVALID_GOAL;
 
   const auto best = board_->best();
   if (!best) return ompl::base::PlannerStatus::TIMEOUT;
