@@ -120,6 +120,10 @@ struct PhysicsWorld::Impl {
   std::vector<std::vector<Primitive>> link_primitives;  // per URDF link
   std::vector<double> target_q, target_qd;              // per body (index 0 unused)
   std::vector<Eigen::Isometry3d> link_poses;
+  // Scratch of updateLinkPoses(), kept to avoid allocating every physics step.
+  btAlignedObjectArray<btQuaternion> fk_world_to_local;
+  btAlignedObjectArray<btVector3> fk_local_origin;
+  std::vector<Eigen::Isometry3d> body_pose;
 
   // Obstacles (allObstacles order) and how to find their pose.
   struct ObstacleSlot {
@@ -436,13 +440,11 @@ void PhysicsWorld::Impl::updatePeople(double t) {
 }
 
 void PhysicsWorld::Impl::updateLinkPoses() {
-  btAlignedObjectArray<btQuaternion> world_to_local;
-  btAlignedObjectArray<btVector3> local_origin;
-  robot->forwardKinematics(world_to_local, local_origin);
-  robot->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  robot->forwardKinematics(fk_world_to_local, fk_local_origin);
+  robot->updateCollisionObjectWorldTransforms(fk_world_to_local, fk_local_origin);
   const std::size_t n = body_of_link.size();
   link_poses.resize(n);
-  std::vector<Eigen::Isometry3d> body_pose(static_cast<std::size_t>(robot->getNumLinks()) + 1);
+  body_pose.resize(static_cast<std::size_t>(robot->getNumLinks()) + 1);
   body_pose[0] = toEigen(robot->getBaseWorldTransform());
   for (int i = 0; i < robot->getNumLinks(); ++i) body_pose[static_cast<std::size_t>(i) + 1] = toEigen(robot->getLink(i).m_cachedWorldTransform);
   for (std::size_t l = 0; l < n; ++l) link_poses[l] = body_pose[static_cast<std::size_t>(body_of_link[l])] * body_T_link[l];
