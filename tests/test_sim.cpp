@@ -56,7 +56,9 @@ Eigen::VectorXd intoTheNearBalloon(const Scenario& sc) {
 
 TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
   const Scenario& sc = balloons();
-  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}));
+  SimulationOptions options;
+  options.duration = 8.0;  // the 1.2 s plan, then time for the balloon to swing back
+  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}), options);
   sim.run();
   const SimulationSummary s = sim.summary();
   bool touched_balloon = false;
@@ -65,6 +67,8 @@ TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
   ASSERT_EQ(s.balloons.size(), 2u);
   EXPECT_EQ(s.balloons[0].name, "balloon_near");
   EXPECT_GT(s.balloons[0].max_displacement, 0.05);  // pushed well aside, not just grazed
+  EXPECT_LT(s.balloons[0].final_displacement, 0.01);  // and the rod's spring brought it back
+  EXPECT_LT(s.balloons[1].max_displacement, 1e-4);    // the far one was not touched
   EXPECT_LT(s.min_clearance[0].distance, 0.0);      // the measurement saw the overlap too
   // The contact is in the per-step series, at the times the arm was in the balloon.
   std::size_t steps_with_contact = 0;
