@@ -451,12 +451,14 @@ void BiRRTStar::Instance::removeSubtree(Tree& tree, Motion* m) {
   }
 }
 
-void BiRRTStar::Instance::run() {
+void BiRRTStar::Instance::run(const std::function<void()>* watch) {
   if (!hasRoots()) return;
   Tree* a = &start_tree_;
   Tree* b = &goal_tree_;
   ompl::base::State* target = si_->allocState();
-  while (!board_.stopRequested() && board_.takeIteration()) {
+  for (;;) {
+    if (watch != nullptr) (*watch)();
+    if (board_.stopRequested() || !board_.takeIteration()) break;
     ++iteration_;
     counters_.add(counters_.iterations);
     pullShared();

@@ -4,6 +4,7 @@
 // instances meet only through the SolutionBoard.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -44,8 +45,9 @@ struct BiRRTStar::Instance {
   Instance(const Instance&) = delete;
   Instance& operator=(const Instance&) = delete;
 
-  /// The search loop, until the board asks to stop or the budget is spent.
-  void run();
+  /// The search loop, until the board asks to stop or the budget is spent; `watch` (may be
+  /// null) is called before every iteration.
+  void run(const std::function<void()>* watch = nullptr);
   /// Roots that passed the validity check (a run needs at least one of each).
   bool hasRoots() const { return !start_tree_.roots.empty() && !goal_tree_.roots.empty(); }
 

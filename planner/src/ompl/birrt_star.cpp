@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <thread>
 
 #include <ompl/base/PlannerData.h>
@@ -106,13 +107,16 @@ ompl::base::PlannerStatus BiRRTStar::solve(const ompl::base::PlannerTerminationC
   instances_.clear();
   instances_.resize(n);
 
-  // The instances are built and run in threads (each builds its own workspaces, in
-  // parallel); this thread watches the termination condition (OMPL's condition objects are
-  // not meant to be polled from several threads) and samples the timeline.
-  std::atomic<unsigned int> running{n};
+  // Instance 0 runs in this thread, the others in threads of their own (each builds its own
+  // workspaces). This thread also watches the termination condition (OMPL's condition
+  // objects are not meant to be polled from several threads) and samples the timeline:
+  // between instance 0's iterations, then, once instance 0 is done, until the others are.
+  // (Running instance 0 here also spares a single-threaded run a thread and its fresh
+  // allocator arena, which cost about a millisecond before the first solution.)
+  std::atomic<unsigned int> running{n - 1};
   std::vector<std::exception_ptr> errors(n);
   std::vector<std::thread> threads;
-  for (unsigned int i = 0; i < n; ++i) {
+  for (unsigned int i = 1; i < n; ++i) {
     threads.emplace_back([this, i, objective, &starts, &goals, &running, &errors] {
       try {
         instances_[i] = std::make_unique<Instance>(si_, *objective, settings_, i, *board_, starts, goals);
@@ -125,13 +129,23 @@ ompl::base::PlannerStatus BiRRTStar::solve(const ompl::base::PlannerTerminationC
     });
   }
   double next_sample = 0.0;
-  while (running.load(std::memory_order_acquire) > 0) {
+  const std::function<void()> watch = [&] {
     if (ptc()) board_->requestStop();
     const double now = board_->elapsed();
     if (now >= next_sample) {
       board_->sample();
       next_sample = now + settings_.timeline_period;
     }
+  };
+  try {
+    instances_[0] = std::make_unique<Instance>(si_, *objective, settings_, 0, *board_, starts, goals);
+    instances_[0]->run(&watch);
+  } catch (...) {
+    errors[0] = std::current_exception();
+    board_->requestStop();
+  }
+  while (running.load(std::memory_order_acquire) > 0) {
+    watch();
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   for (std::thread& t : threads) t.join();
