@@ -185,6 +185,8 @@ TEST(Sim, APersonWalkingIntoTheArmsWayIsSeenOnTime) {
   }
   ASSERT_GE(seen, 0.0) << "never seen nearer than the threshold";
   EXPECT_NEAR(seen, scripted, 1.0 / options.control_rate) << "scripted " << scripted << " s, seen " << seen << " s";
+  RecordProperty("scripted_s", std::to_string(scripted));
+  RecordProperty("seen_s", std::to_string(seen));
   EXPECT_GT(sim.summary().time_near_humans, 0.0);
 }
 
