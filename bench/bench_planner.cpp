@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include <ompl/util/Console.h>
+
 #include "safeplan/planning.hpp"
 #include "safeplan/scenario.hpp"
 
@@ -108,4 +110,13 @@ BENCHMARK_CAPTURE(BM_Step, segment_self_collision, Part::SelfCollision)->Unit(be
 BENCHMARK_CAPTURE(BM_Step, segment_awareness, Part::Awareness)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, state_cost, Part::StateCost)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, ompl_motion_check, Part::MotionCheck)->Unit(benchmark::kMicrosecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // OMPL's progress messages (and its note that the generator is seeded only once per
+  // process) would bury the figures.
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

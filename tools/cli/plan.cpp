@@ -8,6 +8,8 @@
 #include <memory>
 #include <sstream>
 
+#include <ompl/util/Console.h>
+
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/error.hpp"
@@ -125,6 +127,9 @@ Runner addPlan(CLI::App& app) {
       request.target_awareness = a->target_awareness;
     }
 
+    // OMPL's progress messages on stderr would mix with the tool's own output; warnings and
+    // errors still show.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const PlanOutcome r = plan(scenario, request);
     const PlanSettings& s = r.settings;
     json features = json::object();
