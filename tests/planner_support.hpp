@@ -9,22 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "fcl_support.hpp"
 #include "safeplan/distance_engine.hpp"
 #include "safeplan/planning.hpp"
 #include "safeplan/scenario.hpp"
 #include "test_support.hpp"
 
 namespace safeplan::test {
-
-inline std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const Shape& s) {
-  switch (s.type) {
-    case ShapeType::Box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
-    case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(s.radius);
-    case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(s.radius, s.length);
-  }
-  return nullptr;
-}
 
 /// The first contact found along a path, checked independently of the planner's distance
 /// engine: every link primitive of the group's moving links against every obstacle with

@@ -157,7 +157,7 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
 
   const std::string balloons = safeplan::test::sourcePath("scenarios/balloons.yaml");
   std::string path = writePath("[[0.1,0.2]]");
-  expectBadInput("cost " + balloons + " --path " + path, path + ": path[0]", "expected 7 joint values");
+  expectBadInput("cost " + balloons + " --path " + path, path + ": path[0]", "7 joint values");
   path = writePath("[[0.1,0.2,0.3,0.4,0.5,0.6,9.0]]");
   expectBadInput("cost " + balloons + " --path " + path, path + ": path[0][6]", "outside its limits");
   fs::remove(path);

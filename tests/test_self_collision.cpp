@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "fcl_support.hpp"
 #include "safeplan/distance_engine.hpp"
 #include "safeplan/self_collision.hpp"
 #include "test_support.hpp"
@@ -129,15 +130,7 @@ TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
   const auto ws = engine.makeWorkspace();
   std::mt19937_64 rng(7);
   const auto& links = b.model.links();
-  auto geometry = [](const Shape& s) -> std::shared_ptr<fcl::CollisionGeometryd> {
-    switch (s.type) {
-      case ShapeType::Box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
-      case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(s.radius);
-      case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-      case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(s.radius, s.length);
-    }
-    return nullptr;
-  };
+  const auto geometry = [](const Shape& s) { return test::fclGeometry(s); };
   int collisions = 0;
   constexpr int kSamples = 2000;
   for (int n = 0; n < kSamples; ++n) {
