@@ -4,6 +4,7 @@
 #include <chrono>
 #include <exception>
 #include <functional>
+#include <stdexcept>
 #include <thread>
 
 #include <ompl/base/PlannerData.h>
@@ -18,25 +19,40 @@
 
 namespace safeplan::omplx {
 
+namespace {
+struct FeatureEntry {
+  const char* name;
+  bool BiRRTStarFeatures::*flag;
+};
+// §5.1's heuristics, in the paper's order.
+constexpr FeatureEntry kFeatures[] = {
+    {"rejection", &BiRRTStarFeatures::rejection}, {"fast_estimation", &BiRRTStarFeatures::fast_estimation},
+    {"local_biasing", &BiRRTStarFeatures::local_biasing}, {"anytime", &BiRRTStarFeatures::anytime},
+    {"layer2", &BiRRTStarFeatures::layer2}, {"cforest", &BiRRTStarFeatures::cforest},
+    {"pruning", &BiRRTStarFeatures::pruning}};
+}  // namespace
+
 const std::vector<std::string>& BiRRTStarFeatures::names() {
-  static const std::vector<std::string> n = {"rejection", "fast_estimation", "local_biasing", "anytime",
-                                             "layer2",    "cforest",         "pruning"};
+  static const std::vector<std::string> n = [] {
+    std::vector<std::string> out;
+    for (const FeatureEntry& f : kFeatures) out.emplace_back(f.name);
+    return out;
+  }();
   return n;
 }
 
 bool* BiRRTStarFeatures::flag(const std::string& name) {
-  if (name == "rejection") return &rejection;
-  if (name == "fast_estimation") return &fast_estimation;
-  if (name == "local_biasing") return &local_biasing;
-  if (name == "anytime") return &anytime;
-  if (name == "layer2") return &layer2;
-  if (name == "cforest") return &cforest;
-  if (name == "pruning") return &pruning;
+  for (const FeatureEntry& f : kFeatures) {
+    if (name == f.name) return &(this->*f.flag);
+  }
   return nullptr;
 }
 
 bool BiRRTStarFeatures::value(const std::string& name) const {
-  return *const_cast<BiRRTStarFeatures*>(this)->flag(name);
+  for (const FeatureEntry& f : kFeatures) {
+    if (name == f.name) return this->*f.flag;
+  }
+  throw std::invalid_argument("unknown BiRRTStar feature '" + name + "'");
 }
 
 BiRRTStar::BiRRTStar(const ompl::base::SpaceInformationPtr& si, BiRRTStarSettings settings)

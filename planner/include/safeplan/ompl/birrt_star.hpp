@@ -52,6 +52,7 @@ struct BiRRTStarFeatures {
   static const std::vector<std::string>& names();
   /// The flag of a feature by name; nullptr for an unknown name.
   bool* flag(const std::string& name);
+  /// A feature's value by name; throws std::invalid_argument for an unknown name.
   bool value(const std::string& name) const;
 };
 
