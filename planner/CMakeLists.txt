@@ -1,4 +1,5 @@
 add_library(safeplan_planner
+  src/atomic_file.cpp
   src/awareness.cpp
   src/clearance.cpp
   src/configuration.cpp

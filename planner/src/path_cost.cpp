@@ -24,6 +24,10 @@ CostEvaluator::CostEvaluator(const SegmentClearance& clearance, const SegmentAwa
 std::unique_ptr<CostWorkspace> CostEvaluator::makeWorkspace() const { return std::make_unique<CostWorkspace>(clearance_); }
 
 Cost CostEvaluator::stateCost(const double* q, CostWorkspace& ws) const {
+  return Cost::of(stateClearance(q, ws), awareness_.state(q, ws.data().kinematics));
+}
+
+double CostEvaluator::stateClearance(const double* q, CostWorkspace& ws) const {
   CostWorkspace::Data& d = ws.data();
   const DistanceEngine& engine = clearance_.engine();
   engine.obstacleDistances(q, clearance_.options().model, *d.distance, d.report);
@@ -34,7 +38,7 @@ Cost CostEvaluator::stateCost(const double* q, CostWorkspace& ws) const {
       weighted = std::min(weighted, d.report.distance(s, o) * engine.obstacles()[o].weight);
     }
   }
-  return Cost::of(weighted, awareness_.state(q, d.kinematics));
+  return weighted;
 }
 
 bool CostEvaluator::stateValid(const double* q, CostWorkspace& ws) const {

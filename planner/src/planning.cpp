@@ -172,6 +172,7 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
   if (s.planner != "birrtstar") ompl::RNG::setSeed(s.seed);
 
   const std::shared_ptr<SafetyModel> model = makeSafetyModel(scenario, s.alpha_clearance);
+  out.model = model;
   const JointGroup& group = model->group();
   out.joint_names = group.jointNames();
   auto space = omplx::makeJointSpace(group);

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "safeplan/atomic_file.hpp"
 #include "safeplan/error.hpp"
 
 extern char** environ;
@@ -94,20 +95,17 @@ void FrameRecorder::capture(const Simulation& sim) {
 std::optional<std::string> FrameRecorder::encodeVideo() const {
   if (frames_ == 0 || !onPath("ffmpeg")) return std::nullopt;
   const fs::path video = fs::path(folder_) / "video.mp4";
-  const fs::path tmp = fs::path(folder_) / ".video.tmp.mp4";
+  AtomicFile file(video.string(), "--frames");
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", options_.fps);
   // yuv420p for players everywhere; H.264 wants even sizes, so odd ones are padded by a pixel.
   const int status = runProgram({"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i",
                                  (fs::path(folder_) / "frame_%05d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                 "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", tmp.string()});
+                                 "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", file.path()});
   if (status != 0) {
-    std::remove(tmp.c_str());
     throw InputError(video.string(), 0, "--frames", "ffmpeg failed to encode the frames (status " + std::to_string(status) + ")");
   }
-  std::error_code ec;
-  fs::rename(tmp, video, ec);
-  if (ec) throw InputError(video.string(), 0, "--frames", "cannot move the video into place: " + ec.message());
+  file.commit();
   return video.string();
 }
 

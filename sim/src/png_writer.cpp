@@ -2,11 +2,9 @@
 #include <png.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <vector>
 
-#include <unistd.h>
-
+#include "safeplan/atomic_file.hpp"
 #include "safeplan/error.hpp"
 #include "safeplan/sim/renderer.hpp"
 
@@ -39,32 +37,18 @@ bool writeRgb(std::FILE* file, const std::uint8_t* rgb, int width, int height) {
 }  // namespace
 
 void writePng(const std::string& path, const Image& image) {
-  namespace fs = std::filesystem;
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
   for (std::size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
     rgb[j] = image.rgba[i];
     rgb[j + 1] = image.rgba[i + 1];
     rgb[j + 2] = image.rgba[i + 2];
   }
-  const fs::path target(path);
-  std::string tmp_name = ".";  // appended piece by piece: GCC 12 -O3 reports a false -Wrestrict otherwise
-  tmp_name += target.filename().string();
-  tmp_name += ".tmp";
-  tmp_name += std::to_string(::getpid());
-  const fs::path tmp = target.parent_path() / tmp_name;
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file) throw InputError(path, 0, "", "cannot write the image (does its folder exist?)");
-  const bool ok = writeRgb(file, rgb.data(), image.width, image.height);
-  if (std::fclose(file) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw InputError(path, 0, "", "writing the PNG image failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(path, 0, "", "cannot move the image into place: " + ec.message());
-  }
+  AtomicFile file(path, "");
+  std::FILE* out = std::fopen(file.path().c_str(), "wb");
+  if (!out) throw InputError(path, 0, "", "cannot write the image (does its folder exist?)");
+  const bool ok = writeRgb(out, rgb.data(), image.width, image.height);
+  if (std::fclose(out) != 0 || !ok) throw InputError(path, 0, "", "writing the PNG image failed");
+  file.commit();
 }
 
 }  // namespace safeplan::sim

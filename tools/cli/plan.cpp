@@ -156,7 +156,7 @@ Runner addPlan(CLI::App& app) {
                 {"planning_time", r.planning_time},
                 {"joint_names", r.joint_names},
                 {"path", path},
-                {"cost", r.solved ? pathCostJson(r.cost, makeSafetyModel(scenario, s.alpha_clearance)->engine()) : json(nullptr)},
+                {"cost", r.solved ? pathCostJson(r.cost, r.model->engine()) : json(nullptr)},
                 {"path_length", r.solved ? json(r.path_length) : json(nullptr)},
                 {"timeline", timeline},
                 {"counters", r.counters}};

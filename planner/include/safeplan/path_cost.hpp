@@ -42,6 +42,8 @@ class CostEvaluator {
   /// Eq. 3 for the state q on its own: the smallest wf * distance over the pairs, and the
   /// worst deviation. (Along a tree, Cost(q) is the path cost, pathCost().)
   Cost stateCost(const double* q, CostWorkspace& ws) const;
+  /// The first row of Eq. 3 alone: the smallest wf * distance over the pairs [m].
+  double stateClearance(const double* q, CostWorkspace& ws) const;
   /// True when q is within the joint limits, no link touches an obstacle (distance > 0 in
   /// the clearance's distance model) and no checked self pair is in contact.
   bool stateValid(const double* q, CostWorkspace& ws) const;

@@ -79,6 +79,7 @@ struct PlanOutcome {
   double path_length = 0.0;               ///< joint-space length [rad]
   std::vector<PlanSample> timeline;
   std::map<std::string, std::uint64_t> counters;
+  std::shared_ptr<const SafetyModel> model;  ///< the model the path was planned and scored with
 };
 
 /// The scenario's safety model: obstacles and people's parts, the viewers, epsilon, the

@@ -255,15 +255,14 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
   }
   tree.nn->add(m);
   counters_.add(counters_.states);
-  if (optimizing()) rewire(tree, m, neighbours, known, have);
+  if (optimizing()) rewire(m, neighbours, known, have);
   return m;
 }
 
 // Algorithm 2's second loop: a neighbour whose path through the new state is preferred is
 // re-parented to it, and the costs below it follow (Eq. 7).
-void BiRRTStar::Instance::rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours,
+void BiRRTStar::Instance::rewire(Motion* m, const std::vector<Motion*>& neighbours,
                                  const std::vector<SegmentCost>& known, const std::vector<bool>& have) {
-  (void)tree;
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
     Motion* n = neighbours[i];
     if (n == m->parent || n->parent == nullptr || n->removed) continue;  // roots keep their cost

@@ -70,7 +70,7 @@ struct BiRRTStar::Instance {
   bool cannotImprove(const Cost& optimistic) const;
   StepResult steer(Tree& tree, const ompl::base::State* target, bool may_reject);
   Motion* insert(Tree& tree, ompl::base::State* state, const Cost& state_cost, Motion* nearest);
-  void rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours, const std::vector<SegmentCost>& known,
+  void rewire(Motion* m, const std::vector<Motion*>& neighbours, const std::vector<SegmentCost>& known,
               const std::vector<bool>& have);
   SegmentCost segmentCost(const Motion* a, const ompl::base::State* b);
   void connect(Tree& tree, Motion* target);

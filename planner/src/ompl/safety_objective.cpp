@@ -16,7 +16,7 @@ SafetyObjective::SafetyObjective(const ompl::base::SpaceInformationPtr& si, std:
 
 ompl::base::Cost SafetyObjective::stateCost(const ompl::base::State* s) const {
   auto ws = pool_.lease();
-  return ompl::base::Cost(-stateCostOf(values(s), *ws).clearance.layer1);
+  return ompl::base::Cost(-model_->evaluator().stateClearance(values(s), *ws));
 }
 
 ompl::base::Cost SafetyObjective::motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const {

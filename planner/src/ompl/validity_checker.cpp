@@ -20,7 +20,7 @@ bool SafetyValidityChecker::isValid(const ompl::base::State* state) const {
 
 double SafetyValidityChecker::clearance(const ompl::base::State* state) const {
   auto ws = pool_.lease();
-  return model_->evaluator().stateCost(values(state), *ws).clearance.layer1;
+  return model_->evaluator().stateClearance(values(state), *ws);
 }
 
 }  // namespace safeplan::omplx
