@@ -18,6 +18,8 @@ add_library(safeplan_planner
   src/self_collision.cpp
   src/shapes.cpp
   src/sphere_cover.cpp
+  src/sphere_lanes_avx512.cpp
+  src/sphere_lanes_portable.cpp
   src/yaml_reader.cpp
 )
 target_include_directories(safeplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -26,6 +28,12 @@ target_link_libraries(safeplan_planner
   PRIVATE safeplan_warnings fcl urdfdom::urdfdom_model yaml-cpp tinyxml console_bridge)
 # errno is never read: let the compiler vectorize sqrt in the distance loops.
 target_compile_options(safeplan_planner PRIVATE -fno-math-errno)
+# The obstacle-lane loops: multiply-adds fused (fewer roundings, and within the error bound
+# of distance_engine.cpp either way), and one file built for AVX-512 with a run-time check.
+set_source_files_properties(src/sphere_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/sphere_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mfma;-ffp-contract=fast")
+endif()
 
 # The scenario reader sits above the planner and the human model (humans/ depends on the
 # planner library), so it is a library of its own.

@@ -82,15 +82,16 @@ struct Sampled {
 Sampled sample(const DistanceEngine& engine, DistanceModel model, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
                int n) {
   auto ws = engine.makeWorkspace();
-  DistanceReport r;
   Sampled out;
   for (int i = 0; i <= n; ++i) {
     const Eigen::VectorXd q = qa + (static_cast<double>(i) / n) * (qb - qa);
-    engine.obstacleDistances(q.data(), model, *ws, r);
+    // pairDistance(): the distance model in double precision, which Eq. 12 refers to
+    // (obstacleDistances() may be up to twice its single-precision margin lower).
     for (std::size_t s = 0; s < engine.linkSlots().size(); ++s) {
       for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
-        out.weighted_min = std::min(out.weighted_min, r.distance(s, o) * engine.obstacles()[o].weight);
-        out.raw_min = std::min(out.raw_min, r.distance(s, o));
+        const double d = engine.pairDistance(q.data(), s, o, model, *ws);
+        out.weighted_min = std::min(out.weighted_min, d * engine.obstacles()[o].weight);
+        out.raw_min = std::min(out.raw_min, d);
       }
     }
   }
@@ -360,7 +361,9 @@ TEST(SegmentClearance, RankingByBoundsChangesNothingButTheWork) {
         if (r.collision) continue;
         EXPECT_EQ(r.link_slot, f.link_slot);
         EXPECT_EQ(r.obstacle, f.obstacle);
-        EXPECT_NEAR(r.weighted_clearance, f.weighted_clearance, 1e-12);
+        // Every pair at the ends comes from obstacleDistances(), within twice its
+        // single-precision margin of the double-precision values that ranking uses.
+        EXPECT_NEAR(r.weighted_clearance, f.weighted_clearance, 2.0 * engine.singlePrecisionMargin() + 1e-12);
         ranked_evaluations += r.evaluations;
         full_evaluations += f.evaluations;
       }

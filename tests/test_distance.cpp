@@ -2,7 +2,10 @@
 // the covering tolerance, on random scenes and configurations.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "safeplan/distance_engine.hpp"
 #include "safeplan/self_collision.hpp"
@@ -58,6 +61,71 @@ TEST(DistanceEngine, SphereModelIsConservativeAndWithinToleranceOnRandomScenes) 
   RecordProperty("pairs", static_cast<int>(pairs));
   std::printf("pairs %zu, colliding %zu, within 5 cm %zu, max(fast-exact) %.3g, max(exact-fast) %.4f\n", pairs, colliding,
               near, worst_excess, worst_gap);
+}
+
+// obstacleDistances() computes most Spheres pairs in single precision (sphere_lanes.hpp) and
+// subtracts an error bound; pairDistance() stays in double precision. Both loops (AVX-512
+// where the processor has it, and the portable one) must keep every documented relation,
+// for every shape and for 1 to 37 obstacles (full, partial and packed lane blocks), with
+// an obstacle too far for single precision in some scenes.
+TEST(DistanceEngine, SinglePrecisionLoopStaysWithinItsMarginOfTheDoubleOne) {
+  const Baxter b;
+  std::mt19937_64 rng(77);
+  std::size_t pairs = 0, rechecked = 0;
+  double worst_error_over_margin = 0.0;
+  std::string loops;
+  for (int count = 1; count <= 37; ++count) {
+    std::vector<Obstacle> obstacles = test::randomObstacles(rng, count);
+    if (count % 5 == 0) {  // beyond the reach of the single-precision bound: the double loop
+      Obstacle far;
+      far.name = "far";
+      far.shape = Shape::box(Eigen::Vector3d(1.0, 1.0, 1.0));
+      far.root_T_obstacle.translation() = Eigen::Vector3d(400.0, 0.0, 0.0);
+      obstacles.push_back(far);
+    }
+    for (const bool avx512 : {true, false}) {
+      DistanceEngineOptions options;
+      options.allow_avx512 = avx512;
+      const DistanceEngine engine(b.model, b.right_arm, obstacles, b.exemptions, options);
+      if (count == 1) loops += std::string(" ") + engine.sphereLoopName();
+      const double margin = engine.singlePrecisionMargin();
+      ASSERT_GT(margin, 0.0);
+      ASSERT_LT(margin, 1e-4);
+      const auto ws = engine.makeWorkspace();
+      DistanceReport report;
+      for (int c = 0; c < 60; ++c) {
+        const Eigen::VectorXd q = test::randomConfiguration(b.right_arm, rng);
+        engine.obstacleDistances(q.data(), DistanceModel::Spheres, *ws, report);
+        bool any_contact = false;
+        for (std::size_t s = 0; s < engine.linkSlots().size(); ++s) {
+          for (std::size_t o = 0; o < obstacles.size(); ++o) {
+            const double f = report.distance(s, o);
+            const double d = engine.pairDistance(q.data(), s, o, DistanceModel::Spheres, *ws);
+            ++pairs;
+            any_contact = any_contact || d <= 0.0;
+            ASSERT_LE(f, d + 1e-12) << "count " << count << " configuration " << c;
+            ASSERT_LE(d - f, 2.0 * margin) << "count " << count << " configuration " << c;
+            if (d <= 0.0) {
+              ASSERT_EQ(f, d) << "a contact is measured in double precision: count " << count;
+            }
+            if (f == d) {  // redone in double precision, which only near pairs are
+              if (obstacles[o].name != "far") {
+                ASSERT_LE(d, 3.0 * margin) << "count " << count;
+              }
+              ++rechecked;
+            } else {
+              worst_error_over_margin = std::max(worst_error_over_margin, std::abs(d - (f + margin)) / margin);
+            }
+          }
+        }
+        EXPECT_EQ(report.in_collision, any_contact);
+      }
+    }
+  }
+  EXPECT_GT(rechecked, pairs / 500);  // contacts were exercised
+  EXPECT_LE(worst_error_over_margin, 1.0);
+  std::printf("loops:%s; pairs %zu, redone in double %zu, largest rounding error %.3f of the margin\n", loops.c_str(),
+              pairs, rechecked, worst_error_over_margin);
 }
 
 TEST(DistanceEngine, ReportsTheClosestPairAndPerPairDistances) {

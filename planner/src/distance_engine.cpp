@@ -1,6 +1,7 @@
 #include "safeplan/distance_engine.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #if defined(__AVX__)
@@ -13,6 +14,7 @@
 #include "safeplan/motion_bound.hpp"
 #include "safeplan/sphere_cover.hpp"
 #include "safeplan/sphere_distance.hpp"
+#include "sphere_lanes.hpp"
 
 namespace safeplan {
 
@@ -178,6 +180,38 @@ struct DistanceEngine::Impl {
   std::vector<Eigen::Vector3d> slot_bound_centre;  // sphere enclosing a slot's spheres, link frame
   std::vector<double> slot_bound_radius;
   std::vector<ObstacleKernel> kernels;
+
+  // The same spheres for the obstacle-lane loop of obstacleDistances() (sphere_lanes.hpp):
+  // single precision, link frame, in runs of one radius; the obstacles that loop covers, one
+  // per lane; and the bound on its rounding error (see buildLanes()).
+  struct Lanes {
+    std::vector<float> x, y, z, run_radius, x4, y4, z4;
+    std::vector<std::uint32_t> run_begin, run_begin4, slot_run_begin;
+    std::vector<float> m[9], b[3], p[3];
+    std::vector<lanes::LaneSegment> segments;
+    std::vector<int> lane_obstacle;      // per lane; -1 for padding
+    std::vector<std::size_t> real_lane, real_obstacle;  // the lanes that hold an obstacle, and which
+    std::vector<std::size_t> unlaned;   // obstacles left to the double-precision loop
+    double margin = 0.0;                // [m] |single - double precision result| <= margin
+    lanes::Kernel kernel = nullptr;
+    const char* kernel_name = "double";
+
+    lanes::SphereRuns sphereRuns() const {
+      return {x.data(), y.data(), z.data(), run_begin.data(), x4.data(), y4.data(), z4.data(), run_begin4.data(),
+              run_radius.data(), slot_run_begin.data(),
+              slot_run_begin.empty() ? 0 : slot_run_begin.size() - 1};
+    }
+    lanes::ObstacleLanes obstacleLanes() const {
+      lanes::ObstacleLanes o{};
+      for (int i = 0; i < 9; ++i) o.m[i] = m[i].data();
+      for (int i = 0; i < 3; ++i) o.b[i] = b[i].data(), o.p[i] = p[i].data();
+      o.lanes = lane_obstacle.size();
+      o.segments = segments.data();
+      o.segment_count = segments.size();
+      return o;
+    }
+  } lanes;
+
   // Self pairs with one link that does not move with the group: that link's primitives as
   // obstacle kernels (root frame, at the reference configuration), so that the moving
   // link's spheres give a cheap lower bound on the pair's distance. Pair p owns
@@ -201,6 +235,9 @@ struct DistanceEngine::Impl {
 
 struct DistanceWorkspace::Data {
   std::vector<double> wx, wy, wz;
+  std::vector<lanes::SlotPose> slot_pose;  // per slot, single precision, for the lane loop
+  std::vector<float> lane_out;             // slots x lanes
+  std::vector<std::size_t> recheck;        // pair_distance indices to redo in double precision
   std::vector<double> group_key, group_distance;  // per group, for the current obstacle
   // placed_version[slot]: the kinematics version the slot's spheres in wx/wy/wz were placed
   // at (0: placed at some other pose).
@@ -209,6 +246,113 @@ struct DistanceWorkspace::Data {
   std::vector<fcl::CollisionObjectd> obstacles;
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
 };
+
+namespace {
+// Part of the covering tolerance set aside for the rounding of the single-precision loop.
+double floatAllowance(double tolerance) { return std::min(2e-4, 0.1 * tolerance); }
+
+// The float nearest above v (radii are subtracted: rounding them up keeps results low).
+float roundedUp(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// The rounding error of the obstacle-lane loop (sphere_lanes.hpp), and the margin that
+// obstacleDistances() subtracts from its results so that they stay conservative.
+//
+// With u = 2^-24 (single precision) and lengths in metres, let rho bound |c| for the sphere
+// centres c in their link frames, P bound |p| for the origins of the slots' links in the
+// root frame (any configuration), and, for an obstacle in the lanes, T = |t| its origin and
+// S its bounding radius; L = rho + P + T + S. To first order in u:
+//  - rounding the rotations (entries <= 1) and forming A = m R moves each entry of A by
+//    <= 8u, so A c moves by <= 24u rho per coordinate;
+//  - e = m p + b moves by <= 8u P + 2u T per coordinate, and the three sums of A c + e add
+//    <= 3u L; the centre in the obstacle frame moves by <= sqrt(3) (27 rho + 11 P + 5 T) u,
+//    less than 47u L;
+//  - the distance to the shape is 1-Lipschitz in that point, and its own evaluation (a
+//    difference, squares, a sum, a square root, the radius) adds <= 6u L.
+// So the error is below 53u L. The margin is 128u L + 1e-9 (the 1e-9 for the radii), more
+// than twice the estimate; DistanceEngine tests measure the real differences against the
+// double-precision loop. An obstacle goes into the lanes only while its margin stays within
+// half of floatAllowance(); the rest (obstacles many metres away) keep the double loop.
+constexpr double kUnitRoundoff = 0x1p-24;
+constexpr double kMarginFactor = 128.0;
+
+void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
+                const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
+  auto& ln = im.lanes;
+  // P: along the chain, each joint origin adds at most its offset (rotations keep lengths),
+  // a prismatic joint its travel as well.
+  const auto& links = model.links();
+  std::vector<double> reach(links.size(), 0.0);
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Link& l = links[i];
+    if (l.parent < 0) continue;
+    reach[i] = reach[static_cast<std::size_t>(l.parent)] + l.parent_T_joint.translation().norm();
+    if (l.joint_type == JointType::Prismatic) {
+      const JointLimits& lim = model.joints()[static_cast<std::size_t>(l.joint)].limits;
+      reach[i] += std::max(std::abs(lim.lower), std::abs(lim.upper));
+    }
+  }
+  double p_bound = 0.0;
+  for (int li : link_slots) p_bound = std::max(p_bound, reach[static_cast<std::size_t>(li)]);
+  double rho = 0.0;
+  for (std::size_t i = 0; i < ln.x.size(); ++i) {
+    rho = std::max(rho, std::sqrt(double(ln.x[i]) * ln.x[i] + double(ln.y[i]) * ln.y[i] + double(ln.z[i]) * ln.z[i]));
+  }
+  const double budget = 0.5 * floatAllowance(options.sphere_tolerance);
+  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (rho + p_bound + extent) + 1e-9; };
+
+  double widest = 0.0;  // largest T + S among the obstacles in the lanes
+  const ShapeType order[] = {ShapeType::Box, ShapeType::Sphere, ShapeType::Cylinder, ShapeType::Capsule};
+  const lanes::LaneShape lane_shape[] = {lanes::LaneShape::Box, lanes::LaneShape::Sphere, lanes::LaneShape::Cylinder,
+                                         lanes::LaneShape::Capsule};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t begin = ln.lane_obstacle.size();
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      if (obstacles[o].shape.type != order[k]) continue;
+      const double extent = obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
+      if (!(marginFor(extent) <= budget) || link_slots.empty()) continue;  // also catches an infinite reach
+      widest = std::max(widest, extent);
+      const ObstacleKernel& kernel = im.kernels[o];
+      const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
+      for (int i = 0; i < 9; ++i) ln.m[i].push_back(static_cast<float>(kernel.r[i]));
+      for (int i = 0; i < 3; ++i) {
+        ln.b[i].push_back(static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z())));
+      }
+      ln.p[0].push_back(static_cast<float>(kernel.a));
+      ln.p[1].push_back(static_cast<float>(kernel.b));
+      ln.p[2].push_back(static_cast<float>(kernel.c));
+      ln.lane_obstacle.push_back(static_cast<int>(o));
+    }
+    if (ln.lane_obstacle.size() == begin) continue;
+    const std::size_t used = ln.lane_obstacle.size() - begin;
+    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {  // padding, far away
+      for (int i = 0; i < 9; ++i) ln.m[i].push_back(i % 4 == 0 ? 1.0f : 0.0f);
+      for (int i = 0; i < 3; ++i) ln.b[i].push_back(1.0e6f), ln.p[i].push_back(0.1f);
+      ln.lane_obstacle.push_back(-1);
+    }
+    ln.segments.push_back({lane_shape[k], begin, ln.lane_obstacle.size(), used});
+  }
+  std::vector<bool> laned(obstacles.size(), false);
+  for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
+    const int o = ln.lane_obstacle[lane];
+    if (o < 0) continue;
+    laned[static_cast<std::size_t>(o)] = true;
+    ln.real_lane.push_back(lane);
+    ln.real_obstacle.push_back(static_cast<std::size_t>(o));
+  }
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    if (!laned[o]) ln.unlaned.push_back(o);
+  }
+  ln.margin = marginFor(widest);
+  if (ln.segments.empty()) return;
+  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
+  ln.kernel_name = ln.kernel ? "float-avx512" : "float-portable";
+  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+}
+}  // namespace
 
 DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
                                const std::vector<SelfCollisionExemption>& exemptions, DistanceEngineOptions options)
@@ -234,12 +378,16 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   }
 
   Impl& im = *impl_;
+  // The covers keep a little of the tolerance for the rounding of the single-precision loop
+  // (buildLanes()), so that its results too are at most the tolerance below the exact ones.
+  const double cover_tolerance = options_.sphere_tolerance - floatAllowance(options_.sphere_tolerance);
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
     im.slot_group_begin.push_back(im.group_count);
+    im.lanes.slot_run_begin.push_back(static_cast<std::uint32_t>(im.lanes.run_radius.size()));
     std::vector<LocalSphere> spheres;  // this link's spheres, link frame
     for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(li)].collisions) {
-      for (const LocalSphere& s : coverWithSpheres(prim.shape, options_.sphere_tolerance)) {
+      for (const LocalSphere& s : coverWithSpheres(prim.shape, cover_tolerance)) {
         spheres.push_back({prim.link_T_shape * s.center, s.radius});
       }
     }
@@ -257,6 +405,20 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       std::size_t last = first + 1;
       while (last < spheres.size() && spheres[last].radius - spheres[first].radius <= 1e-12) ++last;
       const double radius = spheres[last - 1].radius;
+      im.lanes.run_begin.push_back(static_cast<std::uint32_t>(im.lanes.x.size()));
+      im.lanes.run_radius.push_back(roundedUp(radius));
+      im.lanes.run_begin4.push_back(static_cast<std::uint32_t>(im.lanes.x4.size()));
+      for (std::size_t i = first; i < last; ++i) {
+        im.lanes.x.push_back(static_cast<float>(spheres[i].center.x()));
+        im.lanes.y.push_back(static_cast<float>(spheres[i].center.y()));
+        im.lanes.z.push_back(static_cast<float>(spheres[i].center.z()));
+      }
+      for (std::size_t i = first; i < first + (last - first + 3) / 4 * 4; ++i) {
+        const Eigen::Vector3d& c = spheres[std::min(i, last - 1)].center;
+        im.lanes.x4.push_back(static_cast<float>(c.x()));
+        im.lanes.y4.push_back(static_cast<float>(c.y()));
+        im.lanes.z4.push_back(static_cast<float>(c.z()));
+      }
       for (std::size_t chunk = first; chunk < last; chunk += kLanes) {
         const std::size_t n = std::min(kLanes, last - chunk);
         const std::size_t lanes = n <= kLanes / 2 ? kLanes / 2 : kLanes;
@@ -277,6 +439,9 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   im.slot_begin.push_back(im.lx.size());
   im.slot_group_begin.push_back(im.group_count);
   im.group_begin.push_back(im.lx.size());
+  im.lanes.run_begin.push_back(static_cast<std::uint32_t>(im.lanes.x.size()));
+  im.lanes.run_begin4.push_back(static_cast<std::uint32_t>(im.lanes.x4.size()));
+  im.lanes.slot_run_begin.push_back(static_cast<std::uint32_t>(im.lanes.run_radius.size()));
   while (im.group_radius.size() % 4 != 0) im.group_radius.push_back(0.0);
   {
     GroupKinematics reference(model, group, options_.reference);
@@ -299,6 +464,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
   }
+  buildLanes(model, link_slots_, obstacles_, options_, im);
   im.link_prim_begin.assign(links.size(), 0);
   im.link_prim_end.assign(links.size(), 0);
   for (std::size_t li = 0; li < links.size(); ++li) {
@@ -314,6 +480,8 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 DistanceEngine::~DistanceEngine() = default;
 
 std::size_t DistanceEngine::sphereCount() const { return impl_->sphere_count; }
+const char* DistanceEngine::sphereLoopName() const { return impl_->lanes.kernel_name; }
+double DistanceEngine::singlePrecisionMargin() const { return impl_->lanes.margin; }
 
 std::unique_ptr<DistanceWorkspace> DistanceEngine::makeWorkspace() const {
   return std::make_unique<DistanceWorkspace>(*this);
@@ -326,6 +494,9 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->wy.resize(im.lx.size());
   data_->wz.resize(im.lx.size());
   data_->placed_version.assign(engine.linkSlots().size(), 0);
+  data_->slot_pose.resize(engine.linkSlots().size());
+  data_->lane_out.resize(engine.linkSlots().size() * im.lanes.lane_obstacle.size());
+  data_->recheck.reserve(engine.linkSlots().size() * engine.obstacles().size());
   data_->group_key.assign(im.group_radius.size(), 0.0);
   data_->group_distance.assign(im.group_radius.size(), 0.0);
   data_->primitives.reserve(im.primitives.size());
@@ -436,11 +607,56 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.pair_distance.resize(n_slots * n_obs);
 
   if (model == DistanceModel::Spheres) {
-    for (std::size_t s = 0; s < n_slots; ++s) {
+    // The double-precision spheres, placed once per configuration and only when needed.
+    auto placeDouble = [&](std::size_t s) {
+      if (d.placed_version[s] == fk.version()) return;
       placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
       d.placed_version[s] = fk.version();
+    };
+    const auto& ln = im.lanes;
+    if (!ln.lane_obstacle.empty()) {
+      // Most pairs: the single-precision obstacle-lane loop, minus its error bound.
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        const Eigen::Isometry3d& pose = fk.rootTLink(link_slots_[s]);
+        lanes::SlotPose& sp = d.slot_pose[s];
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) sp.r[3 * i + j] = static_cast<float>(pose.linear()(i, j));
+          sp.p[i] = static_cast<float>(pose.translation()[i]);
+        }
+      }
+      ln.kernel(ln.sphereRuns(), ln.obstacleLanes(), d.slot_pose.data(), d.lane_out.data());
+      const std::size_t n_lanes = ln.lane_obstacle.size();
+      const std::size_t n_real = ln.real_lane.size();
+      const double apart = 2.0 * ln.margin;  // above: value - margin > 0 in both precisions
+      d.recheck.clear();
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        const float* row = d.lane_out.data() + s * n_lanes;
+        double* dst = report.pair_distance.data() + s * n_obs;
+        for (std::size_t k = 0; k < n_real; ++k) {
+          const double value = static_cast<double>(row[ln.real_lane[k]]);
+          dst[ln.real_obstacle[k]] = value - ln.margin;
+          if (value <= apart) d.recheck.push_back(s * n_obs + ln.real_obstacle[k]);  // capacity reserved
+        }
+      }
+      // Contact or nearly: decided, and the depth measured, in double precision, so that
+      // the collision verdict is exactly that of pairDistance().
+      for (const std::size_t i : d.recheck) {
+        const std::size_t s = i / n_obs;
+        const ObstacleKernel& k = im.kernels[i % n_obs];
+        placeDouble(s);
+        double& out = report.pair_distance[i];
+        switch (k.type) {
+          case ShapeType::Box: out = slotDistance<BoxKey>(im, s, k, d); break;
+          case ShapeType::Sphere: out = slotDistance<SphereKey>(im, s, k, d); break;
+          case ShapeType::Cylinder: out = slotDistance<CylinderKey>(im, s, k, d); break;
+          case ShapeType::Capsule: out = slotDistance<CapsuleKey>(im, s, k, d); break;
+        }
+      }
     }
-    for (std::size_t o = 0; o < n_obs; ++o) {
+    if (!ln.unlaned.empty()) {
+      for (std::size_t s = 0; s < n_slots; ++s) placeDouble(s);
+    }
+    for (const std::size_t o : ln.unlaned) {
       const ObstacleKernel& k = im.kernels[o];
       switch (k.type) {
         case ShapeType::Box: sphereDistances<BoxKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;

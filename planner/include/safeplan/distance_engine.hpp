@@ -32,6 +32,9 @@ const char* distanceModelName(DistanceModel model);
 struct DistanceEngineOptions {
   double sphere_tolerance = 0.01;  ///< [m] covering tolerance of the Spheres model
   Eigen::VectorXd reference;       ///< values of the joints outside the group (empty: 0)
+  /// obstacleDistances() with the Spheres model runs its single-precision loop with
+  /// AVX-512 when the processor has it (false: the portable loop, for comparisons).
+  bool allow_avx512 = true;
 };
 
 /// Result of one query. Distances are signed: <= 0 means contact or penetration.
@@ -74,6 +77,12 @@ class DistanceEngine {
   /// Number of spheres of the Spheres model, over all link slots.
   std::size_t sphereCount() const;
   double sphereTolerance() const { return options_.sphere_tolerance; }
+  /// The loop obstacleDistances() uses for the Spheres model: "float-avx512",
+  /// "float-portable", or "double" when no obstacle qualifies for the single-precision one.
+  const char* sphereLoopName() const;
+  /// [m] The bound on the single-precision loop's rounding error, which obstacleDistances()
+  /// subtracts from its results (0 with the double loop).
+  double singlePrecisionMargin() const;
   /// Values of all robot joints used for the joints outside the group.
   const Eigen::VectorXd& referenceConfiguration() const { return options_.reference; }
 
@@ -86,6 +95,10 @@ class DistanceEngine {
                 DistanceReport& report) const;
 
   /// Link-obstacle distances only (no self-collision). Same guarantees as evaluate().
+  /// With the Spheres model, a pair apart by more than twice singlePrecisionMargin() gets
+  /// the single-precision value minus that margin: at most 2 x the margin below the
+  /// double-precision value of pairDistance(), never above it. Every other pair (contact
+  /// included) gets exactly pairDistance()'s value, so both agree on every collision.
   void obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
                          DistanceReport& report) const;
 
@@ -93,8 +106,8 @@ class DistanceEngine {
   bool selfCollision(const double* q, DistanceWorkspace& ws,
                      std::pair<int, int>* colliding_pair = nullptr) const;
 
-  /// Signed distance of one (link slot, obstacle) pair at q; the same value as the
-  /// corresponding entry of obstacleDistances(). No allocation.
+  /// Signed distance of one (link slot, obstacle) pair at q, in double precision (see
+  /// obstacleDistances() for how its entries relate). No allocation.
   double pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
                       DistanceWorkspace& ws) const;
 

@@ -1,0 +1,53 @@
+// The obstacle-lane sphere loop (sphere_lanes.hpp) built for AVX-512: 16 floats per
+// register, 8 for a remainder. This file alone is compiled with -mavx512f -mavx512vl (32 vector registers for 8 lanes too) (see
+// planner/CMakeLists.txt); it is only called after the processor has been asked whether it
+// runs AVX-512, and it shares no inline code with the rest of the library.
+#include "sphere_lanes.hpp"
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+
+// GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics (their
+// pass-through operand is deliberately undefined); the whole file is this loop.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+namespace {
+using V8 = float __attribute__((vector_size(32)));
+using V16 = float __attribute__((vector_size(64)));
+inline V8 vmin(V8 a, V8 b) { return _mm256_min_ps(a, b); }
+inline V8 vmax(V8 a, V8 b) { return _mm256_max_ps(a, b); }
+inline V8 vabs(V8 a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
+inline V8 vsqrt(V8 a) { return _mm256_sqrt_ps(a); }
+inline V16 vmin(V16 a, V16 b) { return _mm512_min_ps(a, b); }
+inline V16 vmax(V16 a, V16 b) { return _mm512_max_ps(a, b); }
+inline V16 vabs(V16 a) { return _mm512_abs_ps(a); }
+inline V16 vsqrt(V16 a) { return _mm512_sqrt_ps(a); }
+}  // namespace
+
+#define SAFEPLAN_LANES_WIDE 1
+#include "sphere_lanes_kernel.inc"
+
+namespace {
+void avx512Lanes(const safeplan::lanes::SphereRuns& spheres, const safeplan::lanes::ObstacleLanes& obstacles,
+                 const safeplan::lanes::SlotPose* poses, float* out) {
+  allLanes(spheres, obstacles, poses, out);
+}
+}  // namespace
+
+namespace safeplan::lanes {
+Kernel avx512Kernel() {
+  // libgcc's check covers both the processor's flag and the operating system's saving of
+  // the AVX-512 registers.
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") ? &avx512Lanes : nullptr;
+}
+}  // namespace safeplan::lanes
+
+#else
+
+namespace safeplan::lanes {
+Kernel avx512Kernel() { return nullptr; }
+}  // namespace safeplan::lanes
+
+#endif
