@@ -239,6 +239,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     out << "  spheres in the model: " << setup().engine.sphereCount()
         << ", link slots: " << setup().engine.linkSlots().size()
         << ", obstacles: " << setup().engine.obstacles().size() << "\n";
+    out << "  all-pairs sphere loop: " << setup().engine.sphereLoopName() << ", rounding margin "
+        << format("%.2g", setup().engine.singlePrecisionMargin()) << " m\n";
     const double c_spheres = mean(kClearanceSpheresName), c_exact = mean(kClearanceExactName);
     if (c_spheres > 0) out << "  segment clearance, spheres:    " << format("%.3f", c_spheres * 1e6) << " us\n";
     if (c_exact > 0) out << "  segment clearance, exact:      " << format("%.3f", c_exact * 1e6) << " us\n";

@@ -28,6 +28,9 @@ target_link_libraries(safeplan_planner
   PRIVATE safeplan_warnings fcl urdfdom::urdfdom_model yaml-cpp tinyxml console_bridge)
 # errno is never read: let the compiler vectorize sqrt in the distance loops.
 target_compile_options(safeplan_planner PRIVATE -fno-math-errno)
+# The distance loops pass 32-byte vectors between internal inline functions; without AVX
+# (SAFEPLAN_NATIVE=OFF) GCC warns that such an ABI would differ, which no caller can see.
+target_compile_options(safeplan_planner PRIVATE -Wno-psabi)
 # The obstacle-lane loops: multiply-adds fused (fewer roundings, and within the error bound
 # of distance_engine.cpp either way), and one file built for AVX-512 with a run-time check.
 set_source_files_properties(src/sphere_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")

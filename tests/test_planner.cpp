@@ -17,10 +17,14 @@ const std::vector<std::string> kScenarios = {"scenarios/balloons.yaml", "scenari
                                              "scenarios/cluttered.yaml"};
 
 // Sanitized builds run the planners several times slower; the time budgets follow.
+// They look for memory and threading errors, not for statistics, so they also take fewer of
+// the random problems (the plain build runs all 20 and holds the solved counts).
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr double kSlowdown = 3.0;
+constexpr std::uint64_t kRandomProblems = 5;
 #else
 constexpr double kSlowdown = 1.0;
+constexpr std::uint64_t kRandomProblems = 20;
 #endif
 
 // A time budget for the OMPL planners, one thread: 0.25 s (the anytime planners use all of
@@ -51,7 +55,7 @@ TEST_P(EveryPlanner, PathsAreValidUnderAnIndependentDenseCheck) {
   const std::string planner = GetParam();
   std::vector<Scenario> problems;
   for (const std::string& s : kScenarios) problems.push_back(loadScenario(sourcePath(s)));
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) problems.push_back(randomScene(seed));
+  for (std::uint64_t seed = 1; seed <= kRandomProblems; ++seed) problems.push_back(randomScene(seed));
   int solved = 0;
   std::size_t states = 0;
   // BiRRTStar on an iteration budget: the outcome does not depend on the machine's speed

@@ -7,6 +7,9 @@
 //  - Spheres: each link primitive covered by spheres (sphere_cover.hpp) and distances from
 //             the spheres to the exact obstacle shapes. Conservative: never larger than
 //             the exact distance, and smaller by at most the covering tolerance.
+//             obstacleDistances() evaluates most pairs of this model in single precision,
+//             one obstacle per SIMD lane, and subtracts a bound on the rounding; the covers
+//             are built a little inside the tolerance so that this stays within it.
 // The engine is immutable once built and can be shared by threads; all per-query state
 // lives in a DistanceWorkspace (one per thread).
 #include <memory>
