@@ -44,6 +44,7 @@ constexpr std::uint64_t kBoxSeed = 0x5afe0002ULL;
 const char* const kFkName = "BM_ForwardKinematics/right_arm";
 const char* const kSpheresName = "BM_ObstacleDistances/spheres";
 const char* const kExactName = "BM_ObstacleDistances/exact";
+const char* const kSpheresPortableName = "BM_ObstacleDistances/spheres_portable_loop";
 const char* const kClearanceSpheresName = "BM_SegmentClearance/spheres";
 const char* const kClearanceExactName = "BM_SegmentClearance/exact";
 const char* const kClearanceExactAllName = "BM_SegmentClearance/exact_every_pair";
@@ -82,9 +83,12 @@ struct Setup {
   // Coarser coverings of the same geometry, to show what the tolerance costs.
   DistanceEngine engine_2cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.02)};
   DistanceEngine engine_3cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.03)};
-  static DistanceEngineOptions options(double tolerance) {
+  // The portable single-precision loop (what a processor without AVX-512 runs), 1 cm.
+  DistanceEngine engine_portable{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.01, false)};
+  static DistanceEngineOptions options(double tolerance, bool avx512 = true) {
     DistanceEngineOptions o;
     o.sphere_tolerance = tolerance;
+    o.allow_avx512 = avx512;
     return o;
   }
   std::vector<double> ring;  // kRing configurations of group.dof() values, row after row
@@ -206,6 +210,9 @@ void BM_ObstacleDistancesWith(benchmark::State& state, const DistanceEngine& eng
 void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
   BM_ObstacleDistancesWith(state, setup().engine, model);
 }
+void BM_ObstacleDistancesPortable(benchmark::State& state) {
+  BM_ObstacleDistancesWith(state, setup().engine_portable, DistanceModel::Spheres);
+}
 void BM_ObstacleDistancesTolerance(benchmark::State& state, int centimetres) {
   BM_ObstacleDistancesWith(state, centimetres == 2 ? setup().engine_2cm : setup().engine_3cm, DistanceModel::Spheres);
 }
@@ -236,6 +243,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
     if (fk > 0) out << "  forward kinematics, right arm: " << format("%.1f", fk * 1e9) << " ns\n";
     if (spheres > 0) out << "  obstacle distances, spheres:   " << format("%.3f", spheres * 1e6) << " us\n";
     if (exact > 0) out << "  obstacle distances, exact:     " << format("%.3f", exact * 1e6) << " us\n";
+    if (const double portable = mean(kSpheresPortableName); portable > 0) {
+      out << "  obstacle distances, spheres, portable loop (" << setup().engine_portable.sphereLoopName()
+          << "): " << format("%.3f", portable * 1e6) << " us\n";
+    }
     out << "  spheres in the model: " << setup().engine.sphereCount()
         << ", link slots: " << setup().engine.linkSlots().size()
         << ", obstacles: " << setup().engine.obstacles().size() << "\n";
@@ -301,6 +312,7 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kClearanceExactAllName, BM_SegmentClearance, DistanceModel::Exact, false)
       ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kSpheresPortableName, BM_ObstacleDistancesPortable)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
