@@ -22,8 +22,10 @@ target_compile_options(safeplan_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 # Applied to every target alike: Eigen's alignment depends on the instruction set, so mixing
 # translation units built with and without it would break its ABI.
-# AVX-512 stays off: GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512
-# packet code, and the distance loops gain little over AVX2.
+# AVX-512 stays off here: GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512
+# packet code, and Eigen's alignment would change with it. The one loop that gains from it
+# (planner/src/sphere_lanes_avx512.cpp, no Eigen) is built for AVX-512 on its own and
+# chosen at run time.
 if(SAFEPLAN_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
 endif()
