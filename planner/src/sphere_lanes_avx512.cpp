@@ -16,6 +16,12 @@
 namespace {
 using V8 = float __attribute__((vector_size(32)));
 using V16 = float __attribute__((vector_size(64)));
+template <class V>
+inline V splat(float x);
+template <>
+inline V8 splat<V8>(float x) { return _mm256_set1_ps(x); }
+template <>
+inline V16 splat<V16>(float x) { return _mm512_set1_ps(x); }
 inline V8 vmin(V8 a, V8 b) { return _mm256_min_ps(a, b); }
 inline V8 vmax(V8 a, V8 b) { return _mm256_max_ps(a, b); }
 inline V8 vabs(V8 a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }

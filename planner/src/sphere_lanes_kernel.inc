@@ -1,7 +1,8 @@
 // The body of the obstacle-lane sphere loop (sphere_lanes.hpp), included by each kernel
 // translation unit after it has defined, in an unnamed namespace:
 //   - vector types V8 (8 floats) and, optionally, V16 (16 floats), GCC vector extensions;
-//   - vmin, vmax, vabs, vsqrt for each of them, single instructions where the target has them;
+//   - vmin, vmax, vabs, vsqrt and splat<V>(float) (every lane set to the value) for each of
+//     them, single instructions where the target has them;
 //   - SAFEPLAN_LANES_WIDE: 1 when V16 is available.
 // Everything here has internal linkage (see sphere_lanes.hpp for why that matters).
 // No allocation, no call and no virtual dispatch inside the loops: one template per shape.
@@ -58,60 +59,75 @@ struct CylinderLane {
   static V distance(V key, V, V, V) { return vsqrt(key); }
 };
 
+// The obstacles of one block of lanes, loaded once per block.
+template <class V>
+struct BlockObstacles {
+  V m[9], b[3], p[3];
+};
+
+// Link frame straight into the obstacle frame: A = m R and e = m p + b, so that a sphere
+// centre c of the link frame is at A c + e (ae[0..8] = A row-major, ae[9..11] = e). Nine
+// multiply-adds per sphere instead of eighteen.
+template <class V>
+inline void linkToObstacle(const BlockObstacles<V>& o, const safeplan::lanes::SlotPose& pose, V* ae) {
+  const float* r = pose.r;
+  const float* t = pose.p;
+  for (int i = 0; i < 3; ++i) {
+    const V mi0 = o.m[3 * i], mi1 = o.m[3 * i + 1], mi2 = o.m[3 * i + 2];
+    for (int j = 0; j < 3; ++j) ae[3 * i + j] = mi0 * r[j] + mi1 * r[3 + j] + mi2 * r[6 + j];
+    ae[9 + i] = o.b[i] + mi0 * t[0] + mi1 * t[1] + mi2 * t[2];
+  }
+}
+
+template <class V>
+struct Centres {
+  V x, y, z;
+};
+
+// The smallest (centre distance - radius) over the runs [run_first, run_last) of one slot,
+// `step` spheres at a time from run_begin; centre(i) gives the centres of spheres i.. as
+// lanes (one sphere broadcast, or S spheres per obstacle).
+template <class V, class Shape, class Centre>
+inline V slotMinimum(const V* ae, const BlockObstacles<V>& o, const std::uint32_t* run_begin, const float* run_radius,
+                     std::uint32_t run_first, std::uint32_t run_last, std::uint32_t step, Centre centre) {
+  const V a00 = ae[0], a01 = ae[1], a02 = ae[2], a10 = ae[3], a11 = ae[4], a12 = ae[5], a20 = ae[6], a21 = ae[7],
+          a22 = ae[8], e0 = ae[9], e1 = ae[10], e2 = ae[11];
+  const V p0 = o.p[0], p1 = o.p[1], p2 = o.p[2];
+  V best = splat<V>(3.0e38f);
+  for (std::uint32_t run = run_first; run < run_last; ++run) {
+    V key = splat<V>(3.0e38f);
+    for (std::uint32_t i = run_begin[run]; i < run_begin[run + 1]; i += step) {
+      const Centres<V> c = centre(i);
+      // e first: three fused multiply-adds per coordinate.
+      const V lx = e0 + a00 * c.x + a01 * c.y + a02 * c.z;
+      const V ly = e1 + a10 * c.x + a11 * c.y + a12 * c.z;
+      const V lz = e2 + a20 * c.x + a21 * c.y + a22 * c.z;
+      key = vmin(key, Shape::key(lx, ly, lz, p0, p1, p2));
+    }
+    best = vmin(best, Shape::distance(key, p0, p1, p2) - run_radius[run]);
+  }
+  return best;
+}
+
 // Slots per pass of laneBlock(): their transforms are computed first and kept on the stack
 // (12 vectors each), so that the sphere loop holds only one slot's in registers.
 constexpr std::size_t kSlotChunk = 16;
 
-// One block of lanes [lane, lane + width of V) against every slot.
+// One block of lanes [lane, lane + width of V), one obstacle per lane, against every slot.
 template <class V, class Shape>
 inline void laneBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lanes::ObstacleLanes& ob, std::size_t lane,
                       const safeplan::lanes::SlotPose* poses, float* out) {
+  BlockObstacles<V> o;
+  for (int i = 0; i < 9; ++i) o.m[i] = loadLanes<V>(ob.m[i] + lane);
+  for (int i = 0; i < 3; ++i) o.b[i] = loadLanes<V>(ob.b[i] + lane), o.p[i] = loadLanes<V>(ob.p[i] + lane);
+  const auto broadcast = [&sp](std::uint32_t i) { return Centres<V>{splat<V>(sp.x[i]), splat<V>(sp.y[i]), splat<V>(sp.z[i])}; };
   V ae[kSlotChunk][12];
   for (std::size_t first = 0; first < sp.slots; first += kSlotChunk) {
     const std::size_t last = first + kSlotChunk < sp.slots ? first + kSlotChunk : sp.slots;
-    {
-      // Link frame straight into the obstacle frame: A = m R, e = m p + b, so that a centre
-      // c of the link frame is at A c + e. Nine multiply-adds per sphere instead of eighteen.
-      const V m0 = loadLanes<V>(ob.m[0] + lane), m1 = loadLanes<V>(ob.m[1] + lane), m2 = loadLanes<V>(ob.m[2] + lane);
-      const V m3 = loadLanes<V>(ob.m[3] + lane), m4 = loadLanes<V>(ob.m[4] + lane), m5 = loadLanes<V>(ob.m[5] + lane);
-      const V m6 = loadLanes<V>(ob.m[6] + lane), m7 = loadLanes<V>(ob.m[7] + lane), m8 = loadLanes<V>(ob.m[8] + lane);
-      const V b0 = loadLanes<V>(ob.b[0] + lane), b1 = loadLanes<V>(ob.b[1] + lane), b2 = loadLanes<V>(ob.b[2] + lane);
-      for (std::size_t s = first; s < last; ++s) {
-        const float* r = poses[s].r;
-        const float* t = poses[s].p;
-        V* a = ae[s - first];
-        a[0] = m0 * r[0] + m1 * r[3] + m2 * r[6];
-        a[1] = m0 * r[1] + m1 * r[4] + m2 * r[7];
-        a[2] = m0 * r[2] + m1 * r[5] + m2 * r[8];
-        a[3] = m3 * r[0] + m4 * r[3] + m5 * r[6];
-        a[4] = m3 * r[1] + m4 * r[4] + m5 * r[7];
-        a[5] = m3 * r[2] + m4 * r[5] + m5 * r[8];
-        a[6] = m6 * r[0] + m7 * r[3] + m8 * r[6];
-        a[7] = m6 * r[1] + m7 * r[4] + m8 * r[7];
-        a[8] = m6 * r[2] + m7 * r[5] + m8 * r[8];
-        a[9] = m0 * t[0] + m1 * t[1] + m2 * t[2] + b0;
-        a[10] = m3 * t[0] + m4 * t[1] + m5 * t[2] + b1;
-        a[11] = m6 * t[0] + m7 * t[1] + m8 * t[2] + b2;
-      }
-    }
-    const V p0 = loadLanes<V>(ob.p[0] + lane), p1 = loadLanes<V>(ob.p[1] + lane), p2 = loadLanes<V>(ob.p[2] + lane);
+    for (std::size_t s = first; s < last; ++s) linkToObstacle(o, poses[s], ae[s - first]);
     for (std::size_t s = first; s < last; ++s) {
-      const V* a = ae[s - first];
-      const V a00 = a[0], a01 = a[1], a02 = a[2], a10 = a[3], a11 = a[4], a12 = a[5], a20 = a[6], a21 = a[7],
-              a22 = a[8], e0 = a[9], e1 = a[10], e2 = a[11];
-      V best = V{} + 3.0e38f;
-      for (std::uint32_t run = sp.slot_run_begin[s]; run < sp.slot_run_begin[s + 1]; ++run) {
-        V key = V{} + 3.0e38f;
-        for (std::uint32_t i = sp.run_begin[run]; i < sp.run_begin[run + 1]; ++i) {
-          const float x = sp.x[i], y = sp.y[i], z = sp.z[i];
-          // e first: three fused multiply-adds per coordinate.
-          const V lx = e0 + a00 * x + a01 * y + a02 * z;
-          const V ly = e1 + a10 * x + a11 * y + a12 * z;
-          const V lz = e2 + a20 * x + a21 * y + a22 * z;
-          key = vmin(key, Shape::key(lx, ly, lz, p0, p1, p2));
-        }
-        best = vmin(best, Shape::distance(key, p0, p1, p2) - sp.run_radius[run]);
-      }
+      const V best = slotMinimum<V, Shape>(ae[s - first], o, sp.run_begin, sp.run_radius, sp.slot_run_begin[s],
+                                           sp.slot_run_begin[s + 1], 1, broadcast);
       __builtin_memcpy(out + s * ob.lanes + lane, &best, sizeof best);
     }
   }
@@ -156,38 +172,19 @@ inline V16 minOverPhases(V16 v) {  // every lane: the minimum over its obstacle'
 template <int S, class Shape>
 inline void packedBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lanes::ObstacleLanes& ob, std::size_t lane,
                         const safeplan::lanes::SlotPose* poses, float* out) {
-  using V = V16;
   constexpr int K = 16 / S;
-  const V m0 = spreadObstacles<S>(ob.m[0] + lane), m1 = spreadObstacles<S>(ob.m[1] + lane), m2 = spreadObstacles<S>(ob.m[2] + lane);
-  const V m3 = spreadObstacles<S>(ob.m[3] + lane), m4 = spreadObstacles<S>(ob.m[4] + lane), m5 = spreadObstacles<S>(ob.m[5] + lane);
-  const V m6 = spreadObstacles<S>(ob.m[6] + lane), m7 = spreadObstacles<S>(ob.m[7] + lane), m8 = spreadObstacles<S>(ob.m[8] + lane);
-  const V b0 = spreadObstacles<S>(ob.b[0] + lane), b1 = spreadObstacles<S>(ob.b[1] + lane), b2 = spreadObstacles<S>(ob.b[2] + lane);
-  const V p0 = spreadObstacles<S>(ob.p[0] + lane), p1 = spreadObstacles<S>(ob.p[1] + lane), p2 = spreadObstacles<S>(ob.p[2] + lane);
+  BlockObstacles<V16> o;
+  for (int i = 0; i < 9; ++i) o.m[i] = spreadObstacles<S>(ob.m[i] + lane);
+  for (int i = 0; i < 3; ++i) o.b[i] = spreadObstacles<S>(ob.b[i] + lane), o.p[i] = spreadObstacles<S>(ob.p[i] + lane);
+  const auto phases = [&sp](std::uint32_t i) {
+    return Centres<V16>{phaseLoad<S>(sp.x4 + i), phaseLoad<S>(sp.y4 + i), phaseLoad<S>(sp.z4 + i)};
+  };
   for (std::size_t s = 0; s < sp.slots; ++s) {
-    const float* r = poses[s].r;
-    const float* t = poses[s].p;
-    const V a00 = m0 * r[0] + m1 * r[3] + m2 * r[6], a01 = m0 * r[1] + m1 * r[4] + m2 * r[7],
-            a02 = m0 * r[2] + m1 * r[5] + m2 * r[8];
-    const V a10 = m3 * r[0] + m4 * r[3] + m5 * r[6], a11 = m3 * r[1] + m4 * r[4] + m5 * r[7],
-            a12 = m3 * r[2] + m4 * r[5] + m5 * r[8];
-    const V a20 = m6 * r[0] + m7 * r[3] + m8 * r[6], a21 = m6 * r[1] + m7 * r[4] + m8 * r[7],
-            a22 = m6 * r[2] + m7 * r[5] + m8 * r[8];
-    const V e0 = m0 * t[0] + m1 * t[1] + m2 * t[2] + b0;
-    const V e1 = m3 * t[0] + m4 * t[1] + m5 * t[2] + b1;
-    const V e2 = m6 * t[0] + m7 * t[1] + m8 * t[2] + b2;
-    V best = V{} + 3.0e38f;
-    for (std::uint32_t run = sp.slot_run_begin[s]; run < sp.slot_run_begin[s + 1]; ++run) {
-      V key = V{} + 3.0e38f;
-      for (std::uint32_t i = sp.run_begin4[run]; i < sp.run_begin4[run + 1]; i += S) {
-        const V x = phaseLoad<S>(sp.x4 + i), y = phaseLoad<S>(sp.y4 + i), z = phaseLoad<S>(sp.z4 + i);
-        const V lx = e0 + a00 * x + a01 * y + a02 * z;
-        const V ly = e1 + a10 * x + a11 * y + a12 * z;
-        const V lz = e2 + a20 * x + a21 * y + a22 * z;
-        key = vmin(key, Shape::key(lx, ly, lz, p0, p1, p2));
-      }
-      best = vmin(best, Shape::distance(key, p0, p1, p2) - sp.run_radius[run]);
-    }
-    const V folded = minOverPhases<S>(best);
+    V16 ae[12];
+    linkToObstacle(o, poses[s], ae);
+    const V16 best = slotMinimum<V16, Shape>(ae, o, sp.run_begin4, sp.run_radius, sp.slot_run_begin[s],
+                                             sp.slot_run_begin[s + 1], S, phases);
+    const V16 folded = minOverPhases<S>(best);
     float* row = out + s * ob.lanes + lane;
     for (int k = 0; k < K; ++k) row[k] = folded[k * S];
   }
