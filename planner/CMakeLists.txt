@@ -35,7 +35,7 @@ target_compile_options(safeplan_planner PRIVATE -Wno-psabi)
 # of distance_engine.cpp either way), and one file built for AVX-512 with a run-time check.
 set_source_files_properties(src/sphere_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/sphere_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mfma;-ffp-contract=fast")
+  set_source_files_properties(src/sphere_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mfma;-ffp-contract=fast")
 endif()
 
 # The scenario reader sits above the planner and the human model (humans/ depends on the

@@ -1,8 +1,8 @@
 // The body of the obstacle-lane sphere loop (sphere_lanes.hpp), included by each kernel
 // translation unit after it has defined, in an unnamed namespace:
 //   - vector types V8 (8 floats) and, optionally, V16 (16 floats), GCC vector extensions;
-//   - vmin, vmax, vabs, vsqrt and splat<V>(float) (every lane set to the value) for each of
-//     them, single instructions where the target has them;
+//   - vmin, vmax, vabs, vsqrt, vexcess(x, h) = max(|x| - h, 0) for h >= 0, and splat<V>(float)
+//     (every lane set to the value) for each of them, as few instructions as the target allows;
 //   - SAFEPLAN_LANES_WIDE: 1 when V16 is available.
 // Everything here has internal linkage (see sphere_lanes.hpp for why that matters).
 // No allocation, no call and no virtual dispatch inside the loops: one template per shape.
@@ -22,8 +22,7 @@ inline V loadLanes(const float* p) {
 struct BoxLane {
   template <class V>
   static V key(V x, V y, V z, V a, V b, V c) {
-    const V zero = {};
-    const V ox = vmax(vabs(x) - a, zero), oy = vmax(vabs(y) - b, zero), oz = vmax(vabs(z) - c, zero);
+    const V ox = vexcess(x, a), oy = vexcess(y, b), oz = vexcess(z, c);
     return ox * ox + oy * oy + oz * oz;  // squared outside distance; 0 inside
   }
   template <class V>
@@ -52,7 +51,7 @@ struct CylinderLane {
   static V key(V x, V y, V z, V radius, V half_length, V) {
     const V zero = {};
     const V orr = vmax(vsqrt(x * x + y * y) - radius, zero);
-    const V oz = vmax(vabs(z) - half_length, zero);
+    const V oz = vexcess(z, half_length);
     return orr * orr + oz * oz;  // squared outside distance; 0 inside
   }
   template <class V>

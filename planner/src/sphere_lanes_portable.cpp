@@ -30,6 +30,7 @@ inline V8 vsqrt(V8 a) {
   return r;
 }
 #endif
+inline V8 vexcess(V8 x, V8 h) { return vmax(vabs(x) - h, V8{}); }
 }  // namespace
 
 #define SAFEPLAN_LANES_WIDE 0
