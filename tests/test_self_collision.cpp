@@ -80,8 +80,9 @@ TEST(SelfCollision, StandardPosesZeroNeutralUntuckAreFree) {
 
 // Tuck (the shipping pose) folds the arms against the body. The torso boxes of FACTS §2b
 // and the head spheres enclose the real body with centimetres to spare, so the folded arms
-// reach into them; what must hold is that the arms touch nothing else (no arm-arm contact,
-// no pedestal), and that the contacts are those shallow body-proxy overlaps.
+// reach into them (the upper-arm cylinder 2.66 cm into baxter.urdf's own head sphere); what
+// must hold is that the arms touch nothing else (no arm-arm contact, no pedestal), and that
+// the contacts are those shallow body-proxy overlaps.
 TEST(SelfCollision, TuckTouchesOnlyTheEnclosingBodyProxies) {
   const BothArms b;
   const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
