@@ -627,15 +627,19 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       ln.kernel(ln.sphereRuns(), ln.obstacleLanes(), d.slot_pose.data(), d.lane_out.data());
       const std::size_t n_lanes = ln.lane_obstacle.size();
       const std::size_t n_real = ln.real_lane.size();
-      const double apart = 2.0 * ln.margin;  // above: value - margin > 0 in both precisions
+      // Locals, so that the stores below cannot be taken to change them.
+      const double margin = ln.margin;
+      const double apart = 2.0 * margin;  // above: value - margin > 0 in both precisions
+      const std::size_t* lane_of = ln.real_lane.data();
+      const std::size_t* obstacle_of = ln.real_obstacle.data();
       d.recheck.clear();
       for (std::size_t s = 0; s < n_slots; ++s) {
         const float* row = d.lane_out.data() + s * n_lanes;
         double* dst = report.pair_distance.data() + s * n_obs;
         for (std::size_t k = 0; k < n_real; ++k) {
-          const double value = static_cast<double>(row[ln.real_lane[k]]);
-          dst[ln.real_obstacle[k]] = value - ln.margin;
-          if (value <= apart) d.recheck.push_back(s * n_obs + ln.real_obstacle[k]);  // capacity reserved
+          const double value = static_cast<double>(row[lane_of[k]]);
+          dst[obstacle_of[k]] = value - margin;
+          if (value <= apart) d.recheck.push_back(s * n_obs + obstacle_of[k]);  // capacity reserved
         }
       }
       // Contact or nearly: decided, and the depth measured, in double precision, so that
@@ -679,16 +683,22 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
     }
   }
 
-  report.min_distance = kInf;
-  report.closest_link_slot = -1;
-  report.closest_obstacle = -1;
-  for (std::size_t i = 0; i < report.pair_distance.size(); ++i) {
-    if (report.pair_distance[i] < report.min_distance) {
-      report.min_distance = report.pair_distance[i];
-      report.closest_link_slot = static_cast<int>(i / n_obs);
-      report.closest_obstacle = static_cast<int>(i % n_obs);
-    }
+  // The closest pair (the first of equal minima): the minimum with four independent
+  // accumulators, so that the loop does not wait on one chain of comparisons, then its place.
+  const double* pd = report.pair_distance.data();
+  const std::size_t n_pairs = report.pair_distance.size();
+  double m4[4] = {kInf, kInf, kInf, kInf};
+  std::size_t i = 0;
+  for (; i + 4 <= n_pairs; i += 4) {
+    for (int l = 0; l < 4; ++l) m4[l] = pd[i + l] < m4[l] ? pd[i + l] : m4[l];
   }
+  for (; i < n_pairs; ++i) m4[0] = pd[i] < m4[0] ? pd[i] : m4[0];
+  const double best = std::min(std::min(m4[0], m4[1]), std::min(m4[2], m4[3]));
+  std::size_t at = 0;
+  while (at < n_pairs && !(pd[at] < kInf && pd[at] == best)) ++at;  // n_pairs: no finite pair
+  report.min_distance = best;
+  report.closest_link_slot = at < n_pairs ? static_cast<int>(at / n_obs) : -1;
+  report.closest_obstacle = at < n_pairs ? static_cast<int>(at % n_obs) : -1;
   report.in_collision = report.min_distance <= 0.0;
 }
 
