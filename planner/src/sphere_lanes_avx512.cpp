@@ -8,10 +8,12 @@
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__)
 #include <immintrin.h>
 
-// GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics (their
-// pass-through operand is deliberately undefined); the whole file is this loop.
+// GCC 12 reports false -Wmaybe-uninitialized and -Wuninitialized inside its own AVX-512
+// intrinsics (their pass-through operand is deliberately undefined); the whole file is
+// this loop.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
 namespace {

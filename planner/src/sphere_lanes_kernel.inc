@@ -151,10 +151,12 @@ inline V16 phaseLoad<2>(const float* p) {
 }
 
 template <int S>
-inline V16 spreadObstacles(const float* p) {  // lanes j -> p[j / S]
-  V16 v;
-  for (int j = 0; j < 16; ++j) v[j] = p[j / S];
-  return v;
+inline V16 spreadObstacles(const float* p) {  // lanes j -> p[j / S], p[0 .. 16 / S) read
+  static_assert(S == 2 || S == 4);
+  const I16 index = S == 4 ? I16{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3}
+                           : I16{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7};
+  const __m512 loaded = S == 4 ? _mm512_zextps128_ps512(_mm_loadu_ps(p)) : _mm512_zextps256_ps512(_mm256_loadu_ps(p));
+  return _mm512_permutexvar_ps(reinterpret_cast<const __m512i&>(index), loaded);
 }
 
 template <int S>
