@@ -190,7 +190,12 @@ struct DistanceEngine::Impl {
     std::vector<float> m[9], b[3], p[3];
     std::vector<lanes::LaneSegment> segments;
     std::vector<int> lane_obstacle;      // per lane; -1 for padding
-    std::vector<std::size_t> real_lane, real_obstacle;  // the lanes that hold an obstacle, and which
+    // The lanes that hold obstacles, as runs of consecutive lanes holding consecutive
+    // obstacles (one run when the obstacles are all of one shape).
+    struct LaneRun {
+      std::size_t lane, obstacle, count;
+    };
+    std::vector<LaneRun> runs;
     std::vector<std::size_t> unlaned;   // obstacles left to the double-precision loop
     double margin = 0.0;                // [m] |single - double precision result| <= margin
     lanes::Kernel kernel = nullptr;
@@ -340,8 +345,13 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
     const int o = ln.lane_obstacle[lane];
     if (o < 0) continue;
     laned[static_cast<std::size_t>(o)] = true;
-    ln.real_lane.push_back(lane);
-    ln.real_obstacle.push_back(static_cast<std::size_t>(o));
+    const auto obstacle = static_cast<std::size_t>(o);
+    if (!ln.runs.empty() && ln.runs.back().lane + ln.runs.back().count == lane &&
+        ln.runs.back().obstacle + ln.runs.back().count == obstacle) {
+      ++ln.runs.back().count;
+    } else {
+      ln.runs.push_back({lane, obstacle, 1});
+    }
   }
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     if (!laned[o]) ln.unlaned.push_back(o);
@@ -626,20 +636,23 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       }
       ln.kernel(ln.sphereRuns(), ln.obstacleLanes(), d.slot_pose.data(), d.lane_out.data());
       const std::size_t n_lanes = ln.lane_obstacle.size();
-      const std::size_t n_real = ln.real_lane.size();
       // Locals, so that the stores below cannot be taken to change them.
       const double margin = ln.margin;
-      const double apart = 2.0 * margin;  // above: value - margin > 0 in both precisions
-      const std::size_t* lane_of = ln.real_lane.data();
-      const std::size_t* obstacle_of = ln.real_obstacle.data();
+      const float apart = static_cast<float>(2.0 * margin);  // above: value - margin > 0 in both precisions
       d.recheck.clear();
       for (std::size_t s = 0; s < n_slots; ++s) {
-        const float* row = d.lane_out.data() + s * n_lanes;
-        double* dst = report.pair_distance.data() + s * n_obs;
-        for (std::size_t k = 0; k < n_real; ++k) {
-          const double value = static_cast<double>(row[lane_of[k]]);
-          dst[obstacle_of[k]] = value - margin;
-          if (value <= apart) d.recheck.push_back(s * n_obs + obstacle_of[k]);  // capacity reserved
+        for (const auto& run : ln.runs) {
+          const float* from = d.lane_out.data() + s * n_lanes + run.lane;
+          double* to = report.pair_distance.data() + s * n_obs + run.obstacle;
+          bool near = false;
+          for (std::size_t k = 0; k < run.count; ++k) {  // vectorises: no branch, no index
+            to[k] = static_cast<double>(from[k]) - margin;
+            near = near | (from[k] <= apart);
+          }
+          if (!near) continue;
+          for (std::size_t k = 0; k < run.count; ++k) {
+            if (from[k] <= apart) d.recheck.push_back(s * n_obs + run.obstacle + k);  // capacity reserved
+          }
         }
       }
       // Contact or nearly: decided, and the depth measured, in double precision, so that
