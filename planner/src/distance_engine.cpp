@@ -644,12 +644,10 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
         for (const auto& run : ln.runs) {
           const float* from = d.lane_out.data() + s * n_lanes + run.lane;
           double* to = report.pair_distance.data() + s * n_obs + run.obstacle;
-          bool near = false;
-          for (std::size_t k = 0; k < run.count; ++k) {  // vectorises: no branch, no index
-            to[k] = static_cast<double>(from[k]) - margin;
-            near = near | (from[k] <= apart);
-          }
-          if (!near) continue;
+          for (std::size_t k = 0; k < run.count; ++k) to[k] = static_cast<double>(from[k]) - margin;  // vectorises
+          unsigned near = 0;
+          for (std::size_t k = 0; k < run.count; ++k) near |= from[k] <= apart ? 1u : 0u;  // so does this
+          if (near == 0) continue;
           for (std::size_t k = 0; k < run.count; ++k) {
             if (from[k] <= apart) d.recheck.push_back(s * n_obs + run.obstacle + k);  // capacity reserved
           }
