@@ -38,6 +38,13 @@ class GroupKinematics {
   const JointGroup& group_;
   Eigen::VectorXd joint_values_;            // all model joints
   std::vector<Eigen::Isometry3d> poses_;    // all links, root frame
+  // The moving links in topological order; for a revolute joint about its frame's z axis
+  // (every Baxter joint) setConfiguration() composes the pose by hand (z_axis_revolute).
+  struct Step {
+    int link, parent, joint;
+    bool z_axis_revolute;
+  };
+  std::vector<Step> steps_;
   bool valid_ = false;                      // poses_ are those of the group values in joint_values_
   std::uint64_t version_ = 1;
 };
