@@ -35,7 +35,11 @@ bool moreDangerous(const Entry& a, const Entry& b) {
 }
 
 // std heap functions keep the largest element on top; "largest" here is "most dangerous".
-bool heapLess(const Entry& a, const Entry& b) { return moreDangerous(b, a); }
+// A function object, not a function pointer, so that the heap operations inline it.
+struct HeapLess {
+  bool operator()(const Entry& a, const Entry& b) const { return moreDangerous(b, a); }
+};
+constexpr HeapLess heapLess{};
 
 }  // namespace
 
