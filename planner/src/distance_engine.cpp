@@ -578,6 +578,18 @@ double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const Obst
   return best;
 }
 
+// The same for an obstacle of any shape: the one dispatch on the shape, outside the loops.
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                    const DistanceWorkspace::Data& d) {
+  switch (k.type) {
+    case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
+    case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
+    case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
+    case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
+  }
+  return kInf;
+}
+
 template <class Key>
 void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
                      DistanceWorkspace::Data& d, double* out, std::size_t stride) {
@@ -657,15 +669,8 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       // the collision verdict is exactly that of pairDistance().
       for (const std::size_t i : d.recheck) {
         const std::size_t s = i / n_obs;
-        const ObstacleKernel& k = im.kernels[i % n_obs];
         placeDouble(s);
-        double& out = report.pair_distance[i];
-        switch (k.type) {
-          case ShapeType::Box: out = slotDistance<BoxKey>(im, s, k, d); break;
-          case ShapeType::Sphere: out = slotDistance<SphereKey>(im, s, k, d); break;
-          case ShapeType::Cylinder: out = slotDistance<CylinderKey>(im, s, k, d); break;
-          case ShapeType::Capsule: out = slotDistance<CapsuleKey>(im, s, k, d); break;
-        }
+        report.pair_distance[i] = slotDistance(im, s, im.kernels[i % n_obs], d);
       }
     }
     if (!ln.unlaned.empty()) {
@@ -756,13 +761,7 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
     }
     double bound = kInf;
     for (std::size_t k = im.static_begin[pair]; k < im.static_begin[pair + 1]; ++k) {
-      const ObstacleKernel& kernel = im.static_kernels[k];
-      switch (kernel.type) {
-        case ShapeType::Box: bound = std::min(bound, slotDistance<BoxKey>(im, s, kernel, d)); break;
-        case ShapeType::Sphere: bound = std::min(bound, slotDistance<SphereKey>(im, s, kernel, d)); break;
-        case ShapeType::Cylinder: bound = std::min(bound, slotDistance<CylinderKey>(im, s, kernel, d)); break;
-        case ShapeType::Capsule: bound = std::min(bound, slotDistance<CapsuleKey>(im, s, kernel, d)); break;
-      }
+      bound = std::min(bound, slotDistance(im, s, im.static_kernels[k], d));
     }
     if (bound > 0.0) return bound;
   }
@@ -818,14 +817,7 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   if (model == DistanceModel::Spheres) {
     placeSpheres(im, root_T_link, slot, d);
     d.placed_version[slot] = 0;  // a pose given by the caller, not the kinematics'
-    const ObstacleKernel& k = im.kernels[obstacle];
-    switch (k.type) {
-      case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
-      case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
-      case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
-      case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
-    }
-    return kInf;
+    return slotDistance(im, slot, im.kernels[obstacle], d);
   }
   const auto li = static_cast<std::size_t>(link_slots_[slot]);
   double m = kInf;

@@ -18,13 +18,15 @@ GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& grou
   for (int li : group.movingLinks()) {
     const Link& link = model.links()[static_cast<std::size_t>(li)];
     const bool revolute = link.joint_type == JointType::Revolute || link.joint_type == JointType::Continuous;
-    steps_.push_back({li, link.parent, link.joint, revolute && link.axis == Eigen::Vector3d::UnitZ()});
+    steps_.push_back({li, revolute && link.axis == Eigen::Vector3d::UnitZ()});
   }
 }
 
 namespace {
 // root_T_link = root_T_parent * parent_T_joint * Rz(q), on the column-major 4x4 storage:
 // A = R_parent R_joint, then Rz(q) mixes A's first two columns; t = R_parent t_joint + t_parent.
+// The same as RobotModel::parentTLink()'s z-axis case followed by the product, without the
+// temporary transform and the call for each link.
 void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint, double q,
                       Eigen::Isometry3d& root_T_link) {
   const double* p = root_T_parent.matrix().data();
@@ -59,11 +61,13 @@ void GroupKinematics::setConfiguration(const double* q) {
   const auto& links = model_.links();
   for (const Step& step : steps_) {
     const auto li = static_cast<std::size_t>(step.link);
-    const double value = step.joint >= 0 ? joint_values_[step.joint] : 0.0;
+    const Link& link = links[li];
+    const double value = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
+    const Eigen::Isometry3d& root_T_parent = poses_[static_cast<std::size_t>(link.parent)];
     if (step.z_axis_revolute) {
-      composeZRevolute(poses_[static_cast<std::size_t>(step.parent)], links[li].parent_T_joint, value, poses_[li]);
+      composeZRevolute(root_T_parent, link.parent_T_joint, value, poses_[li]);
     } else {
-      poses_[li] = poses_[static_cast<std::size_t>(step.parent)] * model_.parentTLink(step.link, value);
+      poses_[li] = root_T_parent * model_.parentTLink(step.link, value);
     }
   }
 }

@@ -16,19 +16,12 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
+#include "sphere_lanes_v8.inc"
+
 namespace {
-using V8 = float __attribute__((vector_size(32)));
 using V16 = float __attribute__((vector_size(64)));
-template <class V>
-inline V splat(float x);
-template <>
-inline V8 splat<V8>(float x) { return _mm256_set1_ps(x); }
 template <>
 inline V16 splat<V16>(float x) { return _mm512_set1_ps(x); }
-inline V8 vmin(V8 a, V8 b) { return _mm256_min_ps(a, b); }
-inline V8 vmax(V8 a, V8 b) { return _mm256_max_ps(a, b); }
-inline V8 vabs(V8 a) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), a); }
-inline V8 vsqrt(V8 a) { return _mm256_sqrt_ps(a); }
 inline V16 vmin(V16 a, V16 b) { return _mm512_min_ps(a, b); }
 inline V16 vmax(V16 a, V16 b) { return _mm512_max_ps(a, b); }
 inline V16 vabs(V16 a) { return _mm512_abs_ps(a); }

@@ -41,7 +41,7 @@ class GroupKinematics {
   // The moving links in topological order; for a revolute joint about its frame's z axis
   // (every Baxter joint) setConfiguration() composes the pose by hand (z_axis_revolute).
   struct Step {
-    int link, parent, joint;
+    int link;
     bool z_axis_revolute;
   };
   std::vector<Step> steps_;
