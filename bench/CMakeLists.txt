@@ -14,5 +14,5 @@ target_compile_definitions(bench_sim PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOUR
 # bench_planner: what one planner step costs (segment cost and its parts, state cost, the
 # motion check of OMPL's planners) on the balloons scenario.
 add_executable(bench_planner bench_planner.cpp)
-target_link_libraries(bench_planner PRIVATE safeplan_planning benchmark::benchmark safeplan_warnings)
+target_link_libraries(bench_planner PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_planner PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

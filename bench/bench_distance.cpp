@@ -22,15 +22,15 @@
 
 #include <Eigen/Geometry>
 
-#include "safeplan/clearance.hpp"
-#include "safeplan/distance_engine.hpp"
-#include "safeplan/joint_group.hpp"
-#include "safeplan/kinematics.hpp"
-#include "safeplan/obstacle.hpp"
-#include "safeplan/robot_model.hpp"
-#include "safeplan/scenario.hpp"
-#include "safeplan/self_collision.hpp"
-#include "safeplan/shapes.hpp"
+#include "safeplan/safety/clearance.hpp"
+#include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/model/joint_group.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/geometry/obstacle.hpp"
+#include "safeplan/model/robot_model.hpp"
+#include "safeplan/scenario/scenario.hpp"
+#include "safeplan/model/self_collision.hpp"
+#include "safeplan/geometry/shapes.hpp"
 
 namespace {
 

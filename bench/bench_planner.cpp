@@ -13,8 +13,8 @@
 
 #include <ompl/util/Console.h>
 
-#include "safeplan/planning.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/ompl/planning.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "safeplan/scenario.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/renderer.hpp"
 #include "safeplan/sim/simulation.hpp"
 
@@ -31,8 +31,8 @@ const Scenario& scenario() {
   return s;
 }
 
-Plan straightPlan() {
-  Plan p;
+PlanPath straightPlan() {
+  PlanPath p;
   p.source = "bench";
   p.path = {scenario().start, scenario().goal.joints};
   return p;

@@ -9,5 +9,5 @@ add_library(safeplan_humans STATIC
 )
 target_include_directories(safeplan_humans PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(safeplan_humans
-  PUBLIC safeplan_planner
+  PUBLIC safeplan_safety
   PRIVATE safeplan_warnings)

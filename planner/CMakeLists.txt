@@ -1,62 +1,64 @@
-add_library(safeplan_planner
-  src/atomic_file.cpp
-  src/awareness.cpp
-  src/clearance.cpp
-  src/configuration.cpp
-  src/cost.cpp
-  src/distance_engine.cpp
-  src/error.cpp
-  src/inverse_kinematics.cpp
-  src/joint_group.cpp
-  src/kinematics.cpp
-  src/motion_bound.cpp
-  src/path_cost.cpp
-  src/obstacle.cpp
-  src/robot_model.cpp
-  src/safety_model.cpp
-  src/scene.cpp
-  src/self_collision.cpp
-  src/shapes.cpp
-  src/sphere_cover.cpp
-  src/sphere_lanes_avx512.cpp
-  src/sphere_lanes_portable.cpp
-  src/yaml_reader.cpp
-)
-target_include_directories(safeplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(safeplan_planner
-  PUBLIC Eigen3::Eigen
-  PRIVATE safeplan_warnings fcl urdfdom::urdfdom_model yaml-cpp tinyxml console_bridge)
-# errno is never read: let the compiler vectorize sqrt in the distance loops.
-target_compile_options(safeplan_planner PRIVATE -fno-math-errno)
+# The planner library, one folder per layer and one static library per folder, bottom-up:
+#   base -> geometry -> model -> collision -> safety -> (humans/) -> scenario -> ompl
+# A layer links (and its files include) only the layers below it; tools/check-layers checks
+# the include lines and runs as a test. Public headers mirror the folders:
+# planner/include/safeplan/<layer>/.
+
+# safeplan_layer(NAME SOURCES...): the library safeplan_NAME from NAME/SOURCES, with the
+# project's warnings and the public include root.
+function(safeplan_layer name)
+  list(TRANSFORM ARGN PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/${name}/")
+  add_library(safeplan_${name} STATIC ${ARGN})
+  target_include_directories(safeplan_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(safeplan_${name} PRIVATE safeplan_warnings)
+  # errno is never read: let the compiler vectorize sqrt in the distance and cost loops.
+  target_compile_options(safeplan_${name} PRIVATE -fno-math-errno)
+endfunction()
+
+# Errors, atomic output files, the strict YAML reader, workspace pools.
+safeplan_layer(base atomic_file.cpp error.cpp yaml_reader.cpp)
+target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# Shapes and obstacles (pose in the robot's root frame, category, weighting factor).
+safeplan_layer(geometry obstacle.cpp shapes.cpp)
+target_link_libraries(safeplan_geometry PUBLIC safeplan_base)
+
+# The robot: URDF model, joint groups, forward and inverse kinematics, configurations,
+# self-collision exemptions.
+safeplan_layer(model configuration.cpp inverse_kinematics.cpp joint_group.cpp kinematics.cpp
+  robot_model.cpp self_collision.cpp)
+target_link_libraries(safeplan_model PUBLIC safeplan_geometry
+  PRIVATE urdfdom::urdfdom_model tinyxml console_bridge)
+
+# Distances: the distance engine (exact with FCL, or sphere covers), motion bounds, and the
+# single-precision obstacle-lane kernels in collision/lanes/.
+safeplan_layer(collision distance_engine.cpp motion_bound.cpp sphere_cover.cpp
+  lanes/sphere_lanes_avx512.cpp lanes/sphere_lanes_portable.cpp)
+target_link_libraries(safeplan_collision PUBLIC safeplan_model PRIVATE fcl)
 # The distance loops pass 32-byte vectors between internal inline functions; without AVX
 # (SAFEPLAN_NATIVE=OFF) GCC warns that such an ABI would differ, which no caller can see.
-target_compile_options(safeplan_planner PRIVATE -Wno-psabi)
+target_compile_options(safeplan_collision PRIVATE -Wno-psabi)
 # The obstacle-lane loops: multiply-adds fused (fewer roundings, and within the error bound
 # of distance_engine.cpp either way), and one file built for AVX-512 with a run-time check.
-set_source_files_properties(src/sphere_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
+set_source_files_properties(collision/lanes/sphere_lanes_portable.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/sphere_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mfma;-ffp-contract=fast")
+  set_source_files_properties(collision/lanes/sphere_lanes_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mfma;-ffp-contract=fast")
 endif()
 
-# The scenario reader sits above the planner and the human model (humans/ depends on the
-# planner library), so it is a library of its own.
-add_library(safeplan_scenario src/scenario.cpp)
-target_link_libraries(safeplan_scenario
-  PUBLIC safeplan_planner safeplan_humans
-  PRIVATE safeplan_warnings yaml-cpp)
+# The paper's objectives: segment clearance (Algorithm 4), awareness (§4.3), costs (Eq. 2-7),
+# path costs, and the safety model that holds them together.
+safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp path_cost.cpp safety_model.cpp)
+target_link_libraries(safeplan_safety PUBLIC safeplan_collision)
+
+# Scene and scenario files (above humans/, whose people a scenario holds).
+safeplan_layer(scenario scenario.cpp scene.cpp)
+target_link_libraries(safeplan_scenario PUBLIC safeplan_humans)
 
 # Planning: the OMPL glue (joint space, validity checker, motion validator, objective), the
-# paper's BiRRTStar planner, and planning a scenario with it or with OMPL's planners.
-add_library(safeplan_planning
-  src/ompl/birrt_instance.cpp
-  src/ompl/birrt_star.cpp
-  src/ompl/joint_space.cpp
-  src/ompl/motion_validator.cpp
-  src/ompl/safety_objective.cpp
-  src/ompl/solution_board.cpp
-  src/ompl/validity_checker.cpp
-  src/planning.cpp)
-target_include_directories(safeplan_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(safeplan_planning
-  PUBLIC safeplan_scenario ${OMPL_LIBRARIES} Threads::Threads
-  PRIVATE safeplan_warnings)
+# paper's BiRRTStar planner, plan(): a scenario planned with it or with OMPL's planners, and
+# PLAN.json's reader and writer.
+safeplan_layer(ompl birrt_instance.cpp birrt_star.cpp joint_space.cpp motion_validator.cpp
+  plan_file.cpp planning.cpp safety_objective.cpp solution_board.cpp validity_checker.cpp)
+target_include_directories(safeplan_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(safeplan_ompl PUBLIC safeplan_scenario ${OMPL_LIBRARIES} Threads::Threads)

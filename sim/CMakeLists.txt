@@ -4,7 +4,6 @@ add_library(safeplan_sim STATIC
   src/frame_recorder.cpp
   src/measurement.cpp
   src/physics_world.cpp
-  src/plan_file.cpp
   src/png_writer.cpp
   src/renderer.cpp
   src/sim_report.cpp
@@ -13,7 +12,7 @@ add_library(safeplan_sim STATIC
 )
 target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(safeplan_sim
-  PUBLIC safeplan_scenario nlohmann_json::nlohmann_json
+  PUBLIC safeplan_ompl nlohmann_json::nlohmann_json
   PRIVATE safeplan_warnings nlohmann_json::nlohmann_json)
 # Third-party headers are SYSTEM so that their warnings do not fail the project's build.
 target_include_directories(safeplan_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

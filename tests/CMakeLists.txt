@@ -1,46 +1,63 @@
+# The GoogleTest suite, one folder per layer (tests/<layer>/test_<unit>.cpp), each test
+# linked against the layer it tests; helpers shared by several tests are in support/.
 include(GoogleTest)
-function(safeplan_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE safeplan_planner GTest::gtest_main safeplan_warnings ${ARGN})
+
+# safeplan_test(LAYER/NAME LIBRARIES...): the test program NAME from LAYER/NAME.cpp.
+function(safeplan_test path)
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main safeplan_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${SAFEPLAN_TEST_PROPERTIES})
+endfunction()
+# A test of the command-line tool: it runs the built `safeplan` (and reads the scenarios
+# with the library to know what to expect).
+function(safeplan_cli_test path)
+  safeplan_test(${path} safeplan_scenario nlohmann_json::nlohmann_json ${ARGN})
+  get_filename_component(name ${path} NAME)
+  target_compile_definitions(${name} PRIVATE SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
+  add_dependencies(${name} safeplan)
 endfunction()
 
-safeplan_test(test_sphere_cover)
-safeplan_test(test_distance)
-safeplan_test(test_errors)
-safeplan_test(test_self_collision fcl)
-safeplan_test(test_cli nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
-add_dependencies(test_cli safeplan)
-safeplan_test(test_fk_facts)
+safeplan_test(model/test_fk_facts safeplan_model)
 find_package(orocos_kdl REQUIRED)
-safeplan_test(test_fk_kdl ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+safeplan_test(model/test_fk_kdl safeplan_model ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-safeplan_test(test_cost)
-safeplan_test(test_clearance)
-safeplan_test(test_awareness)
-safeplan_test(test_path_cost)
-safeplan_test(test_inverse_kinematics)
-safeplan_test(test_human_model safeplan_humans)
-safeplan_test(test_scenario safeplan_scenario)
-safeplan_test(test_planner safeplan_planning fcl)
-safeplan_test(test_cli_plan nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli_plan PRIVATE SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
-add_dependencies(test_cli_plan safeplan)
-safeplan_test(test_time_parameterization safeplan_sim)
-safeplan_test(test_sim_world safeplan_sim)
-safeplan_test(test_sim safeplan_sim safeplan_scenario)
-# Tests that render with OSMesa: as safeplan_test, with LeakSanitizer told to ignore what Mesa
-# itself keeps allocated (lsan-mesa.supp says what); the suppression applies inside libOSMesa only.
-function(safeplan_render_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE safeplan_planner GTest::gtest_main safeplan_warnings ${ARGN})
-  target_compile_definitions(${name} PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-mesa.supp")
-endfunction()
-safeplan_render_test(test_sim_cli nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sim_cli PRIVATE SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
-add_dependencies(test_sim_cli safeplan)
-safeplan_render_test(test_render safeplan_sim PNG::PNG)
+safeplan_test(model/test_inverse_kinematics safeplan_model)
+
+safeplan_test(collision/test_sphere_cover safeplan_collision)
+safeplan_test(collision/test_distance safeplan_collision)
+safeplan_test(collision/test_self_collision safeplan_collision fcl)
+
+safeplan_test(safety/test_cost safeplan_safety)
+safeplan_test(safety/test_clearance safeplan_safety)
+safeplan_test(safety/test_awareness safeplan_safety)
+safeplan_test(safety/test_path_cost safeplan_safety)
+
+safeplan_test(humans/test_human_model safeplan_humans)
+
+safeplan_test(scenario/test_errors safeplan_scenario)
+safeplan_test(scenario/test_scenario safeplan_scenario)
+
+safeplan_test(ompl/test_planner safeplan_ompl fcl)
+safeplan_test(ompl/test_planning_roots safeplan_ompl)
+
+safeplan_test(sim/test_time_parameterization safeplan_sim)
+safeplan_test(sim/test_sim_world safeplan_sim)
+safeplan_test(sim/test_sim safeplan_sim)
+
+safeplan_cli_test(cli/test_cli)
+safeplan_cli_test(cli/test_cli_plan)
+
+# Tests that render with OSMesa: LeakSanitizer is told to ignore what Mesa itself keeps
+# allocated (support/lsan-mesa.supp says what); the suppression applies inside libOSMesa only.
+set(SAFEPLAN_TEST_PROPERTIES
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
+safeplan_cli_test(cli/test_sim_cli)
+safeplan_test(sim/test_render safeplan_sim PNG::PNG)
+unset(SAFEPLAN_TEST_PROPERTIES)
+
+# The layering itself: no include runs up a layer, no include cycle (tools/check-layers).
+add_test(NAME Layers.IncludesRunDownwardOnly
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check-layers ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,6 @@ add_executable(safeplan
   safeplan_main.cpp
   cli/awareness_grid.cpp
   cli/clearance.cpp
-  cli/common.cpp
   cli/cost.cpp
   cli/distance.cpp
   cli/fk.cpp
@@ -10,7 +9,7 @@ add_executable(safeplan
   cli/render.cpp
   cli/simulate.cpp)
 target_include_directories(safeplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(safeplan PRIVATE safeplan_planning safeplan_scenario CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)
+target_link_libraries(safeplan PRIVATE safeplan_ompl CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)
 # The physics harness's subcommands (simulate, render).
 target_link_libraries(safeplan PRIVATE safeplan_sim)
 # Every subcommand includes CLI11 and nlohmann/json (common.hpp), which were most of each

@@ -8,8 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "safeplan/atomic_file.hpp"
-#include "safeplan/error.hpp"
+#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/error.hpp"
 
 extern char** environ;
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "safeplan/awareness.hpp"
+#include "safeplan/safety/awareness.hpp"
 #include "safeplan/humans/awareness.hpp"
 
 namespace safeplan::sim {

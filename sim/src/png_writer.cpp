@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "safeplan/atomic_file.hpp"
-#include "safeplan/error.hpp"
+#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/error.hpp"
 #include "safeplan/sim/renderer.hpp"
 
 namespace safeplan::sim {

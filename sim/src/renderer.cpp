@@ -9,7 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "safeplan/kinematics.hpp"
+#include "safeplan/model/kinematics.hpp"
 #include "safeplan/sim/physics_world.hpp"
 
 namespace safeplan::sim {

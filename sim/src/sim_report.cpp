@@ -1,5 +1,7 @@
 #include "safeplan/sim/sim_report.hpp"
 
+#include "safeplan/base/json.hpp"
+
 #include <cmath>
 
 namespace safeplan::sim {
@@ -7,7 +9,6 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json vector(const Eigen::VectorXd& v) {
   json a = json::array();
@@ -19,7 +20,7 @@ constexpr const char* kCategories[4] = {"object", "limb", "torso", "head"};
 
 json pairJson(const Simulation& sim, const PairDistance& p) {
   const auto& links = sim.world().scenario().scene.robot->links();
-  json j = {{"distance", number(p.distance)}};
+  json j = {{"distance", finiteOrNull(p.distance)}};
   if (p.link >= 0) j["link"] = links[static_cast<std::size_t>(p.link)].name;
   if (p.obstacle >= 0) j["obstacle"] = sim.world().obstacles()[static_cast<std::size_t>(p.obstacle)].name;
   return j;
@@ -102,8 +103,8 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
     q.push_back(vector(r.q));
     qd.push_back(vector(r.q_desired));
     err.push_back(r.tracking_error);
-    for (std::size_t c = 0; c < 4; ++c) per_category[kCategories[c]].push_back(number(r.measurement.category_min[c].distance));
-    weighted.push_back(number(r.measurement.weighted.distance));
+    for (std::size_t c = 0; c < 4; ++c) per_category[kCategories[c]].push_back(finiteOrNull(r.measurement.category_min[c].distance));
+    weighted.push_back(finiteOrNull(r.measurement.weighted.distance));
     for (std::size_t h = 0; h < people.size(); ++h) awareness[people[h].name()].push_back(r.measurement.awareness[h]);
     for (const ContactRecord& c : r.contacts) {
       contacts.push_back({{"t", c.time}, {"link", c.link}, {"part", c.other}, {"impulse", c.impulse}});

@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "safeplan/error.hpp"
+#include "safeplan/base/error.hpp"
 
 namespace safeplan::sim {
 namespace {
@@ -23,7 +23,7 @@ TrajectoryLimits limitsFor(const JointGroup& group, const SimulationOptions& o) 
   return l;
 }
 
-const Plan& checkedPlan(const Plan& plan, const Scenario& sc) {
+const PlanPath& checkedPlan(const PlanPath& plan, const Scenario& sc) {
   if (plan.path.empty()) throw InputError(plan.source, 0, "path", "expected a non-empty list of waypoints");
   const double off = (plan.path.front() - sc.start).lpNorm<Eigen::Infinity>();
   if (off > 1e-4) {
@@ -35,7 +35,7 @@ const Plan& checkedPlan(const Plan& plan, const Scenario& sc) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario, const Plan& plan, SimulationOptions options)
+Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, SimulationOptions options)
     : scenario_(scenario),
       options_(options),
       trajectory_(checkedPlan(plan, scenario).path, limitsFor(*scenario.scene.group, options)),

@@ -7,9 +7,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/awareness.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/safety/awareness.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::cli {
 
@@ -59,7 +60,7 @@ Runner addAwarenessGrid(CLI::App& app) {
         }
       }
     }
-    writeWhole(a->out, csv.str(), "--out");
+    writeFileAtomically(a->out, csv.str(), "--out");
     std::cout << json{{"out", a->out},
                       {"points", count[0] * count[1] * count[2]},
                       {"people", world.viewers.size()},

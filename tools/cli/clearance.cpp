@@ -5,10 +5,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/clearance.hpp"
-#include "safeplan/configuration.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/safety/clearance.hpp"
+#include "safeplan/model/configuration.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::cli {
 
@@ -53,8 +53,8 @@ Runner addClearance(CLI::App& app) {
                 {"collision", r.collision || !self_free},
                 {"obstacle_collision", r.collision},
                 {"self_collision", !self_free},
-                {"clearance", number(r.clearance)},
-                {"weighted_clearance", number(r.weighted_clearance)},
+                {"clearance", finiteOrNull(r.clearance)},
+                {"weighted_clearance", finiteOrNull(r.weighted_clearance)},
                 {"weight", r.weight},
                 {"link", r.link_slot >= 0
                              ? json(links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(r.link_slot)])].name)

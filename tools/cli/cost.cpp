@@ -6,10 +6,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/path_cost.hpp"
-#include "safeplan/scenario.hpp"
-#include "safeplan/sim/plan_file.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/safety/path_cost.hpp"
+#include "safeplan/scenario/scenario.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 
 namespace safeplan::cli {
 
@@ -30,7 +30,7 @@ Runner addCost(CLI::App& app) {
     const RobotModel& robot = *world.scene.robot;
     const JointGroup& group = *world.scene.group;
     // The same reader as the simulation's (PLAN.json is a PATH.json with more keys).
-    const auto path = sim::readPlanFile(a->path, group).path;
+    const auto path = readPlanFile(a->path, group).path;
     const double epsilon = a->epsilon > 0 ? a->epsilon : (world.scenario ? world.scenario->planner.epsilon : 0.01);
     DistanceEngineOptions options;
     if (world.scenario) options.reference = world.scenario->reference;

@@ -4,9 +4,9 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/configuration.hpp"
-#include "safeplan/distance_engine.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/model/configuration.hpp"
+#include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::cli {
 
@@ -49,7 +49,7 @@ Runner addDistance(CLI::App& app) {
       closest = {{"link", linkName(report.closest_link_slot)},
                  {"obstacle", engine.obstacles()[static_cast<std::size_t>(report.closest_obstacle)].name}};
     }
-    json out = {{"model", distanceModelName(model)}, {"min_distance", number(report.min_distance)},
+    json out = {{"model", distanceModelName(model)}, {"min_distance", finiteOrNull(report.min_distance)},
                 {"closest", closest},                {"pairs", pairs},
                 {"self_collision", report.self_collision}, {"in_collision", report.in_collision}};
     if (report.self_collision) {

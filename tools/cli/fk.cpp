@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/configuration.hpp"
-#include "safeplan/robot_model.hpp"
+#include "safeplan/model/configuration.hpp"
+#include "safeplan/model/robot_model.hpp"
 
 namespace safeplan::cli {
 

@@ -3,8 +3,9 @@
 //                        [--target-clearance M] [--target-awareness RAD] --out PLAN.json
 // Plans the scenario with the named planner and writes PLAN.json (whole or not at all).
 // Exit status: 0 solved, 3 no solution found in time, 2 bad input.
-#include <cmath>
 #include <iostream>
+#include <tuple>
+#include <utility>
 #include <memory>
 #include <sstream>
 
@@ -12,9 +13,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/planning.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/ompl/plan_file.hpp"
+#include "safeplan/ompl/planning.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::cli {
 namespace {
@@ -30,8 +32,8 @@ std::vector<std::string> splitCommas(const std::string& text) {
   return out;
 }
 
-// "A1,A2": both in [0, 1], summing to 1 (paper §4.1).
-double parseAlpha(const std::string& text) {
+// "A1,A2": two numbers (the library checks that they are weights summing to 1, §4.1).
+std::pair<double, double> parseAlpha(const std::string& text) {
   const auto parts = splitCommas(text);
   double a[2] = {0.0, 0.0};
   bool ok = parts.size() == 2;
@@ -42,30 +44,10 @@ double parseAlpha(const std::string& text) {
     } catch (const std::exception&) {
       ok = false;
     }
-    ok = ok && used == parts[i].size() && a[i] >= 0.0 && a[i] <= 1.0;
+    ok = ok && used == parts[i].size();
   }
-  if (!ok || std::abs(a[0] + a[1] - 1.0) > 1e-9) {
-    throw InputError("command line", 0, "--alpha", "expected two weights A1,A2 in [0, 1] that sum to 1, got '" + text + "'");
-  }
-  return a[0];
-}
-
-json sampleJson(const PlanSample& s) {
-  json j = {{"time", s.time}, {"solved", s.solved}};
-  if (s.birrt) {
-    const omplx::ProgressSample& p = *s.birrt;
-    j["improvement"] = p.improvement;
-    j["cost"] = s.solved ? costJson(p.best) : json(nullptr);
-    j["g_score"] = s.solved ? json(p.g_score) : json(nullptr);
-    j["states"] = p.states;
-    j["rewire_tests"] = p.rewire_tests;
-    j["rejected"] = p.rejected;
-    j["pruned"] = p.pruned;
-    j["iterations"] = p.iterations;
-  } else {
-    j["ompl_cost"] = s.solved ? number(s.ompl_cost) : json(nullptr);
-  }
-  return j;
+  if (!ok) throw InputError("command line", 0, "--alpha", "expected two weights A1,A2 (numbers), got '" + text + "'");
+  return {a[0], a[1]};
 }
 
 }  // namespace
@@ -80,7 +62,11 @@ Runner addPlan(CLI::App& app) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "plan a scenario and write PLAN.json");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
-  cmd->add_option("--planner", a->planner, "birrtstar (default) or an OMPL baseline")->check(CLI::IsMember(plannerNames()));
+  cmd->add_option("--planner", a->planner, "birrtstar (default) or an OMPL baseline: " + [] {
+    std::string names;
+    for (const auto& n : plannerNames()) names += (names.empty() ? "" : ",") + n;
+    return names;
+  }());
   auto* time = cmd->add_option("--time", a->time, "planning time [s] (default: the scenario's)");
   cmd->add_option("--iterations", a->iterations, "iteration limit; whichever of time and iterations ends first");
   auto* threads = cmd->add_option("--threads", a->threads, "planner instances (birrtstar; 0: one per core)");
@@ -102,65 +88,22 @@ Runner addPlan(CLI::App& app) {
     const Scenario scenario = loadScenario(a->scenario);
     PlanRequest request;
     request.planner = a->planner;
-    if (*time) {
-      if (!(a->time > 0.0)) throw InputError("command line", 0, "--time", "expected a positive number of seconds");
-      request.time = a->time;
-    }
+    if (*time) request.time = a->time;
     request.iterations = a->iterations;
-    if (*threads) {
-      if (a->threads < 0) throw InputError("command line", 0, "--threads", "expected 0 (one per core) or a positive count");
-      request.threads = static_cast<unsigned int>(a->threads);
-    }
-    if (!a->alpha.empty()) request.alpha_clearance = parseAlpha(a->alpha);
+    if (*threads) request.threads = a->threads;
+    if (!a->alpha.empty()) std::tie(request.alpha_clearance, request.alpha_awareness) = parseAlpha(a->alpha);
     if (*seed) request.seed = a->seed;
     request.disabled = splitCommas(a->disable);
-    for (const std::string& f : request.disabled) {
-      if (omplx::BiRRTStarFeatures{}.flag(f) == nullptr) {
-        throw InputError("command line", 0, "--disable", "unknown feature '" + f + "'");
-      }
-    }
-    if (!(a->range > 0.0)) throw InputError("command line", 0, "--range", "expected a positive joint-space distance [rad]");
     request.range = a->range;
     if (*target_c) request.target_clearance = a->target_clearance;
-    if (*target_a) {
-      if (!(a->target_awareness >= 0.0)) throw InputError("command line", 0, "--target-awareness", "expected an angle >= 0 [rad]");
-      request.target_awareness = a->target_awareness;
-    }
+    if (*target_a) request.target_awareness = a->target_awareness;
 
     // OMPL's progress messages on stderr would mix with the tool's own output; warnings and
     // errors still show.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const PlanOutcome r = plan(scenario, request);
+    writePlanFile(a->out, r, scenario, a->scenario, "--out");
     const PlanSettings& s = r.settings;
-    json features = json::object();
-    for (const std::string& f : omplx::BiRRTStarFeatures::names()) features[f] = s.features.value(f);
-    json settings = {{"time", s.time},         {"iterations", s.iterations},         {"threads", s.threads},
-                     {"alpha", {s.alpha_clearance, s.alpha_awareness}},            {"epsilon", s.epsilon},
-                     {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
-                     {"awareness_resolution", scenario.awareness.resolution}};
-    if (s.planner == "birrtstar") {
-      settings["features"] = features;
-      settings["target_clearance"] = s.target_clearance ? json(*s.target_clearance) : json(nullptr);
-      settings["target_awareness"] = s.target_awareness ? json(*s.target_awareness) : json(nullptr);
-    }
-    json path = json::array();
-    for (const auto& q : r.path) path.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-    json timeline = json::array();
-    for (const PlanSample& p : r.timeline) timeline.push_back(sampleJson(p));
-    json out = {{"scenario", a->scenario},
-                {"planner", s.planner},
-                {"settings", settings},
-                {"seed", s.seed},
-                {"solved", r.solved},
-                {"first_solution_time", r.solved ? json(r.first_solution_time) : json(nullptr)},
-                {"planning_time", r.planning_time},
-                {"joint_names", r.joint_names},
-                {"path", path},
-                {"cost", r.solved ? pathCostJson(r.cost, r.model->engine()) : json(nullptr)},
-                {"path_length", r.solved ? json(r.path_length) : json(nullptr)},
-                {"timeline", timeline},
-                {"counters", r.counters}};
-    writeWhole(a->out, out.dump(1) + "\n", "--out");
     std::cout << s.planner << ": " << (r.solved ? "solved" : "no solution") << " in " << r.planning_time << " s";
     if (r.solved) {
       std::cout << ", first solution " << r.first_solution_time << " s, weighted clearance "

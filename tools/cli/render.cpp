@@ -7,10 +7,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
-#include "safeplan/sim/plan_file.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/sim/renderer.hpp"
 #include "safeplan/sim/simulation.hpp"
 
@@ -34,12 +34,12 @@ Runner addRender(CLI::App& app) {
     if (!*cmd) return -1;
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
-    sim::Plan plan;
+    PlanPath plan;
     if (a->plan.empty()) {
       plan.source = "the scenario's start";
       plan.path = {scenario.start};
     } else {
-      plan = sim::readPlanFile(a->plan, *scenario.scene.group);
+      plan = readPlanFile(a->plan, *scenario.scene.group);
     }
     sim::SimulationOptions options;
     options.duration = a->t;

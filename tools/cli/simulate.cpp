@@ -9,10 +9,11 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/error.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/error.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
-#include "safeplan/sim/plan_file.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/sim/sim_report.hpp"
 #include "safeplan/sim/simulation.hpp"
 
@@ -47,7 +48,7 @@ Runner addSimulate(CLI::App& app) {
     if (!*cmd) return -1;
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
-    const sim::Plan plan = sim::readPlanFile(a->plan, *scenario.scene.group);
+    const PlanPath plan = readPlanFile(a->plan, *scenario.scene.group);
     if (a->control_rate > a->physics_rate) {
       throw InputError("command line", 0, "--control-rate", "must not exceed the physics rate");
     }
@@ -75,7 +76,7 @@ Runner addSimulate(CLI::App& app) {
       report["settings"]["frames"] = {{"folder", a->frames}, {"count", recorder->frames()}, {"fps", a->fps},
                                       {"size", {width, height}}, {"video", video ? json(*video) : json(nullptr)}};
     }
-    writeWhole(a->out, report.dump(1) + "\n", "--out");
+    writeFileAtomically(a->out, report.dump(1) + "\n", "--out");
     json printed = report["summary"];
     if (recorder) printed["frames"] = report["settings"]["frames"];
     std::cout << printed.dump(2) << "\n";

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "safeplan/awareness.hpp"
+#include "safeplan/safety/awareness.hpp"
 #include "safeplan/humans/human_model.hpp"
 
 namespace safeplan::humans {

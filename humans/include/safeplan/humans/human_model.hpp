@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "safeplan/humans/human_parameters.hpp"
-#include "safeplan/obstacle.hpp"
+#include "safeplan/geometry/obstacle.hpp"
 
 namespace safeplan::humans {
 

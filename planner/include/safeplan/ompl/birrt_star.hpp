@@ -35,7 +35,7 @@
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
 
-#include "safeplan/cost.hpp"
+#include "safeplan/safety/cost.hpp"
 
 namespace safeplan::omplx {
 

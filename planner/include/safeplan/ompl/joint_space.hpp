@@ -9,7 +9,7 @@
 #include <ompl/base/State.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include "safeplan/joint_group.hpp"
+#include "safeplan/model/joint_group.hpp"
 
 namespace safeplan::omplx {
 

@@ -10,8 +10,8 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "safeplan/safety_model.hpp"
-#include "safeplan/workspace_pool.hpp"
+#include "safeplan/safety/safety_model.hpp"
+#include "safeplan/base/workspace_pool.hpp"
 
 namespace safeplan::omplx {
 

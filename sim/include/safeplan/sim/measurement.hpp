@@ -15,8 +15,8 @@
 #include <memory>
 #include <vector>
 
-#include "safeplan/distance_engine.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/physics_world.hpp"
 
 namespace safeplan::sim {

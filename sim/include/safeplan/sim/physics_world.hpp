@@ -24,8 +24,8 @@
 #include <Eigen/Geometry>
 
 #include "safeplan/humans/human_model.hpp"
-#include "safeplan/obstacle.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/geometry/obstacle.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::sim {
 

@@ -12,9 +12,9 @@
 
 #include <Eigen/Geometry>
 
-#include "safeplan/obstacle.hpp"
-#include "safeplan/robot_model.hpp"
-#include "safeplan/scenario.hpp"
+#include "safeplan/geometry/obstacle.hpp"
+#include "safeplan/model/robot_model.hpp"
+#include "safeplan/scenario/scenario.hpp"
 
 namespace safeplan::sim {
 

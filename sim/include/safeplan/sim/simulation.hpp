@@ -13,10 +13,10 @@
 
 #include <Eigen/Core>
 
-#include "safeplan/scenario.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/measurement.hpp"
 #include "safeplan/sim/physics_world.hpp"
-#include "safeplan/sim/plan_file.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/sim/time_parameterization.hpp"
 
 namespace safeplan::sim {
@@ -89,7 +89,7 @@ class Simulation {
  public:
   /// `scenario` must outlive this. Throws InputError (naming the plan file) when the plan's
   /// first waypoint is not the scenario's start, or std::invalid_argument for bad options.
-  Simulation(const Scenario& scenario, const Plan& plan, SimulationOptions options = {});
+  Simulation(const Scenario& scenario, const PlanPath& plan, SimulationOptions options = {});
 
   const SimulationOptions& options() const { return options_; }
   const Trajectory& trajectory() const { return trajectory_; }

@@ -1,0 +1,867 @@
+#include "safeplan/collision/distance_engine.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+#include <limits>
+#include <stdexcept>
+
+#include "fcl_shapes.hpp"
+#include "safeplan/collision/motion_bound.hpp"
+#include "safeplan/collision/sphere_cover.hpp"
+#include "safeplan/collision/sphere_distance.hpp"
+#include "lanes/sphere_lanes.hpp"
+
+namespace safeplan {
+
+const char* distanceModelName(DistanceModel model) {
+  return model == DistanceModel::Spheres ? "spheres" : "exact";
+}
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// An obstacle as the hot loop wants it: the rotation that takes root-frame vectors into
+// the obstacle frame (R^T, row-major), the obstacle origin, and the shape parameters.
+struct ObstacleKernel {
+  ShapeType type;
+  double r[9];
+  double t[3];
+  double a, b, c;  // box: half extents; sphere: radius; cylinder/capsule: radius, half length
+};
+
+ObstacleKernel makeKernel(const Obstacle& o) {
+  ObstacleKernel k{};
+  k.type = o.shape.type;
+  const Eigen::Matrix3d rt = o.root_T_obstacle.linear().transpose();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) k.r[3 * i + j] = rt(i, j);
+  for (int i = 0; i < 3; ++i) k.t[i] = o.root_T_obstacle.translation()[i];
+  switch (o.shape.type) {
+    case ShapeType::Box:
+      k.a = 0.5 * o.shape.size.x(); k.b = 0.5 * o.shape.size.y(); k.c = 0.5 * o.shape.size.z();
+      break;
+    case ShapeType::Sphere: k.a = o.shape.radius; break;
+    case ShapeType::Cylinder:
+    case ShapeType::Capsule: k.a = o.shape.radius; k.b = 0.5 * o.shape.length; break;
+  }
+  return k;
+}
+
+// The sphere hot loop (paper §6.1), VAMP-style: sphere centres as structure of arrays,
+// spheres of one link and one radius stored contiguously as *groups* of 8 or 4 (padded by
+// repeating the last sphere, which leaves every minimum unchanged), and one loop per
+// obstacle shape, written with explicit 4-lane vectors so that it vectorises without
+// -ffast-math and no call, virtual dispatch or allocation sits inside it.
+//
+// Within a group every sphere has the same radius r, so the sphere with the smallest signed
+// distance is the one whose centre has the smallest signed distance to the obstacle. The
+// loop therefore minimises a *key*, a monotone function of the centre's signed distance that
+// needs no square root (for box, sphere and capsule obstacles), and one square root per
+// group turns the minimum key back into a distance.
+constexpr std::size_t kLanes = 8;
+
+// Four doubles in one register (GCC/Clang vector extension; AVX2 where the build enables
+// it, two SSE2 halves otherwise). Element-wise operators and ?: are lane-wise.
+using Vec4 = double __attribute__((vector_size(32)));
+
+inline Vec4 load4(const double* p) {
+  Vec4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline double vmax(double a, double b) { return a > b ? a : b; }
+inline double vmin(double a, double b) { return a < b ? a : b; }
+inline double vabs(double a) { return std::abs(a); }
+inline double vsqrt(double a) { return std::sqrt(a); }
+inline double vselect(bool c, double a, double b) { return c ? a : b; }
+#if defined(__AVX__)
+// Single instructions where the build has AVX (the portable forms below compile to a
+// compare and a blend each, because of their NaN and signed-zero semantics).
+inline Vec4 vmax(Vec4 a, Vec4 b) { return _mm256_max_pd(a, b); }
+inline Vec4 vmin(Vec4 a, Vec4 b) { return _mm256_min_pd(a, b); }
+inline Vec4 vabs(Vec4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+inline Vec4 vsqrt(Vec4 a) { return _mm256_sqrt_pd(a); }
+#else
+inline Vec4 vmax(Vec4 a, Vec4 b) { return a > b ? a : b; }
+inline Vec4 vmin(Vec4 a, Vec4 b) { return a < b ? a : b; }
+inline Vec4 vabs(Vec4 a) { return a < 0.0 ? -a : a; }
+inline Vec4 vsqrt(Vec4 a) {
+  Vec4 r;
+  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+}
+#endif
+template <class C>
+inline Vec4 vselect(C c, Vec4 a, Vec4 b) { return c ? a : b; }
+
+// Centre expressed in the obstacle frame.
+template <class T>
+struct LocalPoint {
+  T x, y, z;
+};
+template <class T>
+inline LocalPoint<T> toObstacleFrame(const ObstacleKernel& k, T wx, T wy, T wz) {
+  const T dx = wx - k.t[0], dy = wy - k.t[1], dz = wz - k.t[2];
+  return {k.r[0] * dx + k.r[1] * dy + k.r[2] * dz, k.r[3] * dx + k.r[4] * dy + k.r[5] * dz,
+          k.r[6] * dx + k.r[7] * dy + k.r[8] * dz};
+}
+
+// Box: key = squared outside distance when the centre is outside, minus the squared depth
+// when inside; signed centre distance = sign(key) sqrt(|key|).
+struct BoxKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T qx = vabs(p.x) - k.a, qy = vabs(p.y) - k.b, qz = vabs(p.z) - k.c;
+    const T zero = qx * 0.0;
+    const T ox = vmax(qx, zero), oy = vmax(qy, zero), oz = vmax(qz, zero);
+    const T outside = ox * ox + oy * oy + oz * oz;
+    const T inside = vmin(vmax(qx, vmax(qy, qz)), zero);
+    return vselect(outside > zero, outside, -(inside * inside));
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel&, T key) {
+    const T root = vsqrt(vabs(key));
+    return vselect(key >= key * 0.0, root, -root);
+  }
+};
+// Sphere obstacle: key = squared centre distance.
+struct SphereKey {
+  template <class T>
+  static T key(const ObstacleKernel&, const LocalPoint<T>& p) { return p.x * p.x + p.y * p.y + p.z * p.z; }
+  template <class T>
+  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
+};
+// Capsule: key = squared distance to the axis segment.
+struct CapsuleKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T zero = p.z * 0.0;
+    const T z = vmax(vmin(p.z, zero + k.b), zero - k.b);
+    const T dz = p.z - z;
+    return p.x * p.x + p.y * p.y + dz * dz;
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
+};
+// Cylinder: the radial distance needs a square root anyway; key = signed centre distance.
+struct CylinderKey {
+  template <class T>
+  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
+    const T zero = p.z * 0.0;
+    const T qr = vsqrt(p.x * p.x + p.y * p.y) - k.a;
+    const T qz = vabs(p.z) - k.b;
+    const T orr = vmax(qr, zero), oz = vmax(qz, zero);
+    return vsqrt(orr * orr + oz * oz) + vmin(vmax(qr, qz), zero);
+  }
+  template <class T>
+  static T centreDistance(const ObstacleKernel&, T key) { return key; }
+};
+
+}  // namespace
+
+struct DistanceEngine::Impl {
+  // Spheres model: all spheres of all link slots, structure of arrays, link frame.
+  std::vector<double> lx, ly, lz;
+  std::size_t sphere_count = 0;         // without the padding
+  std::vector<std::size_t> slot_begin;  // slot s owns spheres [slot_begin[s], slot_begin[s+1])
+  // Group g: spheres [group_begin[g], group_begin[g + 1]) of one slot with one radius (the
+  // largest of the group: radii equal to 1e-12 m are merged, and the largest keeps the
+  // distance conservative); 8 spheres, or 4 for a remainder of 4 or fewer. group_radius is
+  // padded to a multiple of 4 groups with radius 0.
+  std::size_t group_count = 0;
+  std::vector<std::size_t> group_begin;
+  std::vector<double> group_radius;
+  std::vector<std::size_t> slot_group_begin;  // slot s owns groups [slot_group_begin[s], [s+1])
+  std::vector<Eigen::Vector3d> slot_bound_centre;  // sphere enclosing a slot's spheres, link frame
+  std::vector<double> slot_bound_radius;
+  std::vector<ObstacleKernel> kernels;
+
+  // The same spheres for the obstacle-lane loop of obstacleDistances() (sphere_lanes.hpp):
+  // single precision, link frame, in runs of one radius; the obstacles that loop covers, one
+  // per lane; and the bound on its rounding error (see buildLanes()).
+  struct Lanes {
+    std::vector<float> x, y, z, run_radius, x4, y4, z4;
+    std::vector<std::uint32_t> run_begin, run_begin4, slot_run_begin;
+    std::vector<float> m[9], b[3], p[3];
+    std::vector<lanes::LaneSegment> segments;
+    std::vector<int> lane_obstacle;      // per lane; -1 for padding
+    // The lanes that hold obstacles, as runs of consecutive lanes holding consecutive
+    // obstacles (one run when the obstacles are all of one shape).
+    struct LaneRun {
+      std::size_t lane, obstacle, count;
+    };
+    std::vector<LaneRun> runs;
+    std::vector<std::size_t> unlaned;   // obstacles left to the double-precision loop
+    double margin = 0.0;                // [m] |single - double precision result| <= margin
+    lanes::Kernel kernel = nullptr;
+    const char* kernel_name = "double";
+
+    lanes::SphereRuns sphereRuns() const {
+      return {x.data(), y.data(), z.data(), run_begin.data(), x4.data(), y4.data(), z4.data(), run_begin4.data(),
+              run_radius.data(), slot_run_begin.data(),
+              slot_run_begin.empty() ? 0 : slot_run_begin.size() - 1};
+    }
+    lanes::ObstacleLanes obstacleLanes() const {
+      lanes::ObstacleLanes o{};
+      for (int i = 0; i < 9; ++i) o.m[i] = m[i].data();
+      for (int i = 0; i < 3; ++i) o.b[i] = b[i].data(), o.p[i] = p[i].data();
+      o.lanes = lane_obstacle.size();
+      o.segments = segments.data();
+      o.segment_count = segments.size();
+      return o;
+    }
+  } lanes;
+
+  // Self pairs with one link that does not move with the group: that link's primitives as
+  // obstacle kernels (root frame, at the reference configuration), so that the moving
+  // link's spheres give a cheap lower bound on the pair's distance. Pair p owns
+  // static_kernels[static_begin[p], static_begin[p + 1]) and moves slot static_slot[p]
+  // (-1 when both links move or neither does).
+  std::vector<ObstacleKernel> static_kernels;
+  std::vector<std::size_t> static_begin;
+  std::vector<int> static_slot;
+
+  // Exact model: one FCL geometry per primitive of every link with geometry.
+  struct Primitive {
+    int link;
+    Eigen::Isometry3d link_T_shape;
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    double bounding_radius;
+  };
+  std::vector<Primitive> primitives;
+  std::vector<std::size_t> link_prim_begin, link_prim_end;  // per link index
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacle_geometry;
+};
+
+struct DistanceWorkspace::Data {
+  std::vector<double> wx, wy, wz;
+  std::vector<lanes::SlotPose> slot_pose;  // per slot, single precision, for the lane loop
+  std::vector<float> lane_out;             // slots x lanes
+  std::vector<std::size_t> recheck;        // pair_distance indices to redo in double precision
+  std::vector<double> group_key, group_distance;  // per group, for the current obstacle
+  // placed_version[slot]: the kinematics version the slot's spheres in wx/wy/wz were placed
+  // at (0: placed at some other pose).
+  std::vector<std::uint64_t> placed_version;
+  std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
+  std::vector<fcl::CollisionObjectd> obstacles;
+  std::vector<Eigen::Vector3d> primitive_centre;  // root frame
+};
+
+namespace {
+// Part of the covering tolerance set aside for the rounding of the single-precision loop.
+double floatAllowance(double tolerance) { return std::min(2e-4, 0.1 * tolerance); }
+
+// The float nearest above v (radii are subtracted: rounding them up keeps results low).
+float roundedUp(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// The rounding error of the obstacle-lane loop (sphere_lanes.hpp), and the margin that
+// obstacleDistances() subtracts from its results so that they stay conservative.
+//
+// With u = 2^-24 (single precision) and lengths in metres, let rho bound |c| for the sphere
+// centres c in their link frames, P bound |p| for the origins of the slots' links in the
+// root frame (any configuration), and, for an obstacle in the lanes, T = |t| its origin and
+// S its bounding radius; L = rho + P + T + S. To first order in u:
+//  - rounding the rotations (entries <= 1) and forming A = m R moves each entry of A by
+//    <= 8u, so A c moves by <= 24u rho per coordinate;
+//  - e = m p + b moves by <= 8u P + 2u T per coordinate, and the three sums of A c + e add
+//    <= 3u L; the centre in the obstacle frame moves by <= sqrt(3) (27 rho + 11 P + 5 T) u,
+//    less than 47u L;
+//  - the distance to the shape is 1-Lipschitz in that point, and its own evaluation (a
+//    difference, squares, a sum, a square root, the radius) adds <= 6u L.
+// So the error is below 53u L. The margin is 128u L + 1e-9 (the 1e-9 for the radii), more
+// than twice the estimate; DistanceEngine tests measure the real differences against the
+// double-precision loop. An obstacle goes into the lanes only while its margin stays within
+// half of floatAllowance(); the rest (obstacles many metres away) keep the double loop.
+constexpr double kUnitRoundoff = 0x1p-24;
+constexpr double kMarginFactor = 128.0;
+
+void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
+                const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
+  auto& ln = im.lanes;
+  // P: along the chain, each joint origin adds at most its offset (rotations keep lengths),
+  // a prismatic joint its travel as well.
+  const auto& links = model.links();
+  std::vector<double> reach(links.size(), 0.0);
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Link& l = links[i];
+    if (l.parent < 0) continue;
+    reach[i] = reach[static_cast<std::size_t>(l.parent)] + l.parent_T_joint.translation().norm();
+    if (l.joint_type == JointType::Prismatic) {
+      const JointLimits& lim = model.joints()[static_cast<std::size_t>(l.joint)].limits;
+      reach[i] += std::max(std::abs(lim.lower), std::abs(lim.upper));
+    }
+  }
+  double p_bound = 0.0;
+  for (int li : link_slots) p_bound = std::max(p_bound, reach[static_cast<std::size_t>(li)]);
+  double rho = 0.0;
+  for (std::size_t i = 0; i < ln.x.size(); ++i) {
+    rho = std::max(rho, std::sqrt(double(ln.x[i]) * ln.x[i] + double(ln.y[i]) * ln.y[i] + double(ln.z[i]) * ln.z[i]));
+  }
+  const double budget = 0.5 * floatAllowance(options.sphere_tolerance);
+  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (rho + p_bound + extent) + 1e-9; };
+
+  double widest = 0.0;  // largest T + S among the obstacles in the lanes
+  const ShapeType order[] = {ShapeType::Box, ShapeType::Sphere, ShapeType::Cylinder, ShapeType::Capsule};
+  const lanes::LaneShape lane_shape[] = {lanes::LaneShape::Box, lanes::LaneShape::Sphere, lanes::LaneShape::Cylinder,
+                                         lanes::LaneShape::Capsule};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t begin = ln.lane_obstacle.size();
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      if (obstacles[o].shape.type != order[k]) continue;
+      const double extent = obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
+      if (!(marginFor(extent) <= budget) || link_slots.empty()) continue;  // also catches an infinite reach
+      widest = std::max(widest, extent);
+      const ObstacleKernel& kernel = im.kernels[o];
+      const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
+      for (int i = 0; i < 9; ++i) ln.m[i].push_back(static_cast<float>(kernel.r[i]));
+      for (int i = 0; i < 3; ++i) {
+        ln.b[i].push_back(static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z())));
+      }
+      ln.p[0].push_back(static_cast<float>(kernel.a));
+      ln.p[1].push_back(static_cast<float>(kernel.b));
+      ln.p[2].push_back(static_cast<float>(kernel.c));
+      ln.lane_obstacle.push_back(static_cast<int>(o));
+    }
+    if (ln.lane_obstacle.size() == begin) continue;
+    const std::size_t used = ln.lane_obstacle.size() - begin;
+    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {  // padding, far away
+      for (int i = 0; i < 9; ++i) ln.m[i].push_back(i % 4 == 0 ? 1.0f : 0.0f);
+      for (int i = 0; i < 3; ++i) ln.b[i].push_back(1.0e6f), ln.p[i].push_back(0.1f);
+      ln.lane_obstacle.push_back(-1);
+    }
+    ln.segments.push_back({lane_shape[k], begin, ln.lane_obstacle.size(), used});
+  }
+  std::vector<bool> laned(obstacles.size(), false);
+  for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
+    const int o = ln.lane_obstacle[lane];
+    if (o < 0) continue;
+    laned[static_cast<std::size_t>(o)] = true;
+    const auto obstacle = static_cast<std::size_t>(o);
+    if (!ln.runs.empty() && ln.runs.back().lane + ln.runs.back().count == lane &&
+        ln.runs.back().obstacle + ln.runs.back().count == obstacle) {
+      ++ln.runs.back().count;
+    } else {
+      ln.runs.push_back({lane, obstacle, 1});
+    }
+  }
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    if (!laned[o]) ln.unlaned.push_back(o);
+  }
+  ln.margin = marginFor(widest);
+  if (ln.segments.empty()) return;
+  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
+  ln.kernel_name = ln.kernel ? "float-avx512" : "float-portable";
+  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+}
+}  // namespace
+
+DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
+                               const std::vector<SelfCollisionExemption>& exemptions, DistanceEngineOptions options)
+    : model_(model), group_(group), obstacles_(std::move(obstacles)), options_(std::move(options)),
+      impl_(std::make_unique<Impl>()) {
+  if (!(options_.sphere_tolerance > 0.0) || !std::isfinite(options_.sphere_tolerance)) {
+    throw std::invalid_argument("sphere tolerance must be a positive number of metres");
+  }
+  const auto& links = model.links();
+  for (int li : group.movingLinks()) {
+    if (!links[static_cast<std::size_t>(li)].collisions.empty()) link_slots_.push_back(li);
+  }
+  std::vector<bool> moves(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) moves[i] = group.moves(static_cast<int>(i));
+  self_pairs_ = safeplan::selfCollisionPairs(model, moves, exemptions);
+
+  for (const auto& [a, b] : self_pairs_) {
+    auto slot_of = [&](int link) {
+      const auto it = std::find(link_slots_.begin(), link_slots_.end(), link);
+      return it == link_slots_.end() ? -1 : static_cast<int>(it - link_slots_.begin());
+    };
+    self_pair_slots_.emplace_back(slot_of(a), slot_of(b));
+  }
+
+  Impl& im = *impl_;
+  // The covers keep a little of the tolerance for the rounding of the single-precision loop
+  // (buildLanes()), so that its results too are at most the tolerance below the exact ones.
+  const double cover_tolerance = options_.sphere_tolerance - floatAllowance(options_.sphere_tolerance);
+  for (int li : link_slots_) {
+    im.slot_begin.push_back(im.lx.size());
+    im.slot_group_begin.push_back(im.group_count);
+    im.lanes.slot_run_begin.push_back(static_cast<std::uint32_t>(im.lanes.run_radius.size()));
+    std::vector<LocalSphere> spheres;  // this link's spheres, link frame
+    for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(li)].collisions) {
+      for (const LocalSphere& s : coverWithSpheres(prim.shape, cover_tolerance)) {
+        spheres.push_back({prim.link_T_shape * s.center, s.radius});
+      }
+    }
+    appendMotionCoefficients(model, group, li, spheres, motion_coefficients_);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const LocalSphere& s : spheres) centre += s.center;
+    centre /= static_cast<double>(std::max<std::size_t>(spheres.size(), 1));
+    double bound = 0.0;
+    for (const LocalSphere& s : spheres) bound = std::max(bound, (s.center - centre).norm() + s.radius);
+    im.slot_bound_centre.push_back(centre);
+    im.slot_bound_radius.push_back(bound);
+    std::stable_sort(spheres.begin(), spheres.end(),
+                     [](const LocalSphere& a, const LocalSphere& b) { return a.radius < b.radius; });
+    for (std::size_t first = 0; first < spheres.size();) {
+      std::size_t last = first + 1;
+      while (last < spheres.size() && spheres[last].radius - spheres[first].radius <= 1e-12) ++last;
+      const double radius = spheres[last - 1].radius;
+      im.lanes.run_begin.push_back(static_cast<std::uint32_t>(im.lanes.x.size()));
+      im.lanes.run_radius.push_back(roundedUp(radius));
+      im.lanes.run_begin4.push_back(static_cast<std::uint32_t>(im.lanes.x4.size()));
+      for (std::size_t i = first; i < last; ++i) {
+        im.lanes.x.push_back(static_cast<float>(spheres[i].center.x()));
+        im.lanes.y.push_back(static_cast<float>(spheres[i].center.y()));
+        im.lanes.z.push_back(static_cast<float>(spheres[i].center.z()));
+      }
+      for (std::size_t i = first; i < first + (last - first + 3) / 4 * 4; ++i) {
+        const Eigen::Vector3d& c = spheres[std::min(i, last - 1)].center;
+        im.lanes.x4.push_back(static_cast<float>(c.x()));
+        im.lanes.y4.push_back(static_cast<float>(c.y()));
+        im.lanes.z4.push_back(static_cast<float>(c.z()));
+      }
+      for (std::size_t chunk = first; chunk < last; chunk += kLanes) {
+        const std::size_t n = std::min(kLanes, last - chunk);
+        const std::size_t lanes = n <= kLanes / 2 ? kLanes / 2 : kLanes;
+        im.group_begin.push_back(im.lx.size());
+        for (std::size_t i = 0; i < lanes; ++i) {
+          const LocalSphere& c = spheres[chunk + std::min(i, n - 1)];
+          im.lx.push_back(c.center.x());
+          im.ly.push_back(c.center.y());
+          im.lz.push_back(c.center.z());
+        }
+        im.sphere_count += n;
+        im.group_radius.push_back(radius);
+        ++im.group_count;
+      }
+      first = last;
+    }
+  }
+  im.slot_begin.push_back(im.lx.size());
+  im.slot_group_begin.push_back(im.group_count);
+  im.group_begin.push_back(im.lx.size());
+  im.lanes.run_begin.push_back(static_cast<std::uint32_t>(im.lanes.x.size()));
+  im.lanes.run_begin4.push_back(static_cast<std::uint32_t>(im.lanes.x4.size()));
+  im.lanes.slot_run_begin.push_back(static_cast<std::uint32_t>(im.lanes.run_radius.size()));
+  while (im.group_radius.size() % 4 != 0) im.group_radius.push_back(0.0);
+  {
+    GroupKinematics reference(model, group, options_.reference);
+    for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+      im.static_begin.push_back(im.static_kernels.size());
+      const auto [sa, sb] = self_pair_slots_[p];
+      const int fixed_link = sa >= 0 && sb < 0 ? self_pairs_[p].second : (sb >= 0 && sa < 0 ? self_pairs_[p].first : -1);
+      im.static_slot.push_back(fixed_link < 0 ? -1 : (sa >= 0 ? sa : sb));
+      if (fixed_link < 0) continue;
+      for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(fixed_link)].collisions) {
+        Obstacle o;
+        o.shape = prim.shape;
+        o.root_T_obstacle = reference.rootTLink(fixed_link) * prim.link_T_shape;
+        im.static_kernels.push_back(makeKernel(o));
+      }
+    }
+    im.static_begin.push_back(im.static_kernels.size());
+  }
+  for (const Obstacle& o : obstacles_) {
+    im.kernels.push_back(makeKernel(o));
+    im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
+  }
+  buildLanes(model, link_slots_, obstacles_, options_, im);
+  im.link_prim_begin.assign(links.size(), 0);
+  im.link_prim_end.assign(links.size(), 0);
+  for (std::size_t li = 0; li < links.size(); ++li) {
+    im.link_prim_begin[li] = im.primitives.size();
+    for (const CollisionPrimitive& prim : links[li].collisions) {
+      im.primitives.push_back({static_cast<int>(li), prim.link_T_shape, makeFclGeometry(prim.shape),
+                               prim.shape.boundingRadius()});
+    }
+    im.link_prim_end[li] = im.primitives.size();
+  }
+}
+
+DistanceEngine::~DistanceEngine() = default;
+
+std::size_t DistanceEngine::sphereCount() const { return impl_->sphere_count; }
+const char* DistanceEngine::sphereLoopName() const { return impl_->lanes.kernel_name; }
+double DistanceEngine::singlePrecisionMargin() const { return impl_->lanes.margin; }
+
+std::unique_ptr<DistanceWorkspace> DistanceEngine::makeWorkspace() const {
+  return std::make_unique<DistanceWorkspace>(*this);
+}
+
+DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
+    : kinematics_(engine.model(), engine.group(), engine.referenceConfiguration()), data_(std::make_unique<Data>()) {
+  const auto& im = *engine.impl_;
+  data_->wx.resize(im.lx.size());
+  data_->wy.resize(im.lx.size());
+  data_->wz.resize(im.lx.size());
+  data_->placed_version.assign(engine.linkSlots().size(), 0);
+  data_->slot_pose.resize(engine.linkSlots().size());
+  data_->lane_out.resize(engine.linkSlots().size() * im.lanes.lane_obstacle.size());
+  data_->recheck.reserve(engine.linkSlots().size() * engine.obstacles().size());
+  data_->group_key.assign(im.group_radius.size(), 0.0);
+  data_->group_distance.assign(im.group_radius.size(), 0.0);
+  data_->primitives.reserve(im.primitives.size());
+  for (const auto& p : im.primitives) data_->primitives.emplace_back(p.geometry);
+  data_->primitive_centre.resize(im.primitives.size());
+  // Links that do not move with the group keep these poses (the reference configuration).
+  for (std::size_t p = 0; p < im.primitives.size(); ++p) {
+    const Eigen::Isometry3d pose = kinematics_.rootTLink(im.primitives[p].link) * im.primitives[p].link_T_shape;
+    data_->primitives[p].setTransform(pose);
+    data_->primitive_centre[p] = pose.translation();
+  }
+  data_->obstacles.reserve(engine.obstacles().size());
+  for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
+    data_->obstacles.emplace_back(im.obstacle_geometry[o], engine.obstacles()[o].root_T_obstacle);
+  }
+}
+
+DistanceWorkspace::~DistanceWorkspace() = default;
+
+namespace {
+// Sphere centres of one slot into the root frame.
+void placeSpheres(const DistanceEngine::Impl& im, const Eigen::Isometry3d& root_T_link, std::size_t slot,
+                  DistanceWorkspace::Data& d) {
+  const Eigen::Matrix3d r = root_T_link.linear();
+  const Eigen::Vector3d p = root_T_link.translation();
+  for (std::size_t i = im.slot_begin[slot]; i < im.slot_begin[slot + 1]; ++i) {
+    d.wx[i] = r(0, 0) * im.lx[i] + r(0, 1) * im.ly[i] + r(0, 2) * im.lz[i] + p.x();
+    d.wy[i] = r(1, 0) * im.lx[i] + r(1, 1) * im.ly[i] + r(1, 2) * im.lz[i] + p.y();
+    d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
+  }
+}
+
+void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, DistanceWorkspace::Data& d, int link) {
+  const auto li = static_cast<std::size_t>(link);
+  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    const Eigen::Isometry3d pose = fk.rootTLink(link) * im.primitives[p].link_T_shape;
+    d.primitives[p].setTransform(pose);
+    d.primitive_centre[p] = pose.translation();
+  }
+}
+}  // namespace
+
+namespace {
+// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
+// written to out[slot * stride].
+// Smallest key over the spheres [begin, end) of one group (8 or 4 of them).
+template <class Key>
+inline double groupKey(const ObstacleKernel& k, const DistanceWorkspace::Data& d, std::size_t begin, std::size_t end) {
+  const double* wx = d.wx.data();
+  const double* wy = d.wy.data();
+  const double* wz = d.wz.data();
+  Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + begin), load4(wy + begin), load4(wz + begin)));
+  if (end - begin == kLanes) {  // the same pattern at every query: predicted
+    m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + begin + 4), load4(wy + begin + 4), load4(wz + begin + 4))));
+  }
+  return vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
+}
+
+// The distance of one slot's spheres to one obstacle (pairDistance()).
+template <class Key>
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                    const DistanceWorkspace::Data& d) {
+  double best = kInf;
+  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
+    const double dist = Key::centreDistance(k, groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1])) -
+                        im.group_radius[g];
+    best = std::min(best, dist);
+  }
+  return best;
+}
+
+// The same for an obstacle of any shape: the one dispatch on the shape, outside the loops.
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                    const DistanceWorkspace::Data& d) {
+  switch (k.type) {
+    case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
+    case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
+    case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
+    case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
+  }
+  return kInf;
+}
+
+template <class Key>
+void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
+                     DistanceWorkspace::Data& d, double* out, std::size_t stride) {
+  // One pass over every group (the obstacle's constants held in registers throughout): the
+  // smallest key of each group...
+  const std::size_t groups = im.group_count;
+  double* group_key = d.group_key.data();
+  for (std::size_t g = 0; g < groups; ++g) {
+    group_key[g] = groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1]);
+  }
+  // ...turned into the distance of the group's spheres, four groups at a time...
+  double* group_distance = d.group_distance.data();
+  for (std::size_t g = 0; g < d.group_key.size(); g += 4) {
+    const Vec4 dist = Key::centreDistance(k, load4(group_key + g)) - load4(im.group_radius.data() + g);
+    std::memcpy(group_distance + g, &dist, sizeof dist);
+  }
+  // ...and the minimum over each slot's groups.
+  for (std::size_t s = 0; s < slot_count; ++s) {
+    double best = kInf;
+    for (std::size_t g = im.slot_group_begin[s]; g < im.slot_group_begin[s + 1]; ++g) {
+      best = group_distance[g] < best ? group_distance[g] : best;
+    }
+    out[s * stride] = best;
+  }
+}
+}  // namespace
+
+void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
+                                       DistanceReport& report) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t n_obs = obstacles_.size();
+  const std::size_t n_slots = link_slots_.size();
+  report.obstacle_count = n_obs;
+  report.pair_distance.resize(n_slots * n_obs);
+
+  if (model == DistanceModel::Spheres) {
+    // The double-precision spheres, placed once per configuration and only when needed.
+    auto placeDouble = [&](std::size_t s) {
+      if (d.placed_version[s] == fk.version()) return;
+      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
+      d.placed_version[s] = fk.version();
+    };
+    const auto& ln = im.lanes;
+    if (!ln.lane_obstacle.empty()) {
+      // Most pairs: the single-precision obstacle-lane loop, minus its error bound.
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        const Eigen::Isometry3d& pose = fk.rootTLink(link_slots_[s]);
+        lanes::SlotPose& sp = d.slot_pose[s];
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) sp.r[3 * i + j] = static_cast<float>(pose.linear()(i, j));
+          sp.p[i] = static_cast<float>(pose.translation()[i]);
+        }
+      }
+      ln.kernel(ln.sphereRuns(), ln.obstacleLanes(), d.slot_pose.data(), d.lane_out.data());
+      const std::size_t n_lanes = ln.lane_obstacle.size();
+      // Locals, so that the stores below cannot be taken to change them.
+      const double margin = ln.margin;
+      const float apart = static_cast<float>(2.0 * margin);  // above: value - margin > 0 in both precisions
+      d.recheck.clear();
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        for (const auto& run : ln.runs) {
+          const float* from = d.lane_out.data() + s * n_lanes + run.lane;
+          double* to = report.pair_distance.data() + s * n_obs + run.obstacle;
+          for (std::size_t k = 0; k < run.count; ++k) to[k] = static_cast<double>(from[k]) - margin;  // vectorises
+          unsigned near = 0;
+          for (std::size_t k = 0; k < run.count; ++k) near |= from[k] <= apart ? 1u : 0u;  // so does this
+          if (near == 0) continue;
+          for (std::size_t k = 0; k < run.count; ++k) {
+            if (from[k] <= apart) d.recheck.push_back(s * n_obs + run.obstacle + k);  // capacity reserved
+          }
+        }
+      }
+      // Contact or nearly: decided, and the depth measured, in double precision, so that
+      // the collision verdict is exactly that of pairDistance().
+      for (const std::size_t i : d.recheck) {
+        const std::size_t s = i / n_obs;
+        placeDouble(s);
+        report.pair_distance[i] = slotDistance(im, s, im.kernels[i % n_obs], d);
+      }
+    }
+    if (!ln.unlaned.empty()) {
+      for (std::size_t s = 0; s < n_slots; ++s) placeDouble(s);
+    }
+    for (const std::size_t o : ln.unlaned) {
+      const ObstacleKernel& k = im.kernels[o];
+      switch (k.type) {
+        case ShapeType::Box: sphereDistances<BoxKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Sphere: sphereDistances<SphereKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Cylinder: sphereDistances<CylinderKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+        case ShapeType::Capsule: sphereDistances<CapsuleKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
+      }
+    }
+  } else {
+    for (int li : link_slots_) placePrimitives(im, fk, d, li);
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      const auto li = static_cast<std::size_t>(link_slots_[s]);
+      for (std::size_t o = 0; o < n_obs; ++o) {
+        double m = kInf;
+        for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+          m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[o]));
+        }
+        report.pair_distance[s * n_obs + o] = m;
+      }
+    }
+  }
+
+  // The closest pair (the first of equal minima): the minimum with four independent
+  // accumulators, so that the loop does not wait on one chain of comparisons, then its place.
+  const double* pd = report.pair_distance.data();
+  const std::size_t n_pairs = report.pair_distance.size();
+  double m4[4] = {kInf, kInf, kInf, kInf};
+  std::size_t i = 0;
+  for (; i + 4 <= n_pairs; i += 4) {
+    for (int l = 0; l < 4; ++l) m4[l] = pd[i + l] < m4[l] ? pd[i + l] : m4[l];
+  }
+  for (; i < n_pairs; ++i) m4[0] = pd[i] < m4[0] ? pd[i] : m4[0];
+  const double best = std::min(std::min(m4[0], m4[1]), std::min(m4[2], m4[3]));
+  std::size_t at = 0;
+  while (at < n_pairs && !(pd[at] < kInf && pd[at] == best)) ++at;  // n_pairs: no finite pair
+  report.min_distance = best;
+  report.closest_link_slot = at < n_pairs ? static_cast<int>(at / n_obs) : -1;
+  report.closest_obstacle = at < n_pairs ? static_cast<int>(at % n_obs) : -1;
+  report.in_collision = report.min_distance <= 0.0;
+}
+
+template <class OnContact>
+void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  // Only the links that move: the others were placed once, with the workspace.
+  for (int li : link_slots_) placePrimitives(im, fk, d, li);
+  for (const auto& [a, b] : self_pairs_) {
+    bool contact = false;
+    for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)];
+         !contact && pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+      for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)];
+           !contact && pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+        // Bounding spheres screen out the far pairs; FCL decides the rest exactly.
+        const double reach = im.primitives[pa].bounding_radius + im.primitives[pb].bounding_radius;
+        if ((d.primitive_centre[pa] - d.primitive_centre[pb]).squaredNorm() > reach * reach) continue;
+        contact = fclCollide(d.primitives[pa], d.primitives[pb]);
+      }
+    }
+    if (contact && !on_contact(a, b)) return;
+  }
+}
+
+double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
+                                             double near) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  const auto [a, b] = self_pairs_[pair];
+  if (const int slot = im.static_slot[pair]; slot >= 0) {
+    // One link is fixed (torso, pedestal, head, the other arm at its reference): the
+    // moving link's spheres enclose it, so their distance to the fixed primitives is a lower
+    // bound on the pair's distance, cheaper than FCL. Only when it cannot prove the pair
+    // apart does FCL decide below.
+    const auto s = static_cast<std::size_t>(slot);
+    if (d.placed_version[s] != fk.version()) {  // a slot's fixed partners share one placement
+      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
+      d.placed_version[s] = fk.version();
+    }
+    double bound = kInf;
+    for (std::size_t k = im.static_begin[pair]; k < im.static_begin[pair + 1]; ++k) {
+      bound = std::min(bound, slotDistance(im, s, im.static_kernels[k], d));
+    }
+    if (bound > 0.0) return bound;
+  }
+  if (group_.moves(a)) placePrimitives(im, fk, d, a);  // static links stay where the workspace put them
+  if (group_.moves(b)) placePrimitives(im, fk, d, b);
+  double bound = kInf;
+  for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+    for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+      const double spheres = (d.primitive_centre[pa] - d.primitive_centre[pb]).norm() - im.primitives[pa].bounding_radius -
+                             im.primitives[pb].bounding_radius;
+      bound = std::min(bound, spheres > near ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
+    }
+  }
+  return bound;
+}
+
+double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
+  const auto [sa, sb] = self_pair_slots_[pair];
+  return (sa >= 0 ? motionBound(static_cast<std::size_t>(sa), qa, qb) : 0.0) +
+         (sb >= 0 ? motionBound(static_cast<std::size_t>(sb), qa, qb) : 0.0);
+}
+
+bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {
+  std::pair<int, int> first{-1, -1};
+  forEachSelfContact(q, ws, [&](int a, int b) {
+    first = {a, b};
+    return false;  // the first contact decides
+  });
+  if (colliding_pair) *colliding_pair = first;
+  return first.first >= 0;
+}
+
+std::vector<std::pair<int, int>> DistanceEngine::selfCollidingPairs(const double* q, DistanceWorkspace& ws) const {
+  std::vector<std::pair<int, int>> pairs;
+  forEachSelfContact(q, ws, [&](int a, int b) {
+    pairs.emplace_back(a, b);
+    return true;
+  });
+  return pairs;
+}
+
+double DistanceEngine::pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
+                                    DistanceWorkspace& ws) const {
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  return pairDistanceAt(fk.rootTLink(link_slots_[slot]), slot, obstacle, model, ws);
+}
+
+double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std::size_t slot, std::size_t obstacle,
+                                      DistanceModel model, DistanceWorkspace& ws) const {
+  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
+  if (model == DistanceModel::Spheres) {
+    placeSpheres(im, root_T_link, slot, d);
+    d.placed_version[slot] = 0;  // a pose given by the caller, not the kinematics'
+    return slotDistance(im, slot, im.kernels[obstacle], d);
+  }
+  const auto li = static_cast<std::size_t>(link_slots_[slot]);
+  double m = kInf;
+  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
+    m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[obstacle]));
+  }
+  return m;
+}
+
+void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  const std::size_t n_obs = obstacles_.size();
+  out.resize(link_slots_.size() * n_obs);
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
+    for (std::size_t o = 0; o < n_obs; ++o) {
+      const ObstacleKernel& k = im.kernels[o];
+      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
+      double centre = 0.0;
+      switch (k.type) {
+        case ShapeType::Box: centre = BoxKey::centreDistance(k, BoxKey::key(k, p)); break;
+        case ShapeType::Sphere: centre = SphereKey::centreDistance(k, SphereKey::key(k, p)); break;
+        case ShapeType::Cylinder: centre = CylinderKey::centreDistance(k, CylinderKey::key(k, p)); break;
+        case ShapeType::Capsule: centre = CapsuleKey::centreDistance(k, CapsuleKey::key(k, p)); break;
+      }
+      out[s * n_obs + o] = centre - im.slot_bound_radius[s];
+    }
+  }
+}
+
+double DistanceEngine::motionBound(std::size_t slot, const double* qa, const double* qb) const {
+  const std::size_t dof = group_.dof();
+  const double* coefficient = motion_coefficients_.data() + slot * dof;
+  double bound = 0.0;
+  for (std::size_t j = 0; j < dof; ++j) bound += coefficient[j] * std::abs(qb[j] - qa[j]);
+  return bound;
+}
+
+void DistanceEngine::evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws, DistanceReport& report) const {
+  obstacleDistances(q, model, ws, report);
+  report.self_collision = selfCollision(q, ws, &report.self_collision_pair);
+}
+
+}  // namespace safeplan

@@ -1,0 +1,48 @@
+#pragma once
+// Conversion of the project's shapes to FCL geometry (internal header).
+#include <fcl/fcl.h>
+
+#include <memory>
+
+#include "safeplan/geometry/shapes.hpp"
+
+namespace safeplan {
+
+inline std::shared_ptr<fcl::CollisionGeometryd> makeFclGeometry(const Shape& shape) {
+  switch (shape.type) {
+    case ShapeType::Box: return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+    case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(shape.radius);
+    // FCL's cylinder and capsule are centred with the axis along z, like ours; the capsule
+    // length is the segment length without the caps, as ours.
+    case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+  }
+  return nullptr;
+}
+
+/// Signed distance of two FCL objects: the FCL distance when apart, minus the
+/// penetration depth when they overlap.
+inline double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  fcl::DistanceRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;  // closed forms for sphere pairs, fast GJK otherwise
+  request.distance_tolerance = 1e-10;
+  fcl::DistanceResultd result;
+  fcl::distance(&a, &b, request, result);
+  if (result.min_distance > 0.0) return result.min_distance;
+  fcl::CollisionRequestd creq(1, true);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  fcl::collide(&a, &b, creq, cres);
+  if (cres.numContacts() == 0) return 0.0;  // touching
+  return -cres.getContact(0).penetration_depth;
+}
+
+inline bool fclCollide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResultd result;
+  fcl::collide(&a, &b, request, result);
+  return result.isCollision();
+}
+
+}  // namespace safeplan

@@ -1,0 +1,843 @@
+// Sphere coverings of primitives (paper §6.1).
+//
+// Contract (see sphere_cover.hpp): for a primitive P and tolerance tau > 0 we return spheres
+// with (1) COVERAGE: P is contained in their union, and (2) PROTRUSION: every point of every
+// sphere is within tau of P. Then for any obstacle O,
+//   dist(P, O) - tau <= dist(spheres, O) <= dist(P, O).
+//
+// Protrusion lemma (used by every construction below). P is convex. For a centre c inside P
+// at depth d = dist(c, boundary of P), the largest protrusion of the ball B(c, rho) is exactly
+// rho - d: dist(x, P) = max over unit normals n of (n.x - h_P(n)) (h_P = support function),
+// so max_{|x-c|<=rho} dist(x, P) = rho + max_n (n.c - h_P(n)) = rho - d. Hence a ball centred
+// at depth d may have radius rho = d + tau, and no larger. Every sphere we emit has its
+// centre inside P and radius tau + (a lower bound of) its depth, so (2) holds by
+// construction; the constructions differ only in how they certify (1).
+//
+// The number of spheres matters (the distance hot loop is linear in it), so each shape
+// searches a documented construction family for the smallest count. Every cylinder
+// candidate is certified by an exact coverage test (below) or by an explicit cell argument
+// before it is accepted, so the search heuristics can never break the contract.
+#include "safeplan/collision/sphere_cover.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace safeplan {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------------------
+// Sphere: the sphere itself (exact, zero protrusion).
+// ---------------------------------------------------------------------------------------
+
+// ---------------------------------------------------------------------------------------
+// Capsule (radius r, segment z in [-L/2, L/2]).
+// Family: a chain of n spheres of radius r + tau centred on the segment (depth exactly r, so
+// protrusion exactly tau), equally spaced between z = +-(L/2 - t) with t = min(tau, L/2) and
+// spacing <= 2k, k = sqrt((r+tau)^2 - r^2).
+// Coverage: let x be in the capsule and p its nearest segment point (|x-p| <= r). If p is
+// interior to the segment, x - p is perpendicular to the axis and some centre c lies within
+// axial distance k of p (inside the chain span) or within t <= tau (beyond it). In the first
+// case |x-c|^2 = |x-p|^2 + |p-c|^2 <= r^2 + k^2 = (r+tau)^2; in the second, and when p is an
+// end point (x in a hemispherical cap), |x-c| <= |x-p| + |p-c| <= r + tau. The count
+// n = 1 + ceil((L - 2t) / 2k) is the minimum for spheres centred on the axis.
+// ---------------------------------------------------------------------------------------
+std::vector<LocalSphere> coverCapsule(double r, double length, double tau) {
+  const double half = 0.5 * length;
+  const double rho = r + tau;
+  const double k = std::sqrt(tau * (2.0 * r + tau));
+  const double t = std::min(tau, half);
+  const double span = 2.0 * (half - t);
+  std::size_t n = 1;
+  if (span > 0.0) {
+    n = 1 + static_cast<std::size_t>(std::ceil(span / (2.0 * k) * (1.0 - 1e-12)));
+    while (span / static_cast<double>(n - 1) > 2.0 * k) ++n;  // guard the rounding above
+  }
+  std::vector<LocalSphere> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = n == 1 ? 0.0 : -(half - t) + span * static_cast<double>(i) / static_cast<double>(n - 1);
+    out[i].center = Eigen::Vector3d(0.0, 0.0, z);
+    out[i].radius = rho;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Box (half extents h_x, h_y, h_z).
+// Family: a rectangular grid of n_x * n_y * n_z equal spheres. Along an axis with n_i = 1
+// the single layer sits at 0 (depth h_i along that axis, worst offset u_i = h_i). With
+// n_i >= 2 the layers are equally spaced between +-(h_i - e) (depth >= e; worst offset
+// u_i = max(e, (h_i - e) / (n_i - 1)), the first term at the faces, the second half the
+// spacing). Depth of every centre >= d = min(e over multi-layer axes, h_i over single-layer
+// axes), and the radius is rho = tau + d (protrusion lemma).
+// Coverage: each coordinate of a box point is within u_i of some layer coordinate, so the
+// grid centre chosen per axis is within sqrt(sum u_i^2) <= rho. We search e and the layer
+// counts for the smallest product.
+// ---------------------------------------------------------------------------------------
+std::vector<LocalSphere> coverBox(const Eigen::Vector3d& size, double tau) {
+  const double h[3] = {0.5 * size.x(), 0.5 * size.y(), 0.5 * size.z()};
+  const double hmax = std::max({h[0], h[1], h[2]});
+  const double slack = 1e-9;  // relative: sum u^2 <= rho^2 (1 - slack)
+
+  auto offset = [&](int axis, long n, double e) {
+    return n == 1 ? h[axis] : std::max(e, (h[axis] - e) / static_cast<double>(n - 1));
+  };
+
+  // Candidate face depths: a uniform grid, plus the breakpoints e = h_i / n where the
+  // face offset equals the half spacing (optimal uniform grids), plus e = h_i.
+  std::vector<double> es;
+  constexpr int kGrid = 200;
+  for (int i = 1; i <= kGrid; ++i) es.push_back(hmax * i / kGrid);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int n = 1; n <= 64; ++n) es.push_back(h[axis] / n);
+  }
+  std::sort(es.begin(), es.end());
+  es.erase(std::unique(es.begin(), es.end()), es.end());
+
+  long best = std::numeric_limits<long>::max();
+  long bn[3] = {1, 1, 1};
+  double be = 0.0;
+  for (const double e : es) {
+    for (long nx = 1; nx <= best; ++nx) {
+      if (nx >= 2 && e > h[0]) break;
+      const double ux = offset(0, nx, e);
+      const double dx = nx == 1 ? h[0] : e;
+      for (long ny = 1; nx * ny <= best; ++ny) {
+        if (ny >= 2 && e > h[1]) break;
+        const double uy = offset(1, ny, e);
+        const double dxy = std::min(dx, ny == 1 ? h[1] : e);
+        auto consider = [&](long nz) {
+          const double uz = offset(2, nz, e);
+          const double d = std::min(dxy, nz == 1 ? h[2] : e);
+          const double rho = tau + d;
+          const long count = nx * ny * nz;
+          if (ux * ux + uy * uy + uz * uz <= rho * rho * (1.0 - slack) && count < best) {
+            best = count;
+            bn[0] = nx, bn[1] = ny, bn[2] = nz;
+            be = e;
+            return true;
+          }
+          return false;
+        };
+        if (!consider(1) && e <= h[2]) {
+          const double rho = tau + std::min(dxy, e);
+          const double rem = rho * rho * (1.0 - slack) - ux * ux - uy * uy;
+          if (rem > e * e) {
+            const double u = std::sqrt(rem);
+            const long nz0 = 1 + std::max(1L, static_cast<long>(std::ceil((h[2] - e) / u)));
+            for (long nz = nz0; nz <= nz0 + 2 && nx * ny * nz < best; ++nz) {
+              if (consider(nz)) break;
+            }
+          }
+        }
+        if (ny >= 2 && (h[1] - e) / static_cast<double>(ny - 1) <= e) break;
+      }
+      if (nx >= 2 && (h[0] - e) / static_cast<double>(nx - 1) <= e) break;
+    }
+  }
+
+  // Materialise the grid.
+  double d = kInf;
+  std::vector<double> coords[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const long n = bn[axis];
+    if (n == 1) {
+      coords[axis].push_back(0.0);
+      d = std::min(d, h[axis]);
+    } else {
+      const double extent = h[axis] - be;
+      for (long i = 0; i < n; ++i) {
+        coords[axis].push_back(-extent + 2.0 * extent * static_cast<double>(i) / static_cast<double>(n - 1));
+      }
+      d = std::min(d, be);
+    }
+  }
+  std::vector<LocalSphere> out;
+  out.reserve(static_cast<std::size_t>(best));
+  for (const double x : coords[0]) {
+    for (const double y : coords[1]) {
+      for (const double z : coords[2]) {
+        LocalSphere s;
+        s.center = Eigen::Vector3d(x, y, z);
+        s.radius = tau + d;
+        out.push_back(s);
+      }
+    }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Cylinder (radius r, half length H, axis z).
+//
+// Building block: a RING (m, a, z) = m spheres centred at radius a, height z, angles 2*pi*k/m
+// (m = 1 means a single sphere on the axis, a = 0), all of radius rho = tau + depth with the
+// exact cylinder depth min(r - a, H - |z|) (protrusion lemma).
+//
+// Footprint lemma (the coverage certificate). A point at radius s, height z' and angular
+// distance psi <= pi/m from the nearest sphere of the ring is at squared distance
+// s^2 + a^2 - 2 s a cos(psi) + (z'-z)^2 from it, increasing in psi. So the ring covers the
+// whole circle (s, z') iff that holds for psi = pi/m, i.e. iff
+//     (s - a cos(pi/m))^2 + (z' - z)^2 <= rho^2 - a^2 sin^2(pi/m).
+// In the meridian half plane (s >= 0, z') the ring therefore covers exactly the solid of
+// revolution of a DISK with centre (a cos(pi/m), z) and radius sqrt(rho^2 - a^2 sin^2(pi/m)).
+// The cylinder is covered by a set of rings iff the meridian rectangle [0, r] x [-H, H] is
+// covered by their footprint disks (exact for this family: coverage that relies on two
+// rings' angular phases is not counted, which is only conservative).
+//
+// Exact rectangle test (meridianCovered): at height z' each disk covers an s-interval; the
+// rectangle row is covered iff the union of the intervals contains [0, r]. The interval end
+// points and the constants 0 and r can only change their order at finitely many critical
+// heights (disk tops and bottoms, crossings of a circle with s = 0 or s = r, pairwise circle
+// intersections), so coverage is constant on each open interval between critical heights;
+// testing every critical height and one height in each interval is exact (the covered set is
+// closed). Disks are shrunk by a margin of 1e-9 * max(r, H) so the certificate survives
+// rounding.
+//
+// Family searched (cheapest certified candidate wins):
+//  (A) rim ring pair + axis chain ("long" cylinders). A ring (m1, r - delta, +-(H - e)) near
+//      each cap covers the rim; the first axis sphere at distance y1 in [r, r + tau] from the
+//      cap (radius r + tau) covers the cap centre and, together with the ring, the end zone
+//      [0, y1 + k] (k = sqrt((r+tau)^2 - r^2)): with two disks, covering the boundary of that
+//      meridian rectangle suffices (the complement of two disks is connected, so an
+//      uncovered interior point would connect to an uncovered boundary point), which gives the
+//      closed-form conditions (ring's cap chord reaches the ball's cap chord, ring's side chord
+//      reaches y1 - k) used to maximise the end zone. Interior axis spheres (depth r, radius
+//      r + tau) then each cover a full slab of thickness 2k, equally spaced. For every m1 the
+//      ring geometry (delta, e) is optimised on a refined grid; the count is
+//      2 m1 + (number of axis spheres).
+//  (B) rim ring pair (or one rim ring at z = 0 for thin disks) + a small core ("short"
+//      cylinders, L < ~2(r + k), where the rings' depth is limited by the other cap): no core,
+//      one axis sphere at z = 0, two axis spheres at +-zb, a ring (m3 <= 8) at z = 0, or such a
+//      ring plus an axis sphere. Rim rings are taken from the Pareto front of (cap reach, side
+//      reach); each candidate is certified by the exact rectangle test. Candidates are tried
+//      in order of increasing count.
+//  (C) axis chain only (thin cylinders, r <= (1 + sqrt 2) tau): n equal slabs, sphere k covers
+//      its slab [z_k - L/2n, z_k + L/2n] iff r^2 + (L/2n)^2 <= rho_k^2 (the corners of the
+//      meridian cell lie in its disk).
+//  (D) fallback, always valid (e.g. short cylinders with large r / tau): a meridian grid of
+//      equal spheres. With face depth e = min(c tau, r, H), c in {1, 1.5} (the cheaper wins),
+//      rho = tau + e, u = 0.6 rho: equally spaced height layers (half spacing and face offset
+//      <= u) and rings at radii a_k = k (r - e) / K (half cell <= u, outer cell offset
+//      e <= u), each ring with the smallest m whose footprint disk contains its whole meridian
+//      cell (the 4 corners; possible because the cell half diagonal is <= 0.85 rho < rho).
+//  (A2) as (A) with a second, inner cap ring pair between the rim ring and the first axis
+//      sphere (fixed at depth r): for long cylinders where r / tau is too large for one ring.
+// ---------------------------------------------------------------------------------------
+
+struct Ring {
+  int m = 1;
+  double a = 0.0;
+  double z = 0.0;
+  double rho = 0.0;
+};
+
+struct Disk2 {
+  double s = 0.0;
+  double z = 0.0;
+  double R = 0.0;
+};
+
+std::size_t sphereCount(const std::vector<Ring>& rings) {
+  std::size_t n = 0;
+  for (const Ring& g : rings) n += static_cast<std::size_t>(g.m);
+  return n;
+}
+
+class CylinderCoverer {
+ public:
+  CylinderCoverer(double r, double length, double tau)
+      : r_(r), H_(0.5 * length), L_(length), tau_(tau), mu_(1e-9 * std::max(r, 0.5 * length)) {}
+
+  std::vector<Ring> solve() {
+    std::vector<Ring> best = fallbackGrid();
+    std::size_t bestCount = sphereCount(best);
+    auto offer = [&](std::vector<Ring>&& cand, bool certified) {
+      const std::size_t n = sphereCount(cand);
+      if (n < bestCount && (certified || covered(cand))) {
+        best = std::move(cand);
+        bestCount = n;
+      }
+    };
+    {
+      std::vector<Ring> c;
+      if (axisChain(&c)) offer(std::move(c), true);
+    }
+    // (A): larger rim rings only pay off for a few steps past the first feasible one.
+    int firstFeasible = 0;
+    for (int m1 = 2; 2 * static_cast<std::size_t>(m1) < bestCount && m1 <= maxRimCount(); ++m1) {
+      if (firstFeasible > 0 && m1 > firstFeasible + 6) break;
+      std::vector<Ring> c;
+      if (longPlan(m1, &c)) {
+        if (firstFeasible == 0) firstFeasible = m1;
+        offer(std::move(c), false);
+      }
+    }
+    if (firstFeasible == 0) {
+      std::vector<Ring> c;
+      if (longPlanTwoRings(bestCount, &c)) offer(std::move(c), false);
+    }
+    shortSearch(&best, &bestCount);
+    return best;
+  }
+
+ private:
+  double depth(double a, double z) const { return std::min(r_ - a, H_ - std::abs(z)); }
+
+  Ring makeRing(int m, double a, double z) const {
+    Ring g;
+    g.m = m;
+    g.a = m == 1 ? 0.0 : a;
+    g.z = z;
+    g.rho = tau_ + depth(g.a, z);
+    return g;
+  }
+
+  static bool footprint(const Ring& g, Disk2* d) {
+    if (g.m == 1) {
+      *d = Disk2{0.0, g.z, g.rho};
+      return true;
+    }
+    const double sn = g.a * std::sin(kPi / g.m);
+    const double R2 = g.rho * g.rho - sn * sn;
+    if (!(R2 > 0.0)) return false;
+    *d = Disk2{g.a * std::cos(kPi / g.m), g.z, std::sqrt(R2)};
+    return true;
+  }
+
+  // Whether the union of the disks covers the row [0, r] at height z.
+  bool rowCovered(double z) const {
+    iv_.clear();
+    for (const Disk2& k : disks_) {
+      const double dz = z - k.z;
+      const double w2 = k.R * k.R - dz * dz;
+      if (w2 < 0.0) continue;
+      const double w = std::sqrt(w2);
+      if (k.s + w < 0.0 || k.s - w > r_) continue;
+      iv_.emplace_back(k.s - w, k.s + w);
+    }
+    std::sort(iv_.begin(), iv_.end());
+    double reach = 0.0;
+    for (const auto& p : iv_) {
+      if (p.first > reach) return false;
+      reach = std::max(reach, p.second);
+      if (reach >= r_) return true;
+    }
+    return false;
+  }
+
+  // Exact test that the footprints of `rings` cover the meridian rectangle [0,r] x [-H,H].
+  bool covered(const std::vector<Ring>& rings) const { return coveredBand(rings, -H_, H_); }
+
+  // Exact test that the footprints of `rings` cover the meridian rectangle [0,r] x [z0,z1].
+  bool coveredBand(const std::vector<Ring>& rings, double z0, double z1) const {
+    disks_.clear();
+    for (const Ring& g : rings) {
+      if (depth(g.a, g.z) < 0.0 || g.rho > tau_ + depth(g.a, g.z)) return false;  // contract (2)
+      Disk2 d;
+      if (footprint(g, &d) && d.R > mu_) {
+        d.R -= mu_;
+        disks_.push_back(d);
+      }
+    }
+    crit_.assign({z0, z1});
+    auto add = [&](double z) {
+      if (z > z0 && z < z1) crit_.push_back(z);
+    };
+    for (std::size_t i = 0; i < disks_.size(); ++i) {
+      const Disk2& a = disks_[i];
+      add(a.z - a.R);
+      add(a.z + a.R);
+      for (const double x : {0.0, r_}) {
+        const double q = a.R * a.R - (x - a.s) * (x - a.s);
+        if (q >= 0.0) {
+          add(a.z - std::sqrt(q));
+          add(a.z + std::sqrt(q));
+        }
+      }
+      for (std::size_t j = i + 1; j < disks_.size(); ++j) {
+        const Disk2& b = disks_[j];
+        const double dx = b.s - a.s, dy = b.z - a.z;
+        const double D2 = dx * dx + dy * dy;
+        const double D = std::sqrt(D2);
+        if (D == 0.0 || D > a.R + b.R || D < std::abs(a.R - b.R)) continue;
+        const double l = (a.R * a.R - b.R * b.R + D2) / (2.0 * D);
+        const double hh = std::sqrt(std::max(0.0, a.R * a.R - l * l));
+        const double mz = a.z + l * dy / D;
+        add(mz + hh * dx / D);
+        add(mz - hh * dx / D);
+      }
+    }
+    std::sort(crit_.begin(), crit_.end());
+    for (std::size_t i = 0; i < crit_.size(); ++i) {
+      if (!rowCovered(crit_[i])) return false;
+      if (i + 1 < crit_.size() && crit_[i + 1] > crit_[i] && !rowCovered(0.5 * (crit_[i] + crit_[i + 1]))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // ----- (C) axis chain only -----
+  bool axisChain(std::vector<Ring>* out) const {
+    const double k = std::sqrt(tau_ * (2.0 * r_ + tau_));
+    if (k < r_ * 0.999999) return false;  // corner unreachable from the axis (r > (1+sqrt2) tau)
+    const long n0 = std::max(1L, static_cast<long>(std::ceil(L_ / (2.0 * k))));
+    for (long n = n0; n <= n0 + 8; ++n) {
+      const double half = L_ / (2.0 * static_cast<double>(n));
+      std::vector<Ring> c;
+      bool ok = true;
+      for (long i = 0; i < n && ok; ++i) {
+        const double z = -H_ + half * static_cast<double>(2 * i + 1);
+        const Ring g = makeRing(1, 0.0, z);
+        const double rho = g.rho - mu_;
+        ok = r_ * r_ + half * half <= rho * rho;
+        c.push_back(g);
+      }
+      if (ok) {
+        *out = std::move(c);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // ----- (A) rim ring pair + axis chain -----
+  struct RimEval {
+    double c1 = kInf;   // cap chord of the ring footprint reaches inward to radius c1
+    double g1 = -kInf;  // side chord reaches from the cap down to distance g1
+    bool ok = false;
+  };
+
+  // Rim ring (m, r - delta, H - e): corner check, cap and side reach (cap-relative).
+  RimEval rim(int m, double delta, double e) const {
+    RimEval ev;
+    const Ring g = makeRing(m, r_ - delta, H_ - e);
+    Disk2 d;
+    if (g.a < 0.0 || depth(g.a, g.z) <= 0.0 || !footprint(g, &d)) return ev;
+    const double R = d.R - 2.0 * mu_;
+    const double dr = r_ - d.s;
+    const double w0sq = R * R - e * e;
+    const double wsq = R * R - dr * dr;
+    if (!(w0sq > dr * dr)) return ev;  // the rim point (r, H) must be strictly inside
+    ev.c1 = d.s - std::sqrt(w0sq);
+    ev.g1 = e + std::sqrt(wsq);
+    ev.ok = true;
+    return ev;
+  }
+
+  // Largest admissible distance y1 of the first axis sphere (radius r + tau) from the cap.
+  double firstBall(const RimEval& ev) const {
+    const double rb = r_ + tau_ - 2.0 * mu_;
+    const double k = std::sqrt(std::max(0.0, rb * rb - r_ * r_));
+    double y = std::min(rb, ev.g1 + k);
+    if (ev.c1 > 0.0) y = std::min(y, ev.c1 < rb ? std::sqrt(rb * rb - ev.c1 * ev.c1) : -kInf);
+    return y;
+  }
+
+  bool longPlan(int m1, std::vector<Ring>* out) const {
+    const double k = std::sqrt(tau_ * (2.0 * r_ + tau_));
+    if (H_ < r_) return false;
+    const double emax = std::min(H_, r_);
+    double bestY = -kInf, bd = 0.0, be = 0.0;
+    auto probe = [&](double delta, double e) {
+      if (delta <= 0.0 || delta > r_ || e <= 0.0 || e > emax) return;
+      const RimEval ev = rim(m1, delta, e);
+      if (!ev.ok) return;
+      const double y1 = firstBall(ev);
+      if (y1 < r_) return;
+      if (y1 > bestY) bestY = y1, bd = delta, be = e;
+    };
+    constexpr int kN = 24;
+    for (int i = 1; i <= kN; ++i) {
+      for (int j = 1; j <= kN; ++j) probe(r_ * i / kN, emax * j / kN);
+    }
+    if (bestY == -kInf) return false;
+    double sd = r_ / kN, se = emax / kN;
+    for (int round = 0; round < 3; ++round) {
+      sd /= 4.0, se /= 4.0;
+      const double cd = bd, ce = be;
+      for (int i = -4; i <= 4; ++i) {
+        for (int j = -4; j <= 4; ++j) probe(cd + i * sd, ce + j * se);
+      }
+    }
+    // Axis spheres: y1 in [r, bestY]; one sphere at the centre if H fits there, else the
+    // fewest equally spaced spheres with spacing <= 2k between the two end spheres.
+    std::vector<Ring> c;
+    c.push_back(makeRing(m1, r_ - bd, H_ - be));
+    c.push_back(makeRing(m1, r_ - bd, -(H_ - be)));
+    if (H_ <= bestY) {
+      c.push_back(makeRing(1, 0.0, 0.0));
+    } else {
+      const double kk = k - 1e3 * mu_;  // overlap the slabs well beyond the certificate margin
+      long gaps = std::max(1L, static_cast<long>(std::ceil((L_ - 2.0 * bestY) / (2.0 * kk))));
+      const double need = std::max(r_, 0.5 * (L_ - 2.0 * kk * static_cast<double>(gaps)));
+      const double y1 = 0.5 * (need + bestY);
+      for (long i = 0; i <= gaps; ++i) {
+        const double z = (H_ - y1) - (L_ - 2.0 * y1) * static_cast<double>(i) / static_cast<double>(gaps);
+        c.push_back(makeRing(1, 0.0, z));
+      }
+    }
+    *out = std::move(c);
+    return true;
+  }
+
+  // Upper bound on useful rim ring sizes: a rim sphere covers an arc of the rim of length
+  // at most 2 * rho <= 2 (tau + r); far more than pi r / tau spheres are never needed.
+  int maxRimCount() const {
+    return static_cast<int>(std::min(4096.0, 16.0 + 4.0 * std::ceil(r_ / tau_)));
+  }
+
+  // (A2) rim ring pair + inner cap ring pair + axis chain, for long cylinders where one rim
+  // ring cannot reach the first axis sphere's cap chord (large r / tau). The first axis
+  // sphere sits at depth exactly r (y1 = r, which maximises its cap chord); for each rim
+  // ring on the Pareto front and each inner ring position, the smallest inner ring count m2
+  // whose footprint spans the cap gap (and the side gap, if any) is taken, and the end zone
+  // is certified exactly.
+  bool longPlanTwoRings(std::size_t bestCount, std::vector<Ring>* out) const {
+    if (H_ < r_) return false;
+    const double k = std::sqrt(tau_ * (2.0 * r_ + tau_));
+    const double y1 = r_;
+    const double ballCap = k - 2.0 * mu_;     // ball's cap chord at y1 = r
+    const double sideStart = y1 - k + 2.0 * mu_;  // ball covers the side from here on
+    const Ring ball = makeRing(1, 0.0, H_ - y1);
+    // Axis spheres for the whole cylinder given end zones [0, y1 + k].
+    std::vector<Ring> axis;
+    if (2.0 * y1 >= L_) {
+      axis.push_back(makeRing(1, 0.0, 0.0));
+    } else {
+      const double kk = k - 1e3 * mu_;  // overlap the slabs well beyond the certificate margin
+      const long gaps = std::max(1L, static_cast<long>(std::ceil((L_ - 2.0 * y1) / (2.0 * kk))));
+      for (long i = 0; i <= gaps; ++i) {
+        axis.push_back(makeRing(1, 0.0, (H_ - y1) - (L_ - 2.0 * y1) * static_cast<double>(i) / static_cast<double>(gaps)));
+      }
+    }
+    const std::size_t nAxis = axis.size();
+    std::size_t best = bestCount;
+    bool found = false;
+    int firstFound = 0;
+    for (int m1 = 3; m1 <= maxRimCount(); ++m1) {
+      if (2 * static_cast<std::size_t>(m1) + nAxis >= best) break;
+      if (firstFound > 0 && m1 > firstFound + 4) break;
+      if (found && firstFound == 0) firstFound = m1 - 1;
+      std::vector<RimChoice> front = paretoRims(m1, false);
+      if (front.empty()) continue;
+      constexpr std::size_t kRims = 8;
+      std::vector<RimChoice> rims;
+      for (std::size_t i = 0; i < std::min(kRims, front.size()); ++i) {
+        rims.push_back(front[front.size() == 1 ? 0 : i * (front.size() - 1) / (std::min(kRims, front.size()) - 1)]);
+      }
+      for (const RimChoice& rc : rims) {
+        if (rc.c1 <= ballCap) continue;  // single ring suffices: handled by (A)
+        constexpr int kG = 6;
+        for (int ia = 0; ia < kG; ++ia) {
+          const double a2 = ballCap + (rc.c1 - ballCap) * (ia + 0.5) / kG;
+          for (int ie = 1; ie <= kG; ++ie) {
+            const double e2 = std::min(r_ - a2, y1) * ie / kG;
+            if (e2 <= 0.0) continue;
+            // Smallest m2 whose footprint spans the gaps (the footprint grows with m2, so
+            // bisect; the exact certificate below is what guarantees coverage).
+            auto spans = [&](int m2) {
+              const Ring g = makeRing(m2, a2, H_ - e2);
+              Disk2 d;
+              if (!footprint(g, &d)) return false;
+              const double R = d.R - 2.0 * mu_;
+              if (R <= e2) return false;
+              const double w = std::sqrt(R * R - e2 * e2);
+              if (d.s - w > ballCap || d.s + w < rc.c1) return false;
+              if (rc.g1 < sideStart) {  // side gap [g1, y1 - k] must lie in the footprint
+                const double ds = r_ - d.s;
+                if (ds >= R) return false;
+                const double ws = std::sqrt(R * R - ds * ds);
+                if (e2 - ws > rc.g1 || e2 + ws < sideStart) return false;
+              }
+              return true;
+            };
+            int hi = maxRimCount();
+            if (!spans(hi)) continue;
+            int lo = 2;  // spans(lo) is false or irrelevant
+            while (hi - lo > 1) {
+              const int mid = (lo + hi) / 2;
+              (spans(mid) ? hi : lo) = mid;
+            }
+            const int m2 = hi;
+            const std::size_t count = 2 * static_cast<std::size_t>(m1 + m2) + nAxis;
+            if (count >= best) continue;
+            // Certify the end zone [0, y1 + k] exactly with the rim ring, inner ring and ball
+            // (by symmetry this certifies the other end; the chain covers the middle).
+            std::vector<Ring> zone = {makeRing(m1, r_ - rc.delta, H_ - rc.e), makeRing(m2, a2, H_ - e2), ball};
+            if (!coveredBand(zone, H_ - std::min(y1 + k - 1e3 * mu_, H_), H_)) continue;
+            std::vector<Ring> c = zone;
+            c.pop_back();
+            c.push_back(makeRing(m1, r_ - rc.delta, -(H_ - rc.e)));
+            c.push_back(makeRing(m2, a2, -(H_ - e2)));
+            c.insert(c.end(), axis.begin(), axis.end());
+            best = count;
+            *out = std::move(c);
+            found = true;
+          }
+        }
+      }
+    }
+    return found;
+  }
+
+  // ----- (B) short cylinders -----
+  // Pareto-optimal rim rings (small cap reach c1, large side reach g1) for ring count m.
+  struct RimChoice {
+    double delta, e, c1, g1;
+  };
+  std::vector<RimChoice> paretoRims(int m, bool atCentre) const {
+    std::vector<RimChoice> pts;
+    constexpr int kN = 40;
+    const int nj = atCentre ? 1 : kN;
+    for (int i = 1; i <= kN; ++i) {
+      for (int j = 1; j <= nj; ++j) {
+        const double delta = r_ * i / kN;
+        const double e = atCentre ? H_ : std::min(H_, r_) * j / kN;
+        const RimEval ev = rim(m, delta, e);
+        if (ev.ok) pts.push_back({delta, e, ev.c1, ev.g1});
+      }
+    }
+    std::sort(pts.begin(), pts.end(), [](const RimChoice& x, const RimChoice& y) {
+      return x.c1 < y.c1 || (x.c1 == y.c1 && x.g1 > y.g1);
+    });
+    std::vector<RimChoice> front;
+    double bestG = -kInf;
+    for (const RimChoice& p : pts) {
+      if (p.g1 > bestG) {
+        front.push_back(p);
+        bestG = p.g1;
+      }
+    }
+    return front;
+  }
+
+  // Cheap necessary condition before the exact test: a few meridian points that any
+  // covering must contain (cap centre, the points just beyond the rim ring's cap and side
+  // reach, the middle of the side and of the axis).
+  bool probesCovered(const std::vector<Ring>& rings, const RimChoice& rc) const {
+    const double pts[][2] = {{0.0, H_},
+                             {std::clamp(rc.c1, 0.0, r_), H_},
+                             {r_, std::clamp(H_ - rc.g1, 0.0, H_)},
+                             {r_, 0.0},
+                             {0.0, 0.0},
+                             {0.5 * r_, 0.0},
+                             {0.5 * r_, H_},
+                             {0.75 * r_, H_},
+                             {r_, 0.5 * H_}};
+    for (const auto& p : pts) {
+      bool in = false;
+      for (const Ring& g : rings) {
+        Disk2 d;
+        if (!footprint(g, &d)) continue;
+        const double R = d.R - mu_;
+        const double ds = p[0] - d.s, dz = std::abs(p[1]) - std::abs(d.z);
+        if (R > 0.0 && ds * ds + dz * dz <= R * R) {
+          in = true;
+          break;
+        }
+      }
+      if (!in) return false;
+    }
+    return true;
+  }
+
+  void shortSearch(std::vector<Ring>* best, std::size_t* bestCount) const {
+    enum class Core { None, Axis1, Axis2, Mid, MidAxis };
+    struct Combo {
+      std::size_t count;
+      int m1;
+      bool centreRim;
+      Core core;
+      int m3;
+    };
+    constexpr int kMaxM1 = 64;
+    std::vector<Combo> combos;
+    for (int m1 = 2; m1 <= kMaxM1; ++m1) {
+      for (const bool centreRim : {false, true}) {
+        const std::size_t rimCount = centreRim ? m1 : 2 * static_cast<std::size_t>(m1);
+        if (rimCount >= *bestCount) continue;
+        combos.push_back({rimCount, m1, centreRim, Core::None, 0});
+        combos.push_back({rimCount + 1, m1, centreRim, Core::Axis1, 0});
+        combos.push_back({rimCount + 2, m1, centreRim, Core::Axis2, 0});
+        for (int m3 = 2; m3 <= 8; ++m3) {
+          combos.push_back({rimCount + m3, m1, centreRim, Core::Mid, m3});
+          combos.push_back({rimCount + m3 + 1, m1, centreRim, Core::MidAxis, m3});
+        }
+      }
+    }
+    std::stable_sort(combos.begin(), combos.end(),
+                     [](const Combo& x, const Combo& y) { return x.count < y.count; });
+    std::vector<std::vector<RimChoice>> rims[2];
+    rims[0].resize(kMaxM1 + 1), rims[1].resize(kMaxM1 + 1);
+    std::vector<bool> rimsDone[2] = {std::vector<bool>(kMaxM1 + 1, false),
+                                     std::vector<bool>(kMaxM1 + 1, false)};
+    constexpr int kCoreGrid = 32;
+    long budget = 4000;  // bound on exact certificate evaluations (deterministic)
+    std::vector<Ring> c;
+    for (const Combo& cb : combos) {
+      if (cb.count >= *bestCount || budget <= 0) break;
+      const int side = cb.centreRim ? 1 : 0;
+      if (!rimsDone[side][cb.m1]) {
+        rims[side][cb.m1] = paretoRims(cb.m1, cb.centreRim);
+        rimsDone[side][cb.m1] = true;
+      }
+      const auto& rimList = rims[side][cb.m1];
+      const int ncore = (cb.core == Core::None || cb.core == Core::Axis1) ? 1 : kCoreGrid;
+      for (const RimChoice& rc : rimList) {
+        for (int q = 0; q < ncore && budget > 0; ++q) {
+          c.clear();
+          c.push_back(makeRing(cb.m1, r_ - rc.delta, H_ - rc.e));
+          if (!cb.centreRim) c.push_back(makeRing(cb.m1, r_ - rc.delta, -(H_ - rc.e)));
+          const double t = (q + 0.5) / kCoreGrid;
+          switch (cb.core) {
+            case Core::None:
+              break;
+            case Core::Axis1:
+              c.push_back(makeRing(1, 0.0, 0.0));
+              break;
+            case Core::Axis2:
+              c.push_back(makeRing(1, 0.0, H_ * t));
+              c.push_back(makeRing(1, 0.0, -H_ * t));
+              break;
+            case Core::Mid:
+              c.push_back(makeRing(cb.m3, r_ * t, 0.0));
+              break;
+            case Core::MidAxis:
+              c.push_back(makeRing(cb.m3, r_ * t, 0.0));
+              c.push_back(makeRing(1, 0.0, 0.0));
+              break;
+          }
+          if (!probesCovered(c, rc)) continue;
+          --budget;
+          if (covered(c)) {
+            *best = c;
+            *bestCount = cb.count;
+            return;  // combos are sorted by count: the first certified one is the cheapest
+          }
+        }
+      }
+    }
+  }
+
+  // ----- (D) meridian grid fallback (always valid) -----
+  std::vector<Ring> fallbackGrid() const {
+    std::vector<Ring> a = fallbackGrid(std::min({tau_, r_, H_}));
+    std::vector<Ring> b = fallbackGrid(std::min({1.5 * tau_, r_, H_}));
+    return sphereCount(b) < sphereCount(a) ? b : a;
+  }
+
+  // Meridian grid with face depth e <= 1.5 tau: every meridian cell has half widths <= u =
+  // 0.6 rho in s and z (outer cells: offset e <= 0.6 (tau + e)), so its half diagonal is
+  // <= 0.85 rho < rho and a finite ring count m makes the footprint contain the cell.
+  std::vector<Ring> fallbackGrid(double e) const {
+    const double rho = tau_ + e;
+    const double u = 0.6 * rho;
+    std::vector<double> zs;
+    double uz;
+    if (H_ <= u) {
+      zs.push_back(0.0);
+      uz = H_;
+    } else {
+      const long n = 1 + std::max(1L, static_cast<long>(std::ceil((H_ - e) / u)));
+      for (long i = 0; i < n; ++i) {
+        zs.push_back(-(H_ - e) + 2.0 * (H_ - e) * static_cast<double>(i) / static_cast<double>(n - 1));
+      }
+      uz = std::max(e, (H_ - e) / static_cast<double>(n - 1));
+    }
+    const long K = r_ - e > 0.0 ? std::max(1L, static_cast<long>(std::ceil((r_ - e) / (2.0 * u)))) : 0;
+    const double step = K > 0 ? (r_ - e) / static_cast<double>(K) : 0.0;
+    std::vector<Ring> out;
+    for (const double z : zs) {
+      Ring axis;
+      axis.m = 1;
+      axis.z = z;
+      axis.rho = rho;
+      out.push_back(axis);
+      for (long k = 1; k <= K; ++k) {
+        const double a = step * static_cast<double>(k);
+        const double left = a - 0.5 * step;
+        const double right = k == K ? r_ : a + 0.5 * step;
+        for (int m = 2;; ++m) {
+          const double s0 = a * std::cos(kPi / m);
+          const double sn = a * std::sin(kPi / m);
+          const double dx = std::max(std::abs(s0 - left), std::abs(right - s0));
+          if (dx * dx + uz * uz <= (rho * rho - sn * sn) * (1.0 - 1e-9)) {
+            Ring g;
+            g.m = m;
+            g.a = a;
+            g.z = z;
+            g.rho = rho;
+            out.push_back(g);
+            break;
+          }
+        }
+      }
+    }
+    return out;
+  }
+
+  double r_, H_, L_, tau_, mu_;
+  mutable std::vector<Disk2> disks_;
+  mutable std::vector<double> crit_;
+  mutable std::vector<std::pair<double, double>> iv_;
+};
+
+std::vector<LocalSphere> coverCylinder(double r, double length, double tau) {
+  CylinderCoverer coverer(r, length, tau);
+  const std::vector<Ring> rings = coverer.solve();
+  std::vector<LocalSphere> out;
+  out.reserve(sphereCount(rings));
+  for (const Ring& g : rings) {
+    for (int k = 0; k < g.m; ++k) {
+      const double phi = 2.0 * kPi * k / g.m;
+      LocalSphere s;
+      s.center = g.m == 1 ? Eigen::Vector3d(0.0, 0.0, g.z)
+                          : Eigen::Vector3d(g.a * std::cos(phi), g.a * std::sin(phi), g.z);
+      s.radius = g.rho;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) {
+  if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
+    throw std::invalid_argument("coverWithSpheres: tolerance must be positive and finite, got " +
+                                std::to_string(tolerance));
+  }
+  const bool sizesOk = shape.type == ShapeType::Box
+                           ? (shape.size.array() > 0.0).all() && shape.size.allFinite()
+                           : std::isfinite(shape.radius) && shape.radius > 0.0 &&
+                                 (shape.type == ShapeType::Sphere ||
+                                  (std::isfinite(shape.length) && shape.length > 0.0));
+  if (!sizesOk) throw std::invalid_argument("coverWithSpheres: shape sizes must be positive and finite");
+  switch (shape.type) {
+    case ShapeType::Sphere: {
+      LocalSphere s;
+      s.radius = shape.radius;
+      return {s};
+    }
+    case ShapeType::Capsule:
+      return coverCapsule(shape.radius, shape.length, tolerance);
+    case ShapeType::Box:
+      return coverBox(shape.size, tolerance);
+    case ShapeType::Cylinder:
+      return coverCylinder(shape.radius, shape.length, tolerance);
+  }
+  throw std::invalid_argument("coverWithSpheres: unknown shape type");
+}
+
+}  // namespace safeplan

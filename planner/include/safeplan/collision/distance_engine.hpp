@@ -1,0 +1,181 @@
+#pragma once
+// Distances between a joint group's links and the obstacles around it, and
+// self-collision, per configuration (paper §6.1).
+//
+// Two models of the robot's links:
+//  - Exact:   FCL distances between each link primitive and each obstacle;
+//  - Spheres: each link primitive covered by spheres (sphere_cover.hpp) and distances from
+//             the spheres to the exact obstacle shapes. Conservative: never larger than
+//             the exact distance, and smaller by at most the covering tolerance.
+//             obstacleDistances() evaluates most pairs of this model in single precision,
+//             one obstacle per SIMD lane, and subtracts a bound on the rounding; the covers
+//             are built a little inside the tolerance so that this stays within it.
+// The engine is immutable once built and can be shared by threads; all per-query state
+// lives in a DistanceWorkspace (one per thread).
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/model/joint_group.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/geometry/obstacle.hpp"
+#include "safeplan/model/robot_model.hpp"
+#include "safeplan/model/self_collision.hpp"
+
+namespace safeplan {
+
+enum class DistanceModel { Spheres, Exact };
+
+/// "spheres" / "exact".
+const char* distanceModelName(DistanceModel model);
+
+struct DistanceEngineOptions {
+  double sphere_tolerance = 0.01;  ///< [m] covering tolerance of the Spheres model
+  Eigen::VectorXd reference;       ///< values of the joints outside the group (empty: 0)
+  /// obstacleDistances() with the Spheres model runs its single-precision loop with
+  /// AVX-512 when the processor has it (false: the portable loop, for comparisons).
+  bool allow_avx512 = true;
+};
+
+/// Result of one query. Distances are signed: <= 0 means contact or penetration.
+struct DistanceReport {
+  /// Distance of (link slot l, obstacle o) at pair_distance[l * obstacle_count + o].
+  std::vector<double> pair_distance;
+  std::size_t obstacle_count = 0;
+  double min_distance = 0.0;   ///< +inf when there is no pair
+  int closest_link_slot = -1;  ///< -1 when there is no pair
+  int closest_obstacle = -1;
+  bool in_collision = false;   ///< any link-obstacle pair at distance <= 0
+  bool self_collision = false; ///< any checked self pair in contact (always decided exactly)
+  std::pair<int, int> self_collision_pair{-1, -1};  ///< link indices of the first colliding pair
+
+  double distance(std::size_t link_slot, std::size_t obstacle) const {
+    return pair_distance[link_slot * obstacle_count + obstacle];
+  }
+};
+
+class DistanceWorkspace;
+
+class DistanceEngine {
+ public:
+  /// `model` and `group` must outlive the engine (it keeps references). Obstacle poses are
+  /// in the robot root frame. Throws std::invalid_argument for a non-positive tolerance.
+  DistanceEngine(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
+                 const std::vector<SelfCollisionExemption>& exemptions,
+                 DistanceEngineOptions options = {});
+  ~DistanceEngine();
+  DistanceEngine(const DistanceEngine&) = delete;
+  DistanceEngine& operator=(const DistanceEngine&) = delete;
+
+  const RobotModel& model() const { return model_; }
+  const JointGroup& group() const { return group_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  /// Link slots: the links that move with the group and have collision geometry.
+  const std::vector<int>& linkSlots() const { return link_slots_; }
+  /// Checked self-collision pairs (link indices).
+  const std::vector<std::pair<int, int>>& selfCollisionPairs() const { return self_pairs_; }
+  /// Number of spheres of the Spheres model, over all link slots.
+  std::size_t sphereCount() const;
+  double sphereTolerance() const { return options_.sphere_tolerance; }
+  /// The loop obstacleDistances() uses for the Spheres model: "float-avx512",
+  /// "float-portable", or "double" when no obstacle qualifies for the single-precision one.
+  const char* sphereLoopName() const;
+  /// [m] The bound on the single-precision loop's rounding error, which obstacleDistances()
+  /// subtracts from its results (0 with the double loop).
+  double singlePrecisionMargin() const;
+  /// Values of all robot joints used for the joints outside the group.
+  const Eigen::VectorXd& referenceConfiguration() const { return options_.reference; }
+
+  /// A workspace sized for this engine (allocates once).
+  std::unique_ptr<DistanceWorkspace> makeWorkspace() const;
+
+  /// Link-obstacle distances and self-collision at group configuration q (group order).
+  /// No allocation once `report` and `ws` have been used once.
+  void evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws,
+                DistanceReport& report) const;
+
+  /// Link-obstacle distances only (no self-collision). Same guarantees as evaluate().
+  /// With the Spheres model, a pair apart by more than twice singlePrecisionMargin() gets
+  /// the single-precision value minus that margin: at most 2 x the margin below the
+  /// double-precision value of pairDistance(), never above it. Every other pair (contact
+  /// included) gets exactly pairDistance()'s value, so both agree on every collision.
+  void obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
+                         DistanceReport& report) const;
+
+  /// Self-collision only, decided exactly (the sphere model screens, FCL confirms).
+  bool selfCollision(const double* q, DistanceWorkspace& ws,
+                     std::pair<int, int>* colliding_pair = nullptr) const;
+
+  /// Signed distance of one (link slot, obstacle) pair at q, in double precision (see
+  /// obstacleDistances() for how its entries relate). No allocation.
+  double pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
+                      DistanceWorkspace& ws) const;
+
+  /// The same with the link's pose given (root frame) instead of q: no forward kinematics.
+  double pairDistanceAt(const Eigen::Isometry3d& root_T_link, std::size_t slot, std::size_t obstacle,
+                        DistanceModel model, DistanceWorkspace& ws) const;
+
+  /// Lower bounds on every (link slot, obstacle) distance at q, in pair_distance order:
+  /// the distance of a sphere enclosing all of the slot's spheres. About as cheap as
+  /// forward kinematics; for deciding which pairs need a real distance. `out` is resized.
+  void obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const;
+
+  /// Appendix A, Eq. 10: an upper bound lambda on how far any point of link slot `slot`
+  /// (its spheres, hence its primitives) moves along the straight joint-space segment from
+  /// qa to qb; along q(t) = qa + t (qb - qa) no point moves farther than t * lambda from
+  /// where it is at qa. The derivation is at appendMotionCoefficients().
+  double motionBound(std::size_t slot, const double* qa, const double* qb) const;
+
+  /// A lower bound on the distance of checked self pair `pair` (selfCollisionPairs() index)
+  /// at q; <= 0 means contact (decided exactly). For a pair with one link fixed to the base
+  /// (at the reference configuration), the moving link's spheres against the fixed link's
+  /// primitives when that is positive; otherwise, per primitive pair, the bounding-sphere
+  /// distance when it exceeds `near` [m], else the FCL signed distance. For the continuous
+  /// self-collision check.
+  double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double near = 0.05) const;
+
+  /// Eq. 10 for a self pair: the sum of both links' motion bounds (0 for a link that does
+  /// not move with the group).
+  double selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const;
+
+  /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
+  std::vector<std::pair<int, int>> selfCollidingPairs(const double* q, DistanceWorkspace& ws) const;
+
+  struct Impl;
+
+ private:
+  friend class DistanceWorkspace;
+  // Calls on_contact(a, b) for each checked pair in contact until it returns false.
+  template <class OnContact>
+  void forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const;
+  const RobotModel& model_;
+  const JointGroup& group_;
+  std::vector<Obstacle> obstacles_;
+  DistanceEngineOptions options_;
+  std::vector<int> link_slots_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<double> motion_coefficients_;  // R_j per (slot, group joint), row per slot
+  std::vector<std::pair<int, int>> self_pair_slots_;  // slot of each self pair's links, -1 if static
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Per-thread scratch space: forward kinematics and the spheres in the root frame.
+class DistanceWorkspace {
+ public:
+  explicit DistanceWorkspace(const DistanceEngine& engine);
+  ~DistanceWorkspace();
+  GroupKinematics& kinematics() { return kinematics_; }
+  const GroupKinematics& kinematics() const { return kinematics_; }
+
+  struct Data;
+  Data& data() { return *data_; }
+
+ private:
+  GroupKinematics kinematics_;
+  std::unique_ptr<Data> data_;
+};
+
+}  // namespace safeplan

@@ -1,0 +1,32 @@
+#pragma once
+// Joint configurations given by name ("right_s0=0.1,right_e1=1.2"), checked against a
+// robot's joints and limits.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/model/joint_group.hpp"
+#include "safeplan/model/robot_model.hpp"
+
+namespace safeplan {
+
+/// Parses "NAME=VALUE[,NAME=VALUE...]" (values in radians or metres). An empty text gives
+/// no assignment. Throws InputError with `source`/`field` for malformed text or a name
+/// given twice.
+std::vector<std::pair<std::string, double>> parseJointAssignments(const std::string& text,
+                                                                  const std::string& source,
+                                                                  const std::string& field);
+
+/// Values for every RobotModel::joints() entry: the named ones as given, the others 0.
+/// Throws InputError for an unknown joint or a value outside the joint's limits; the
+/// message names `model.source()`, the joint and the limits.
+Eigen::VectorXd modelConfiguration(const RobotModel& model,
+                                   const std::vector<std::pair<std::string, double>>& assignments,
+                                   const std::string& field);
+
+/// The group's part of a full model configuration, in group order.
+Eigen::VectorXd groupConfiguration(const JointGroup& group, const Eigen::VectorXd& model_values);
+
+}  // namespace safeplan

@@ -1,0 +1,64 @@
+#pragma once
+// Human awareness (paper §4.3, Fig. 4): keep the end effector in people's field of view.
+// The deviation of one person is the angle between their gaze direction and the vector
+// from their head to the end effector; it counts as fulfilled (0) when the end effector is
+// farther than a threshold from the head. The objective is the worst over the people (and
+// over the group's tips), and along a segment the worst over its states.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/model/joint_group.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/model/robot_model.hpp"
+
+namespace safeplan {
+
+/// A person watching: head centre and unit gaze direction, both in the robot root frame.
+struct Viewer {
+  std::string name;
+  Eigen::Vector3d head = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gaze = Eigen::Vector3d::UnitX();
+};
+
+struct AwarenessOptions {
+  double threshold = 2.0;    ///< [m] beyond this head-end-effector distance the criterion is met
+  double resolution = 0.02;  ///< [m] end-effector travel between the states checked on a segment
+};
+
+/// Deviation [rad, 0..pi] of one viewer for an end effector at `end_effector` (root frame).
+/// 0 beyond `threshold`, and 0 when the end effector is at the head centre (no direction;
+/// that state is a collision the clearance objective rules out).
+double gazeDeviation(const Viewer& viewer, const Eigen::Vector3d& end_effector, double threshold);
+
+/// The worst deviation over the viewers; 0 without viewers.
+double worstGazeDeviation(const std::vector<Viewer>& viewers, const Eigen::Vector3d& end_effector, double threshold);
+
+class SegmentAwareness {
+ public:
+  /// `model` and `group` must outlive this; the end effectors are the group's tip links.
+  /// Throws std::invalid_argument for a non-positive threshold or resolution.
+  SegmentAwareness(const RobotModel& model, const JointGroup& group, std::vector<Viewer> viewers,
+                   AwarenessOptions options = {});
+
+  /// Worst deviation at one state (over viewers and tips). Uses `fk` as scratch.
+  double state(const double* q, GroupKinematics& fk) const;
+  /// Worst deviation over the states of the segment spaced by at most `resolution` of
+  /// end-effector travel (a motion bound of the tips, Eq. 10), both ends included.
+  double segment(const double* qa, const double* qb, GroupKinematics& fk) const;
+  /// How many intervals segment() divides [qa, qb] into.
+  std::size_t intervals(const double* qa, const double* qb) const;
+
+  const std::vector<Viewer>& viewers() const { return viewers_; }
+  const AwarenessOptions& options() const { return options_; }
+
+ private:
+  const RobotModel& model_;
+  const JointGroup& group_;
+  std::vector<Viewer> viewers_;
+  AwarenessOptions options_;
+  std::vector<double> tip_motion_;  // motion coefficients, one row of dof per tip
+};
+
+}  // namespace safeplan

@@ -1,0 +1,77 @@
+#pragma once
+// The bi-objective cost of states, segments and paths (paper §4.4): the clearance
+// objective (weighted, with body-part priorities) and the awareness objective combined into
+// Cost values (cost.hpp), state by state (Eq. 3), segment by segment (Eq. 4) and along a
+// path (Eq. 7).
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/safety/awareness.hpp"
+#include "safeplan/safety/clearance.hpp"
+#include "safeplan/safety/cost.hpp"
+
+namespace safeplan {
+
+/// One segment's verdict: its cost, or the reason it is not allowed.
+struct SegmentCost {
+  bool valid = false;          ///< free of obstacle and self-collision
+  bool self_collision = false; ///< invalid because of a self-contact
+  Cost cost;                   ///< Eq. 4; meaningful when valid
+  ClearanceResult clearance;   ///< the most dangerous pair along the segment
+};
+
+struct PathCost {
+  bool valid = false;                 ///< every segment valid
+  int first_invalid_segment = -1;     ///< index into segments, -1 when valid
+  std::vector<Cost> states;           ///< Eq. 3 at each waypoint
+  std::vector<SegmentCost> segments;  ///< Eq. 4 for each segment
+  Cost total = Cost::identity();      ///< Eq. 7: the segments folded from the first waypoint
+};
+
+class CostWorkspace;
+
+class CostEvaluator {
+ public:
+  /// Both must outlive this, and share the robot model and group.
+  CostEvaluator(const SegmentClearance& clearance, const SegmentAwareness& awareness);
+
+  std::unique_ptr<CostWorkspace> makeWorkspace() const;
+
+  /// Eq. 3 for the state q on its own: the smallest wf * distance over the pairs, and the
+  /// worst deviation. (Along a tree, Cost(q) is the path cost, pathCost().)
+  Cost stateCost(const double* q, CostWorkspace& ws) const;
+  /// The first row of Eq. 3 alone: the smallest wf * distance over the pairs [m].
+  double stateClearance(const double* q, CostWorkspace& ws) const;
+  /// True when q is within the joint limits, no link touches an obstacle (distance > 0 in
+  /// the clearance's distance model) and no checked self pair is in contact.
+  bool stateValid(const double* q, CostWorkspace& ws) const;
+  /// Eq. 4 for the straight segment qa -> qb.
+  SegmentCost segmentCost(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// The first half of segmentCost(): validity and clearance (Algorithm 4 and the
+  /// self-collision bisection); `cost` holds the weighted clearance and a deviation of 0.
+  SegmentCost segmentValidity(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// The second half: the worst awareness deviation along the segment.
+  double segmentAwareness(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// Eq. 7 along a path of waypoints (each of dof values, group order). A path of one
+  /// waypoint has no segment and costs identity().
+  PathCost pathCost(const std::vector<Eigen::VectorXd>& waypoints, CostWorkspace& ws) const;
+
+ private:
+  const SegmentClearance& clearance_;
+  const SegmentAwareness& awareness_;
+};
+
+class CostWorkspace {
+ public:
+  explicit CostWorkspace(const SegmentClearance& clearance);
+  ~CostWorkspace();
+  struct Data;
+  Data& data() { return *data_; }
+
+ private:
+  std::unique_ptr<Data> data_;
+};
+
+}  // namespace safeplan

@@ -1,0 +1,128 @@
+#pragma once
+// The scenario file (YAML): a scene (robot and obstacles, scene.hpp) extended with the task
+// and the people in it. All poses in the robot's root frame, metres, radians, seconds.
+//
+//   robot: {urdf: PATH, base: LINK, tips: [LINK, ...]}
+//   start: {JOINT: VALUE, ...}              # every joint of the group; others optional (else 0)
+//   goal:                                   # either joint values ...
+//     joints: {JOINT: VALUE, ...}
+//   goal:                                   # ... or an end-effector pose
+//     pose: {link: LINK (default: the first tip), position: [x, y, z], rpy: [r, p, y] | quaternion: [x, y, z, w],
+//            position_tolerance: 0.01, orientation_tolerance: 0.1}   # [m], [rad]; >= pi: any orientation
+//   obstacles: [...]                        # as in scene files
+//   floor_z: -0.92                          # floor height, for the people (default -0.92)
+//   humans:
+//     - name: alice                         # parametric: humans/ builds the parts
+//       height: 1.75
+//       feet: [x, y]
+//       heading: 3.14159                    # about +z, 0 = facing +x
+//       left_arm: {shoulder_flexion: 0, shoulder_abduction: 0, elbow_flexion: 0}
+//       right_arm: {...}
+//       head: {yaw: 0, pitch: 0}            # pitch > 0 looks down
+//       timeline:                           # optional keyframes, played by the simulation
+//         - {time: 0, feet: [x, y], heading: h, left_arm: {...}, right_arm: {...}, head: {...}}
+//     - name: bob                           # explicit: parts as obstacles, gaze = head +x
+//       parts: [{name: ..., category: head|torso|limb, shape: ..., ...}]
+//       head_pose: {position: [x, y, z], rpy: [r, p, y]}
+//   awareness: {threshold: 2.0, resolution: 0.02}
+//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 0, seed: 1, snapshot_time: 0}
+//   simulation: {duration: 0, camera: {position: [x, y, z], target: [x, y, z], fov: 0.9}}
+//     balloons: [{balloon: OBSTACLE, rod: OBSTACLE, mass: 0.02, stiffness: 1.0, damping: 0.05}]
+//                                           # a sphere held by a cylinder; dynamic in the simulation
+//
+// loadScenario() checks it strictly: unknown keys, wrong types, missing fields, joints out
+// of their limits, a start or goal configuration in collision (exact model: with the
+// obstacles, the people or the robot itself). Each is an InputError naming the file, the
+// line and the field. What depends on the planner's model is checked by plan(): a start or
+// goal inside the sphere model's tolerance of an obstacle, a goal pose that no valid
+// configuration reaches (the same kind of error, at start_location / goal_location).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/base/error.hpp"
+#include "safeplan/safety/awareness.hpp"
+#include "safeplan/humans/human_model.hpp"
+#include "safeplan/humans/timeline.hpp"
+#include "safeplan/model/inverse_kinematics.hpp"
+#include "safeplan/scenario/scene.hpp"
+
+namespace safeplan {
+
+struct GoalSpec {
+  enum class Kind { Joints, Pose };
+  Kind kind = Kind::Joints;
+  Eigen::VectorXd joints;  ///< Kind::Joints: group order; empty for a pose goal (plan() solves the IK)
+  PoseGoal pose;           ///< Kind::Pose only
+};
+
+struct PlannerSettings {
+  double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
+  double alpha_awareness = 0.3;  ///< alpha_2, alpha_1 + alpha_2 = 1
+  double epsilon = 0.01;         ///< [m] clearance accuracy (Algorithm 4)
+  double time = 1.0;             ///< [s] planning time
+  int threads = 0;               ///< 0: one per core
+  std::uint64_t seed = 1;
+  double snapshot_time = 0.0;    ///< [s] the people's timelines are sampled here for planning
+};
+
+struct Camera {
+  Eigen::Vector3d position = Eigen::Vector3d(2.6, -2.2, 1.2);  ///< root frame [m]
+  Eigen::Vector3d target = Eigen::Vector3d(0.6, -0.5, 0.1);    ///< root frame [m]
+  double fov = 0.9;                                             ///< vertical field of view [rad]
+};
+
+/// A balloon of the scene held up by a rod (issue 5). The planner sees two fixed obstacles;
+/// the simulation makes them one light dynamic body hinged at the rod's lower end, which a
+/// torsional spring holds upright, so that the balloon swings when touched.
+struct BalloonSpec {
+  std::size_t balloon = 0;  ///< index into Scene::obstacles: a sphere
+  std::size_t rod = 0;      ///< index into Scene::obstacles: a cylinder whose upper end reaches the balloon
+  double mass = 0.02;       ///< [kg], balloon and rod together
+  double stiffness = 1.0;   ///< [N m / rad] of the spring that holds the rod upright
+  double damping = 0.05;    ///< [N m s / rad]
+};
+
+struct SimulationSettings {
+  double duration = 0.0;  ///< [s]; 0: as long as the plan takes
+  Camera camera;
+  std::vector<BalloonSpec> balloons;
+};
+
+struct Scenario {
+  Scene scene;                ///< robot, group, self-collision exemptions, objects
+  Eigen::VectorXd reference;  ///< every robot joint: start values (joints outside the group too)
+  Eigen::VectorXd start;      ///< group order
+  GoalSpec goal;
+  InputLocation start_location, goal_location;  ///< where start and goal stand in the file, for errors
+  std::vector<humans::HumanModel> humans;                 ///< at planner.snapshot_time
+  std::vector<std::optional<humans::Timeline>> timelines; ///< per human, when scripted
+  double floor_z = -0.92;
+  AwarenessOptions awareness;
+  PlannerSettings planner;
+  SimulationSettings simulation;
+
+  /// The objects and every person's parts: what the distance engine sees.
+  std::vector<Obstacle> allObstacles() const;
+  /// Head and gaze of every person, for the awareness objective.
+  std::vector<Viewer> viewers() const;
+};
+
+Scenario loadScenario(const std::string& path);
+
+/// What the command-line tools need from either kind of file: the robot and its group,
+/// everything to keep clear of (objects and people's parts), the people as viewers.
+struct World {
+  Scene scene;
+  std::vector<Obstacle> obstacles;  ///< objects and human parts
+  std::vector<Viewer> viewers;
+  AwarenessOptions awareness;
+  std::optional<Scenario> scenario;  ///< set when the file is a scenario
+};
+
+/// A scenario file (one with a `start` key) or a scene file.
+World loadWorld(const std::string& path);
+
+}  // namespace safeplan

@@ -1,0 +1,75 @@
+#include "safeplan/model/kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace safeplan {
+
+GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& group, Eigen::VectorXd reference)
+    : model_(model), group_(group), joint_values_(std::move(reference)) {
+  const auto n = static_cast<Eigen::Index>(model.joints().size());
+  if (joint_values_.size() == 0) joint_values_ = Eigen::VectorXd::Zero(n);
+  if (joint_values_.size() != n) {
+    throw std::invalid_argument("reference configuration has " + std::to_string(joint_values_.size()) +
+                                " values, the robot has " + std::to_string(n) + " joints");
+  }
+  // Links that do not move with the group are computed once, here.
+  model.computeLinkPoses(joint_values_, poses_);
+  for (int li : group.movingLinks()) {
+    const Link& link = model.links()[static_cast<std::size_t>(li)];
+    const bool revolute = link.joint_type == JointType::Revolute || link.joint_type == JointType::Continuous;
+    steps_.push_back({li, revolute && link.axis == Eigen::Vector3d::UnitZ()});
+  }
+}
+
+namespace {
+// root_T_link = root_T_parent * parent_T_joint * Rz(q), on the column-major 4x4 storage:
+// A = R_parent R_joint, then Rz(q) mixes A's first two columns; t = R_parent t_joint + t_parent.
+// The same as RobotModel::parentTLink()'s z-axis case followed by the product, without the
+// temporary transform and the call for each link.
+void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint, double q,
+                      Eigen::Isometry3d& root_T_link) {
+  const double* p = root_T_parent.matrix().data();
+  const double* j = parent_T_joint.matrix().data();
+  double* out = root_T_link.matrix().data();
+  double a[9];  // column-major 3x3
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) a[3 * c + r] = p[r] * j[4 * c] + p[4 + r] * j[4 * c + 1] + p[8 + r] * j[4 * c + 2];
+  }
+  const double cq = std::cos(q), sq = std::sin(q);
+  for (int r = 0; r < 3; ++r) {
+    out[r] = cq * a[r] + sq * a[3 + r];
+    out[4 + r] = cq * a[3 + r] - sq * a[r];
+    out[8 + r] = a[6 + r];
+    out[12 + r] = p[r] * j[12] + p[4 + r] * j[13] + p[8 + r] * j[14] + p[12 + r];
+  }
+  out[3] = out[7] = out[11] = 0.0;
+  out[15] = 1.0;
+}
+}  // namespace
+
+void GroupKinematics::setConfiguration(const double* q) {
+  const auto& joints = group_.modelJointIndices();
+  // Callers often ask again for the configuration they set last (one state's pairs, one
+  // segment end's self pairs): the poses are still those.
+  bool same = valid_;
+  for (std::size_t i = 0; same && i < joints.size(); ++i) same = joint_values_[joints[i]] == q[i];
+  if (same) return;
+  for (std::size_t i = 0; i < joints.size(); ++i) joint_values_[joints[i]] = q[i];
+  valid_ = true;
+  ++version_;
+  const auto& links = model_.links();
+  for (const Step& step : steps_) {
+    const auto li = static_cast<std::size_t>(step.link);
+    const Link& link = links[li];
+    const double value = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
+    const Eigen::Isometry3d& root_T_parent = poses_[static_cast<std::size_t>(link.parent)];
+    if (step.z_axis_revolute) {
+      composeZRevolute(root_T_parent, link.parent_T_joint, value, poses_[li]);
+    } else {
+      poses_[li] = root_T_parent * model_.parentTLink(step.link, value);
+    }
+  }
+}
+
+}  // namespace safeplan

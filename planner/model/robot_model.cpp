@@ -1,0 +1,271 @@
+#include "safeplan/model/robot_model.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "safeplan/base/error.hpp"
+
+namespace safeplan {
+namespace {
+
+// urdfdom reports what is wrong through console_bridge; collect it instead of letting
+// it print, so the error can be one line that names the file.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+struct ScopedCapture {
+  ScopedCapture() { console_bridge::useOutputHandler(&handler); }
+  ~ScopedCapture() { console_bridge::restorePreviousOutputHandler(); }
+  ScopedCapture(const ScopedCapture&) = delete;
+  ScopedCapture& operator=(const ScopedCapture&) = delete;
+  CapturingOutputHandler handler;
+};
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  t.linear() = q.normalized().toRotationMatrix();
+  return t;
+}
+
+// Line numbers of <link>/<joint> elements and of the <mesh> inside a link, for messages.
+struct XmlLines {
+  std::map<std::string, int> link_line;
+  std::map<std::string, int> joint_line;
+  std::map<std::string, int> mesh_line;  // first collision mesh per link
+};
+
+XmlLines indexLines(const TiXmlDocument& doc) {
+  XmlLines lines;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return lines;
+  for (const TiXmlElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    if (!name) continue;
+    lines.link_line[name] = e->Row();
+    for (const TiXmlElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      const TiXmlElement* g = c->FirstChildElement("geometry");
+      const TiXmlElement* m = g ? g->FirstChildElement("mesh") : nullptr;
+      if (m && !lines.mesh_line.count(name)) lines.mesh_line[name] = m->Row();
+    }
+  }
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    if (const char* name = e->Attribute("name")) lines.joint_line[name] = e->Row();
+  }
+  return lines;
+}
+
+int lineOf(const std::map<std::string, int>& m, const std::string& key) {
+  const auto it = m.find(key);
+  return it == m.end() ? 0 : it->second;
+}
+
+Shape toShape(const urdf::Geometry& geometry, const std::string& source, const std::string& link,
+              const XmlLines& lines) {
+  const std::string field = "link '" + link + "' collision";
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(geometry);
+      return Shape::box(Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z));
+    }
+    case urdf::Geometry::SPHERE:
+      return Shape::sphere(static_cast<const urdf::Sphere&>(geometry).radius);
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(geometry);
+      return Shape::cylinder(c.radius, c.length);
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(geometry);
+      throw InputError(source, lineOf(lines.mesh_line, link), field,
+                       "collision mesh '" + m.filename +
+                           "' is not supported; replace it with box, cylinder or sphere primitives");
+    }
+  }
+  throw InputError(source, lineOf(lines.link_line, link), field, "unknown geometry type");
+}
+
+}  // namespace
+
+RobotModel RobotModel::fromUrdfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the URDF file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return fromUrdfString(text.str(), path);
+}
+
+RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    throw InputError(source, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
+  }
+  if (!doc.FirstChildElement("robot")) {
+    throw InputError(source, 0, "robot", "no <robot> root element");
+  }
+  const XmlLines lines = indexLines(doc);
+
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  std::string urdf_error;
+  {
+    ScopedCapture capture;
+    urdf_model = urdf::parseURDF(xml);
+    urdf_error = capture.handler.first_error;
+  }
+  if (!urdf_model) {
+    throw InputError(source, 0, "", "invalid URDF: " + (urdf_error.empty() ? "urdfdom rejected it" : urdf_error));
+  }
+
+  RobotModel model;
+  model.name_ = urdf_model->getName();
+  model.source_ = source;
+
+  // Depth-first from the root gives a topological order. Children are sorted by name
+  // so the order does not depend on urdfdom's map layout.
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& ulink, int parent) {
+        Link link;
+        link.name = ulink->name;
+        link.parent = parent;
+        if (const auto& ujoint = ulink->parent_joint) {
+          link.joint_name = ujoint->name;
+          link.parent_T_joint = toIsometry(ujoint->parent_to_joint_origin_transform);
+          const int jline = lineOf(lines.joint_line, ujoint->name);
+          const std::string jfield = "joint '" + ujoint->name + "'";
+          switch (ujoint->type) {
+            case urdf::Joint::FIXED: link.joint_type = JointType::Fixed; break;
+            case urdf::Joint::REVOLUTE: link.joint_type = JointType::Revolute; break;
+            case urdf::Joint::CONTINUOUS: link.joint_type = JointType::Continuous; break;
+            case urdf::Joint::PRISMATIC: link.joint_type = JointType::Prismatic; break;
+            default:
+              throw InputError(source, jline, jfield,
+                               "joint type not supported (fixed, revolute, continuous, prismatic)");
+          }
+          if (link.joint_type != JointType::Fixed) {
+            Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
+            if (!(axis.norm() > 1e-12)) throw InputError(source, jline, jfield, "zero joint axis");
+            link.axis = axis.normalized();
+            Joint joint;
+            joint.name = ujoint->name;
+            joint.type = link.joint_type;
+            joint.child_link = static_cast<int>(model.links_.size());
+            if (joint.type == JointType::Continuous) {
+              joint.limits.lower = -std::numeric_limits<double>::infinity();
+              joint.limits.upper = std::numeric_limits<double>::infinity();
+            } else {
+              if (!ujoint->limits) throw InputError(source, jline, jfield, "missing <limit>");
+              joint.limits.lower = ujoint->limits->lower;
+              joint.limits.upper = ujoint->limits->upper;
+              if (!(joint.limits.lower <= joint.limits.upper)) {
+                throw InputError(source, jline, jfield + " limit", "lower limit above upper limit");
+              }
+            }
+            if (ujoint->limits) {
+              joint.limits.velocity = ujoint->limits->velocity;
+              joint.limits.effort = ujoint->limits->effort;
+            }
+            if (ujoint->dynamics) joint.damping = ujoint->dynamics->damping;
+            link.joint = static_cast<int>(model.joints_.size());
+            model.joints_.push_back(joint);
+          }
+        }
+        for (const auto& ucol : ulink->collision_array) {
+          if (!ucol || !ucol->geometry) continue;
+          CollisionPrimitive prim;
+          prim.name = ucol->name;
+          try {
+            prim.shape = toShape(*ucol->geometry, source, link.name, lines);
+          } catch (const std::invalid_argument& e) {
+            throw InputError(source, lineOf(lines.link_line, link.name),
+                             "link '" + link.name + "' collision", e.what());
+          }
+          prim.link_T_shape = toIsometry(ucol->origin);
+          link.collisions.push_back(prim);
+        }
+        if (const auto& uin = ulink->inertial) {
+          link.inertial.mass = uin->mass;
+          link.inertial.link_T_com = toIsometry(uin->origin);
+          link.inertial.inertia << uin->ixx, uin->ixy, uin->ixz, uin->ixy, uin->iyy, uin->iyz, uin->ixz,
+              uin->iyz, uin->izz;
+        }
+        const int self = static_cast<int>(model.links_.size());
+        model.links_.push_back(std::move(link));
+        std::vector<urdf::LinkConstSharedPtr> children(ulink->child_links.begin(), ulink->child_links.end());
+        std::sort(children.begin(), children.end(),
+                  [](const auto& a, const auto& b) { return a->name < b->name; });
+        for (const auto& child : children) visit(child, self);
+      };
+  visit(urdf_model->getRoot(), -1);
+  return model;
+}
+
+int RobotModel::linkIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::jointIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+Eigen::Isometry3d RobotModel::parentTLink(int link_index, double q) const {
+  const Link& link = links_[static_cast<std::size_t>(link_index)];
+  switch (link.joint_type) {
+    case JointType::Fixed:
+      return link.parent_T_joint;
+    case JointType::Prismatic: {
+      Eigen::Isometry3d t = link.parent_T_joint;
+      t.translation() += link.parent_T_joint.linear() * (link.axis * q);
+      return t;
+    }
+    case JointType::Revolute:
+    case JointType::Continuous:
+      break;
+  }
+  Eigen::Isometry3d t = link.parent_T_joint;
+  const double c = std::cos(q), s = std::sin(q);
+  if (link.axis.z() == 1.0) {
+    // The common case (every Baxter joint): R_joint * Rz(q) only mixes the first two
+    // columns of R_joint.
+    const Eigen::Vector3d x = link.parent_T_joint.linear().col(0);
+    const Eigen::Vector3d y = link.parent_T_joint.linear().col(1);
+    t.linear().col(0) = c * x + s * y;
+    t.linear().col(1) = c * y - s * x;
+  } else {
+    t.linear() = link.parent_T_joint.linear() * Eigen::AngleAxisd(q, link.axis).toRotationMatrix();
+  }
+  return t;
+}
+
+void RobotModel::computeLinkPoses(const Eigen::Ref<const Eigen::VectorXd>& joint_values,
+                                  std::vector<Eigen::Isometry3d>& root_T_link) const {
+  root_T_link.resize(links_.size());
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& link = links_[i];
+    if (link.parent < 0) {
+      root_T_link[i].setIdentity();
+      continue;
+    }
+    const double q = link.joint >= 0 ? joint_values[link.joint] : 0.0;
+    root_T_link[i] = root_T_link[static_cast<std::size_t>(link.parent)] * parentTLink(static_cast<int>(i), q);
+  }
+}
+
+}  // namespace safeplan

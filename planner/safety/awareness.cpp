@@ -1,0 +1,80 @@
+#include "safeplan/safety/awareness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "safeplan/collision/motion_bound.hpp"
+
+namespace safeplan {
+namespace {
+constexpr Eigen::Index kMaxDof = 32;
+using Configuration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+}  // namespace
+
+double gazeDeviation(const Viewer& viewer, const Eigen::Vector3d& end_effector, double threshold) {
+  const Eigen::Vector3d to_effector = end_effector - viewer.head;
+  const double distance = to_effector.norm();
+  if (distance > threshold || distance < 1e-12) return 0.0;
+  // atan2 of |cross| and dot is accurate at all angles (acos loses precision near 0 and pi).
+  const Eigen::Vector3d gaze = viewer.gaze.normalized();
+  return std::atan2(gaze.cross(to_effector).norm(), gaze.dot(to_effector));
+}
+
+double worstGazeDeviation(const std::vector<Viewer>& viewers, const Eigen::Vector3d& end_effector, double threshold) {
+  double worst = 0.0;
+  for (const Viewer& v : viewers) worst = std::max(worst, gazeDeviation(v, end_effector, threshold));
+  return worst;
+}
+
+SegmentAwareness::SegmentAwareness(const RobotModel& model, const JointGroup& group, std::vector<Viewer> viewers,
+                                   AwarenessOptions options)
+    : model_(model), group_(group), viewers_(std::move(viewers)), options_(options) {
+  if (!(options_.threshold > 0.0)) throw std::invalid_argument("awareness threshold must be a positive distance");
+  if (!(options_.resolution > 0.0)) throw std::invalid_argument("awareness resolution must be a positive distance");
+  for (const Viewer& v : viewers_) {
+    if (!(v.gaze.norm() > 0.0)) throw std::invalid_argument("viewer '" + v.name + "' has a zero gaze direction");
+  }
+  if (static_cast<Eigen::Index>(group_.dof()) > kMaxDof) throw std::invalid_argument("SegmentAwareness supports up to 32 joints");
+  for (int tip : group_.tipLinkIndices()) {
+    appendMotionCoefficients(model_, group_, tip, {LocalSphere{}}, tip_motion_);  // the tip's origin
+  }
+}
+
+double SegmentAwareness::state(const double* q, GroupKinematics& fk) const {
+  if (viewers_.empty()) return 0.0;
+  fk.setConfiguration(q);
+  double worst = 0.0;
+  for (int tip : group_.tipLinkIndices()) {
+    worst = std::max(worst, worstGazeDeviation(viewers_, fk.rootTLink(tip).translation(), options_.threshold));
+  }
+  return worst;
+}
+
+std::size_t SegmentAwareness::intervals(const double* qa, const double* qb) const {
+  const std::size_t dof = group_.dof();
+  double travel = 0.0;  // bound on the travel of the farthest-moving tip
+  for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) {
+    double bound = 0.0;
+    for (std::size_t j = 0; j < dof; ++j) bound += tip_motion_[t * dof + j] * std::abs(qb[j] - qa[j]);
+    travel = std::max(travel, bound);
+  }
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / options_.resolution)));
+}
+
+double SegmentAwareness::segment(const double* qa, const double* qb, GroupKinematics& fk) const {
+  if (viewers_.empty()) return 0.0;
+  const std::size_t n = intervals(qa, qb);
+  const std::size_t dof = group_.dof();
+  Configuration q(static_cast<Eigen::Index>(dof));  // fixed capacity: no heap allocation
+  double worst = 0.0;
+  worst = std::max(state(qa, fk), state(qb, fk));  // the ends exactly, not by interpolation
+  for (std::size_t i = 1; i < n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n);
+    for (std::size_t j = 0; j < dof; ++j) q[static_cast<Eigen::Index>(j)] = qa[j] + t * (qb[j] - qa[j]);
+    worst = std::max(worst, state(q.data(), fk));
+  }
+  return worst;
+}
+
+}  // namespace safeplan

@@ -1,0 +1,250 @@
+#include "safeplan/safety/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace safeplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
+struct Entry {
+  double ta, tb;
+  double eta_a, eta_b;  // the pair's distances at the ends
+  double lambda;        // motion bound of the link over [ta, tb]
+  double delta;         // Eq. 11
+  double weight;
+  int slot, obstacle;
+  bool exact;  // eta_a, eta_b are real distances, not lower bounds
+};
+
+double estimate(double eta_a, double eta_b, double lambda) { return 0.5 * (eta_a + eta_b - lambda); }
+
+// Algorithm 1: weighted estimates when both entries are free (delta > 0), raw ones
+// otherwise. Written as a key, (0, delta) for delta <= 0 and (1, delta * wf) for delta > 0,
+// ordered lexicographically: a non-positive estimate sorts before every positive one, as
+// in Algorithm 1, and the key makes the order a strict weak ordering for the heap.
+bool moreDangerous(const Entry& a, const Entry& b) {
+  const bool free_a = a.delta > 0.0, free_b = b.delta > 0.0;
+  if (free_a != free_b) return !free_a;
+  if (!free_a) return a.delta < b.delta;
+  return a.delta * a.weight < b.delta * b.weight;
+}
+
+// std heap functions keep the largest element on top; "largest" here is "most dangerous".
+// A function object, not a function pointer, so that the heap operations inline it.
+struct HeapLess {
+  bool operator()(const Entry& a, const Entry& b) const { return moreDangerous(b, a); }
+};
+constexpr HeapLess heapLess{};
+
+}  // namespace
+
+struct ClearanceWorkspace::Data {
+  explicit Data(const DistanceEngine& engine) : distance(engine.makeWorkspace()) {}
+  std::unique_ptr<DistanceWorkspace> distance;
+  std::vector<double> bound_a, bound_b;
+  DistanceReport ends_a, ends_b;  // without ranking: every pair at the two ends
+  // Link-slot poses at the parameters t already visited: pairs bisected at the same t (and
+  // the two ends) share one forward kinematics. Flat: entry i holds slots [i * n, (i+1) * n).
+  std::vector<double> pose_t;
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Entry> heap;
+  // Self-collision bisection: the pairs still unproven on each interval (records in a flat
+  // pool, intervals as ranges of it), so that all pairs share one forward kinematics per
+  // visited state.
+  struct SelfRecord {
+    std::size_t pair;
+    double eta_a, eta_b, lambda;
+  };
+  struct SelfInterval {
+    double ta, tb;
+    std::size_t begin, end;
+  };
+  std::vector<SelfRecord> self_pool;
+  std::vector<SelfInterval> self_stack;
+  std::vector<double> self_eta_m;
+  Eigen::VectorXd q;
+};
+
+ClearanceWorkspace::ClearanceWorkspace(const DistanceEngine& engine) : data_(std::make_unique<Data>(engine)) {
+  data_->q.resize(static_cast<Eigen::Index>(engine.group().dof()));
+}
+ClearanceWorkspace::~ClearanceWorkspace() = default;
+
+SegmentClearance::SegmentClearance(const DistanceEngine& engine, ClearanceOptions options)
+    : engine_(engine), options_(options) {
+  if (!(options_.epsilon > 0.0) || !std::isfinite(options_.epsilon)) {
+    throw std::invalid_argument("clearance epsilon must be a positive number of metres");
+  }
+}
+
+std::unique_ptr<ClearanceWorkspace> SegmentClearance::makeWorkspace() const {
+  return std::make_unique<ClearanceWorkspace>(engine_);
+}
+
+ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  ClearanceWorkspace::Data& d = ws.data();
+  const std::size_t n_obs = engine_.obstacles().size();
+  const std::size_t n_slots = engine_.linkSlots().size();
+  const std::size_t dof = engine_.group().dof();
+  ClearanceResult result;
+  // Algorithm 4, first loop: every pair on the whole segment. The queue starts from cheap
+  // lower bounds of the end distances (a sphere around each link); an entry gets its real
+  // end distances only when it reaches the top. A lower bound only makes an entry look more
+  // dangerous, so every entry that can decide the result is made exact first, and the
+  // result is the one of Algorithm 4 run on real distances throughout.
+  d.pose_t.clear();
+  d.poses.clear();
+  auto remember = [&](double t) {  // the workspace's kinematics are at q(t)
+    d.pose_t.push_back(t);
+    for (int li : engine_.linkSlots()) d.poses.push_back(d.distance->kinematics().rootTLink(li));
+  };
+  // Pose of a slot at q(t), from the cache or from one forward kinematics of q(t).
+  auto slotPose = [&](double t, std::size_t slot) -> const Eigen::Isometry3d& {
+    for (std::size_t i = 0; i < d.pose_t.size(); ++i) {
+      if (d.pose_t[i] == t) return d.poses[i * n_slots + slot];
+    }
+    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + t * (qb[j] - qa[j]);  // Eq. 5
+    d.distance->kinematics().setConfiguration(d.q.data());
+    remember(t);
+    return d.poses[(d.pose_t.size() - 1) * n_slots + slot];
+  };
+  // With ranking, the end distances start as bounds; without, every pair is evaluated at
+  // both ends first, as Algorithm 4 is written.
+  const bool exact_ends = !options_.rank_pairs_by_bounds;
+  if (exact_ends) {
+    engine_.obstacleDistances(qa, options_.model, *d.distance, d.ends_a);
+    remember(0.0);
+    engine_.obstacleDistances(qb, options_.model, *d.distance, d.ends_b);
+    remember(1.0);
+    d.bound_a = d.ends_a.pair_distance;
+    d.bound_b = d.ends_b.pair_distance;
+    result.evaluations = 2 * n_slots * n_obs;
+  } else {
+    engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
+    remember(0.0);
+    engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
+    remember(1.0);
+  }
+  auto collide = [&](std::size_t slot, std::size_t obstacle) {
+    result.collision = true;
+    result.clearance = result.weighted_clearance = 0.0;
+    result.link_slot = static_cast<int>(slot);
+    result.obstacle = static_cast<int>(obstacle);
+    result.weight = engine_.obstacles()[obstacle].weight;
+    return result;
+  };
+  d.heap.clear();
+  for (std::size_t s = 0; s < n_slots; ++s) {
+    const double lambda = engine_.motionBound(s, qa, qb);
+    for (std::size_t o = 0; o < n_obs; ++o) {
+      const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
+      if (exact_ends && (eta_a <= 0.0 || eta_b <= 0.0)) return collide(s, o);
+      d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda), engine_.obstacles()[o].weight,
+                        static_cast<int>(s), static_cast<int>(o), exact_ends});
+    }
+  }
+  if (d.heap.empty()) {
+    result.clearance = result.weighted_clearance = kInf;
+    return result;
+  }
+  std::make_heap(d.heap.begin(), d.heap.end(), heapLess);
+
+  // Second loop: bisect the most dangerous entry until its bound is below epsilon.
+  while (!d.heap.front().exact || d.heap.front().lambda > options_.epsilon) {
+    std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
+    const Entry e = d.heap.back();
+    d.heap.pop_back();
+    const auto slot = static_cast<std::size_t>(e.slot), obstacle = static_cast<std::size_t>(e.obstacle);
+    if (!e.exact) {  // the whole segment of a pair not evaluated yet: its real end distances
+      const double eta_a = engine_.pairDistanceAt(slotPose(0.0, slot), slot, obstacle, options_.model, *d.distance);
+      const double eta_b = engine_.pairDistanceAt(slotPose(1.0, slot), slot, obstacle, options_.model, *d.distance);
+      result.evaluations += 2;
+      if (eta_a <= 0.0 || eta_b <= 0.0) return collide(slot, obstacle);
+      d.heap.push_back({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot,
+                        e.obstacle, true});
+      std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+      continue;
+    }
+    const double tm = 0.5 * (e.ta + e.tb);
+    const double eta_m = engine_.pairDistanceAt(slotPose(tm, slot), slot, obstacle, options_.model, *d.distance);
+    ++result.evaluations;
+    if (eta_m <= 0.0) return collide(slot, obstacle);
+    const double half = 0.5 * e.lambda;  // the bound is linear in the joint displacement
+    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, half, estimate(e.eta_a, eta_m, half), e.weight, e.slot, e.obstacle, true});
+    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, half, estimate(eta_m, e.eta_b, half), e.weight, e.slot, e.obstacle, true});
+    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+  }
+
+  const Entry& top = d.heap.front();
+  if (top.delta <= 0.0) return collide(static_cast<std::size_t>(top.slot), static_cast<std::size_t>(top.obstacle));
+  result.clearance = top.delta;
+  result.weight = top.weight;
+  result.weighted_clearance = top.delta * top.weight;
+  result.link_slot = top.slot;
+  result.obstacle = top.obstacle;
+  return result;
+}
+
+bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  ClearanceWorkspace::Data& d = ws.data();
+  const std::size_t dof = engine_.group().dof();
+  const std::size_t pairs = engine_.selfCollisionPairs().size();
+  constexpr double kSmallest = 1e-6;  // [m] give up proving below this motion bound
+  auto& pool = d.self_pool;
+  pool.clear();
+  d.self_stack.clear();
+  // The ends: every pair at qa, then every pair at qb (one forward kinematics each).
+  for (std::size_t pair = 0; pair < pairs; ++pair) {
+    const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance);
+    if (eta_a <= 0.0) return false;
+    pool.push_back({pair, eta_a, 0.0, engine_.selfPairMotionBound(pair, qa, qb)});
+  }
+  std::size_t unproven = 0;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    ClearanceWorkspace::Data::SelfRecord r = pool[i];
+    r.eta_b = engine_.selfPairDistanceBound(qb, r.pair, *d.distance);
+    if (r.eta_b <= 0.0) return false;
+    if (r.eta_a + r.eta_b <= r.lambda) pool[unproven++] = r;  // Eq. 10 does not hold yet
+  }
+  pool.resize(unproven);
+  if (unproven > 0) d.self_stack.push_back({0.0, 1.0, 0, unproven});
+  // Depth-first bisection of the intervals; on each, only the pairs Eq. 10 has not proven
+  // free, all evaluated at the one midpoint.
+  while (!d.self_stack.empty()) {
+    const ClearanceWorkspace::Data::SelfInterval iv = d.self_stack.back();
+    d.self_stack.pop_back();
+    const double tm = 0.5 * (iv.ta + iv.tb);
+    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);
+    d.self_eta_m.resize(iv.end - iv.begin);
+    for (std::size_t i = iv.begin; i < iv.end; ++i) {
+      if (pool[i].lambda < kSmallest) return false;
+      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance);
+      if (eta_m <= 0.0) return false;
+      d.self_eta_m[i - iv.begin] = eta_m;
+    }
+    // Children: [ta, tm] then [tm, tb], each with the pairs still unproven there.
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t begin = pool.size();
+      for (std::size_t i = iv.begin; i < iv.end; ++i) {
+        const ClearanceWorkspace::Data::SelfRecord r = pool[i];
+        const double eta_m = d.self_eta_m[i - iv.begin];
+        const double half = 0.5 * r.lambda;  // the bound is linear in the joint displacement
+        const double ea = side == 0 ? r.eta_a : eta_m, eb = side == 0 ? eta_m : r.eta_b;
+        if (ea + eb <= half) pool.push_back({r.pair, ea, eb, half});
+      }
+      if (pool.size() > begin) {
+        d.self_stack.push_back(side == 0 ? ClearanceWorkspace::Data::SelfInterval{iv.ta, tm, begin, pool.size()}
+                                         : ClearanceWorkspace::Data::SelfInterval{tm, iv.tb, begin, pool.size()});
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace safeplan

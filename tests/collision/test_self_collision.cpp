@@ -1,0 +1,165 @@
+// Self-collision of the project's Baxter model: the standard poses are free, folding the
+// forearm into the torso collides, and the bounding-sphere screen never hides a contact.
+#include <gtest/gtest.h>
+
+#include <fcl/fcl.h>
+
+#include <random>
+
+#include "fcl_support.hpp"
+#include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/model/self_collision.hpp"
+#include "test_support.hpp"
+
+namespace safeplan {
+namespace {
+
+struct Pose {
+  const char* name;
+  double right[7];
+  double left[7];
+};
+
+// FACTS §5 (order s0, s1, e0, e1, w0, w1, w2).
+const Pose kStandardPoses[] = {
+    {"zero", {0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0}},
+    {"neutral", {0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0}, {0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0}},
+    {"untuck", {0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.50}, {-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.50}},
+    {"tuck", {1.0, -2.07, -3.0, 2.55, -0.0, 0.01, 0.0}, {-1.0, -2.07, 3.0, 2.55, 0.0, 0.01, 0.0}},
+};
+
+const char* kArmJoints[] = {"s0", "s1", "e0", "e1", "w0", "w1", "w2"};
+
+struct BothArms {
+  RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  JointGroup arms{model, "base", {"right_gripper", "left_gripper"}};
+  std::vector<SelfCollisionExemption> exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), model);
+
+  Eigen::VectorXd configuration(const Pose& p) const {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(arms.dof()));
+    for (int i = 0; i < 7; ++i) {
+      q[arms.indexOf(std::string("right_") + kArmJoints[i])] = p.right[i];
+      q[arms.indexOf(std::string("left_") + kArmJoints[i])] = p.left[i];
+    }
+    return q;
+  }
+};
+
+TEST(SelfCollision, ExemptionFileNamesOnlyRealLinksAndKeepsTheForearmChecked) {
+  const BothArms b;
+  EXPECT_FALSE(b.exemptions.empty());
+  for (const auto& e : b.exemptions) EXPECT_FALSE(e.reason.empty()) << e.link_a << " " << e.link_b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  auto checked = [&](const std::string& a, const std::string& c) {
+    const int ia = b.model.linkIndex(a), ic = b.model.linkIndex(c);
+    for (const auto& [x, y] : engine.selfCollisionPairs())
+      if ((x == ia && y == ic) || (x == ic && y == ia)) return true;
+    return false;
+  };
+  EXPECT_TRUE(checked("torso", "right_lower_forearm"));
+  EXPECT_TRUE(checked("torso", "right_wrist"));
+  EXPECT_TRUE(checked("right_hand", "left_hand"));
+  EXPECT_FALSE(checked("torso", "right_upper_shoulder"));  // FACTS §2b: always overlapping
+  EXPECT_FALSE(checked("torso", "right_lower_shoulder"));
+}
+
+TEST(SelfCollision, StandardPosesZeroNeutralUntuckAreFree) {
+  const BothArms b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  const auto ws = engine.makeWorkspace();
+  for (const Pose& p : kStandardPoses) {
+    if (std::string(p.name) == "tuck") continue;  // see the next test
+    const Eigen::VectorXd q = b.configuration(p);
+    std::string contacts;
+    for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
+      contacts += " " + b.model.links()[static_cast<std::size_t>(x)].name + "/" + b.model.links()[static_cast<std::size_t>(y)].name;
+    }
+    EXPECT_TRUE(contacts.empty()) << p.name << ":" << contacts;
+  }
+}
+
+// Tuck (the shipping pose) folds the arms against the body. The torso boxes of FACTS §2b
+// and the head spheres enclose the real body with centimetres to spare, so the folded arms
+// reach into them (the upper-arm cylinder 2.66 cm into baxter.urdf's own head sphere); what
+// must hold is that the arms touch nothing else (no arm-arm contact, no pedestal), and that
+// the contacts are those shallow body-proxy overlaps.
+TEST(SelfCollision, TuckTouchesOnlyTheEnclosingBodyProxies) {
+  const BothArms b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  const auto ws = engine.makeWorkspace();
+  const Eigen::VectorXd q = b.configuration(kStandardPoses[3]);
+  const auto contacts = engine.selfCollidingPairs(q.data(), *ws);
+  EXPECT_FALSE(contacts.empty());
+  for (const auto& [x, y] : contacts) {
+    const std::string a = b.model.links()[static_cast<std::size_t>(x)].name;
+    const std::string c = b.model.links()[static_cast<std::size_t>(y)].name;
+    const bool body_proxy = a == "torso" || c == "torso" || a.rfind("collision_head_link", 0) == 0 ||
+                            c.rfind("collision_head_link", 0) == 0;
+    EXPECT_TRUE(body_proxy) << a << " / " << c;
+  }
+}
+
+TEST(SelfCollision, ForearmFoldedIntoTheTorsoCollides) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup right(model, "base", {"right_gripper"});
+  const auto exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), model);
+  const DistanceEngine engine(model, right, {}, exemptions);
+  const auto ws = engine.makeWorkspace();
+  // Shoulder turned inwards, elbow bent: the forearm and the wrist swing into the chest.
+  Eigen::VectorXd q(7);
+  q << 1.2, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
+  ASSERT_TRUE(engine.selfCollision(q.data(), *ws));
+  bool forearm_in_torso = false;
+  for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
+    const std::string a = model.links()[static_cast<std::size_t>(x)].name;
+    const std::string c = model.links()[static_cast<std::size_t>(y)].name;
+    const std::string other = a == "torso" ? c : (c == "torso" ? a : "");
+    forearm_in_torso = forearm_in_torso || other == "right_lower_forearm" || other == "right_wrist";
+  }
+  EXPECT_TRUE(forearm_in_torso);
+  // The same elbow and wrist with the shoulder turned outwards are free: the contact comes
+  // from folding towards the body.
+  q << 0.0, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
+  EXPECT_FALSE(engine.selfCollision(q.data(), *ws));
+}
+
+// The engine screens pairs with bounding spheres before asking FCL; an exhaustive FCL
+// check of every non-exempt primitive pair must agree at random configurations.
+TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
+  const BothArms b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  const auto ws = engine.makeWorkspace();
+  std::mt19937_64 rng(7);
+  const auto& links = b.model.links();
+  const auto geometry = [](const Shape& s) { return test::fclGeometry(s); };
+  int collisions = 0;
+  constexpr int kSamples = 2000;
+  for (int n = 0; n < kSamples; ++n) {
+    const Eigen::VectorXd q = test::randomConfiguration(b.arms, rng);
+    Eigen::VectorXd all = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(b.model.joints().size()));
+    for (std::size_t i = 0; i < b.arms.dof(); ++i) all[b.arms.modelJointIndices()[i]] = q[static_cast<Eigen::Index>(i)];
+    std::vector<Eigen::Isometry3d> poses;
+    b.model.computeLinkPoses(all, poses);
+    bool expected = false;
+    for (const auto& [la, lb] : engine.selfCollisionPairs()) {
+      for (const auto& pa : links[static_cast<std::size_t>(la)].collisions) {
+        for (const auto& pb : links[static_cast<std::size_t>(lb)].collisions) {
+          const fcl::CollisionObjectd oa(geometry(pa.shape), poses[static_cast<std::size_t>(la)] * pa.link_T_shape);
+          const fcl::CollisionObjectd ob(geometry(pb.shape), poses[static_cast<std::size_t>(lb)] * pb.link_T_shape);
+          fcl::CollisionRequestd req;
+          fcl::CollisionResultd res;
+          fcl::collide(&oa, &ob, req, res);
+          expected = expected || res.isCollision();
+        }
+      }
+    }
+    ASSERT_EQ(engine.selfCollision(q.data(), *ws), expected) << "sample " << n;
+    collisions += expected ? 1 : 0;
+  }
+  // Random two-arm configurations collide often enough for the agreement to mean something.
+  EXPECT_GT(collisions, kSamples / 20);
+  EXPECT_LT(collisions, kSamples);
+}
+
+}  // namespace
+}  // namespace safeplan

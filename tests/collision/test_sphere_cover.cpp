@@ -1,0 +1,456 @@
+// Tests for the sphere coverings (paper §6.1) and the sphere-to-primitive distance kernels.
+//
+// The two postconditions of coverWithSpheres are checked directly, with an exact
+// point-to-primitive signed distance written here independently of sphere_distance.hpp:
+//   COVERAGE   dense random samples of the volume and of the boundary (faces, edges, rims,
+//              corners added explicitly) each lie in some sphere (1e-12 slack);
+//   PROTRUSION random points on every sphere surface, plus the points reached along the
+//              primitive's face normals / axis / radial direction, are within tau of P.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "safeplan/geometry/shapes.hpp"
+#include "safeplan/collision/sphere_cover.hpp"
+#include "safeplan/collision/sphere_distance.hpp"
+
+namespace {
+
+using safeplan::coverWithSpheres;
+using safeplan::LocalSphere;
+using safeplan::Shape;
+using safeplan::ShapeType;
+using Eigen::Vector3d;
+
+constexpr double kSlack = 1e-12;
+constexpr double kPi = std::numbers::pi;
+
+// ---------------------------------------------------------------------------------------
+// Exact signed distance from a point to a primitive (negative inside), written from first
+// principles: outside = distance to the nearest point of the shape, inside = minus the
+// distance to the nearest boundary face.
+// ---------------------------------------------------------------------------------------
+double signedDistance(const Shape& s, const Vector3d& p) {
+  switch (s.type) {
+    case ShapeType::Sphere:
+      return p.norm() - s.radius;
+    case ShapeType::Box: {
+      const Vector3d h = 0.5 * s.size;
+      const Vector3d nearest = p.cwiseMax(-h).cwiseMin(h);
+      if (nearest == p) {  // inside or on the boundary: depth = nearest face
+        double depth = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 3; ++i) depth = std::min(depth, h[i] - std::abs(p[i]));
+        return -depth;
+      }
+      return (p - nearest).norm();
+    }
+    case ShapeType::Cylinder: {
+      const double H = 0.5 * s.length;
+      const double q = std::hypot(p.x(), p.y());
+      const double az = std::abs(p.z());
+      if (q <= s.radius && az <= H) return -std::min(s.radius - q, H - az);
+      const double dq = std::max(q - s.radius, 0.0);
+      const double dz = std::max(az - H, 0.0);
+      return std::hypot(dq, dz);
+    }
+    case ShapeType::Capsule: {
+      const double H = 0.5 * s.length;
+      const Vector3d axisPoint(0.0, 0.0, std::clamp(p.z(), -H, H));
+      return (p - axisPoint).norm() - s.radius;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+Vector3d randomUnit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Vector3d v;
+  do {
+    v = Vector3d(g(rng), g(rng), g(rng));
+  } while (v.norm() < 1e-9);
+  return v.normalized();
+}
+
+// Points on the boundary, with the "hard" places (edges, rims, corners) given explicitly.
+std::vector<Vector3d> boundarySamples(const Shape& s, std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> ang(0.0, 2.0 * kPi);
+  std::vector<Vector3d> pts;
+  switch (s.type) {
+    case ShapeType::Sphere:
+      for (int i = 0; i < n; ++i) pts.push_back(s.radius * randomUnit(rng));
+      break;
+    case ShapeType::Box: {
+      const Vector3d h = 0.5 * s.size;
+      for (int sx = -1; sx <= 1; sx += 2) {  // corners
+        for (int sy = -1; sy <= 1; sy += 2) {
+          for (int sz = -1; sz <= 1; sz += 2) pts.emplace_back(sx * h.x(), sy * h.y(), sz * h.z());
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        Vector3d p(u(rng) * h.x(), u(rng) * h.y(), u(rng) * h.z());
+        const int axis = i % 3;
+        p[axis] = (i % 2 ? 1.0 : -1.0) * h[axis];  // face point
+        pts.push_back(p);
+        Vector3d e = p;  // edge point: pin a second coordinate
+        const int other = (axis + 1 + (i / 3) % 2) % 3;
+        e[other] = ((i / 6) % 2 ? 1.0 : -1.0) * h[other];
+        pts.push_back(e);
+      }
+      break;
+    }
+    case ShapeType::Cylinder: {
+      const double H = 0.5 * s.length;
+      for (int i = 0; i < n; ++i) {
+        const double t = ang(rng);
+        const Vector3d radial(std::cos(t), std::sin(t), 0.0);
+        const double sign = i % 2 ? 1.0 : -1.0;
+        pts.push_back(s.radius * radial + Vector3d(0, 0, sign * H));         // rim
+        pts.push_back(s.radius * radial + Vector3d(0, 0, u(rng) * H));       // side
+        const double rr = s.radius * std::sqrt(0.5 * (u(rng) + 1.0));
+        pts.push_back(rr * radial + Vector3d(0, 0, sign * H));               // cap
+      }
+      pts.emplace_back(0, 0, H);
+      pts.emplace_back(0, 0, -H);
+      break;
+    }
+    case ShapeType::Capsule: {
+      const double H = 0.5 * s.length;
+      for (int i = 0; i < n; ++i) {
+        const Vector3d d = randomUnit(rng);
+        const double z = i % 3 == 0 ? u(rng) * H : (d.z() >= 0 ? H : -H);
+        Vector3d p = s.radius * d;
+        if (i % 3 == 0) p = s.radius * Vector3d(d.x(), d.y(), 0.0).normalized();
+        p.z() += z;
+        pts.push_back(p);
+      }
+      pts.emplace_back(0, 0, H + s.radius);
+      pts.emplace_back(0, 0, -H - s.radius);
+      break;
+    }
+  }
+  return pts;
+}
+
+// Uniform samples of the volume (rejection from the bounding box).
+std::vector<Vector3d> volumeSamples(const Shape& s, std::mt19937_64& rng, int n) {
+  const double b = s.boundingRadius();
+  std::uniform_real_distribution<double> u(-b, b);
+  std::vector<Vector3d> pts;
+  while (static_cast<int>(pts.size()) < n) {
+    const Vector3d p(u(rng), u(rng), u(rng));
+    if (signedDistance(s, p) <= 0.0) pts.push_back(p);
+  }
+  return pts;
+}
+
+bool insideSomeSphere(const std::vector<LocalSphere>& spheres, const Vector3d& p) {
+  for (const LocalSphere& c : spheres) {
+    if ((p - c.center).norm() <= c.radius + kSlack) return true;
+  }
+  return false;
+}
+
+// Checks both postconditions; returns the number of violations (and reports the first few).
+int checkContract(const Shape& s, double tau, std::uint64_t seed, int nBoundary = 4000,
+                  int nVolume = 4000, int nPerSphere = 64) {
+  const std::vector<LocalSphere> spheres = coverWithSpheres(s, tau);
+  std::mt19937_64 rng(seed);
+  int bad = 0;
+  auto report = [&](const char* what, const Vector3d& p, double value) {
+    if (++bad <= 5) {
+      ADD_FAILURE() << what << " violated for " << safeplan::shapeTypeName(s.type) << " r=" << s.radius
+                    << " L=" << s.length << " size=" << s.size.transpose() << " tau=" << tau
+                    << " at (" << p.transpose() << ") value " << value;
+    }
+  };
+  std::vector<Vector3d> pts = boundarySamples(s, rng, nBoundary);
+  const std::vector<Vector3d> vol = volumeSamples(s, rng, nVolume);
+  pts.insert(pts.end(), vol.begin(), vol.end());
+  for (const Vector3d& p : pts) {
+    if (!insideSomeSphere(spheres, p)) report("COVERAGE", p, signedDistance(s, p));
+  }
+  for (const LocalSphere& c : spheres) {
+    std::vector<Vector3d> dirs;
+    for (int i = 0; i < 3; ++i) {
+      dirs.push_back(Vector3d::Unit(i));
+      dirs.push_back(-Vector3d::Unit(i));
+    }
+    const Vector3d radial(c.center.x(), c.center.y(), 0.0);
+    if (radial.norm() > 0.0) dirs.push_back(radial.normalized());
+    for (int i = 0; i < nPerSphere; ++i) dirs.push_back(randomUnit(rng));
+    for (const Vector3d& d : dirs) {
+      const Vector3d p = c.center + c.radius * d;
+      const double sd = signedDistance(s, p);
+      if (sd > tau + kSlack) report("PROTRUSION", p, sd - tau);
+    }
+  }
+  return bad;
+}
+
+const double kTaus[] = {0.005, 0.01, 0.02};
+
+// Baxter's link cylinders (radius, length).
+struct Cyl {
+  double r, L;
+};
+const Cyl kBaxter[] = {{0.06, 0.2722}, {0.06, 0.12}, {0.06, 0.107}, {0.06, 0.273}, {0.06, 0.10},
+                       {0.06, 0.088},  {0.06, 0.272}, {0.06, 0.10},  {0.06, 0.165}, {0.04, 0.0464}};
+
+// ---------------------------------------------------------------------------------------
+// The checker itself must be able to fail.
+// ---------------------------------------------------------------------------------------
+TEST(SphereCoverChecker, DetectsBrokenCoverings) {
+  const Shape cyl = Shape::cylinder(0.06, 0.2);
+  std::vector<LocalSphere> spheres = coverWithSpheres(cyl, 0.01);
+  ASSERT_FALSE(spheres.empty());
+  // Remove one sphere touching the rim: some rim sample must then be uncovered.
+  const auto rimSphere = std::max_element(spheres.begin(), spheres.end(), [](const LocalSphere& a, const LocalSphere& b) {
+    return std::abs(a.center.z()) + a.center.head<2>().norm() < std::abs(b.center.z()) + b.center.head<2>().norm();
+  });
+  const LocalSphere removed = *rimSphere;
+  spheres.erase(rimSphere);
+  const double t = std::atan2(removed.center.y(), removed.center.x());
+  const Vector3d rimPoint(0.06 * std::cos(t), 0.06 * std::sin(t), removed.center.z() > 0 ? 0.1 : -0.1);
+  EXPECT_FALSE(insideSomeSphere(spheres, rimPoint));
+  // Inflating a sphere by 2 mm must break the protrusion bound.
+  const LocalSphere big{removed.center, removed.radius + 0.002};
+  double worst = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    for (const double sgn : {1.0, -1.0}) {
+      worst = std::max(worst, signedDistance(cyl, big.center + big.radius * sgn * Vector3d::Unit(i)));
+    }
+  }
+  const Vector3d radial = Vector3d(big.center.x(), big.center.y(), 0).normalized();
+  worst = std::max(worst, signedDistance(cyl, big.center + big.radius * radial));
+  EXPECT_GT(worst, 0.01 + 1e-4);
+}
+
+// ---------------------------------------------------------------------------------------
+// Contract on many shapes.
+// ---------------------------------------------------------------------------------------
+TEST(SphereCover, SphereIsExact) {
+  const auto s = coverWithSpheres(Shape::sphere(0.3), 0.01);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].center, Vector3d::Zero());
+  EXPECT_EQ(s[0].radius, 0.3);
+}
+
+TEST(SphereCover, BaxterCylinders) {
+  std::uint64_t seed = 1;
+  for (const double tau : kTaus) {
+    for (const Cyl& c : kBaxter) {
+      SCOPED_TRACE("r=" + std::to_string(c.r) + " L=" + std::to_string(c.L) + " tau=" + std::to_string(tau));
+      EXPECT_EQ(checkContract(Shape::cylinder(c.r, c.L), tau, seed++), 0);
+    }
+  }
+}
+
+TEST(SphereCover, RandomCylinders) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> logu(std::log(0.002), std::log(0.3));
+  std::uint64_t seed = 100;
+  for (const double tau : kTaus) {
+    for (int i = 0; i < 14; ++i) {
+      const double r = std::exp(logu(rng));
+      const double L = std::exp(logu(rng));
+      SCOPED_TRACE("r=" + std::to_string(r) + " L=" + std::to_string(L) + " tau=" + std::to_string(tau));
+      EXPECT_EQ(checkContract(Shape::cylinder(r, L), tau, seed++, 2000, 2000, 24), 0);
+    }
+  }
+}
+
+TEST(SphereCover, SpecialCylinders) {
+  const Cyl cases[] = {
+      {0.003, 0.5},   // r < tau: axis chain only
+      {0.01, 0.002},  // thin disc, r ~ tau
+      {0.06, 0.004},  // thin disc, r >> L
+      {0.06, 0.02},   // short
+      {0.06, 0.06},   // L = r
+      {0.06, 0.12},   // L = 2r
+      {0.06, 0.6},    // long
+      {0.02, 0.3},    // r ~ 2 tau
+      {0.024, 0.3},   // r ~ (1 + sqrt 2) tau
+      {0.15, 0.2},    // wide
+  };
+  std::uint64_t seed = 500;
+  for (const double tau : kTaus) {
+    for (const Cyl& c : cases) {
+      SCOPED_TRACE("r=" + std::to_string(c.r) + " L=" + std::to_string(c.L) + " tau=" + std::to_string(tau));
+      EXPECT_EQ(checkContract(Shape::cylinder(c.r, c.L), tau, seed++, 3000, 2000, 24), 0);
+    }
+  }
+}
+
+TEST(SphereCover, Boxes) {
+  std::vector<Vector3d> sizes = {{0.1, 0.1, 0.1},    {0.2, 0.05, 0.3},  {0.001, 0.2, 0.2},
+                                 {0.3, 0.002, 0.01}, {0.02, 0.02, 0.5}, {0.004, 0.004, 0.004},
+                                 {0.12, 0.08, 0.06}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> logu(std::log(0.003), std::log(0.25));
+  for (int i = 0; i < 8; ++i) sizes.emplace_back(std::exp(logu(rng)), std::exp(logu(rng)), std::exp(logu(rng)));
+  std::uint64_t seed = 900;
+  for (const double tau : kTaus) {
+    for (const Vector3d& sz : sizes) {
+      EXPECT_EQ(checkContract(Shape::box(sz), tau, seed++, 2000, 2000, 24), 0);
+    }
+  }
+}
+
+TEST(SphereCover, Capsules) {
+  const Cyl cases[] = {{0.05, 0.3}, {0.003, 0.2}, {0.1, 0.001}, {0.02, 0.015}, {0.06, 0.02}, {0.2, 0.5}};
+  std::uint64_t seed = 1300;
+  for (const double tau : kTaus) {
+    for (const Cyl& c : cases) {
+      EXPECT_EQ(checkContract(Shape::capsule(c.r, c.L), tau, seed++), 0);
+    }
+  }
+}
+
+TEST(SphereCover, Spheres) {
+  std::uint64_t seed = 1700;
+  for (const double tau : kTaus) {
+    for (const double r : {0.001, 0.05, 0.4}) EXPECT_EQ(checkContract(Shape::sphere(r), tau, seed++), 0);
+  }
+}
+
+TEST(SphereCover, Deterministic) {
+  for (const Shape& s : {Shape::cylinder(0.06, 0.2722), Shape::box(Vector3d(0.1, 0.2, 0.05)),
+                         Shape::capsule(0.05, 0.2)}) {
+    const auto a = coverWithSpheres(s, 0.01);
+    const auto b = coverWithSpheres(s, 0.01);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].center, b[i].center);
+      EXPECT_EQ(a[i].radius, b[i].radius);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Count regression for Baxter's cylinders at tau = 0.01 (the distance hot loop is linear in
+// the count). A change that inflates any of these fails.
+// ---------------------------------------------------------------------------------------
+TEST(SphereCover, BaxterCountRegression) {
+  struct Expect {
+    double r, L;
+    std::size_t maxCount;
+  };
+  const Expect cases[] = {{0.06, 0.2722, 29}, {0.06, 0.12, 27}, {0.06, 0.107, 29}, {0.06, 0.273, 29},
+                          {0.06, 0.10, 29},   {0.06, 0.088, 30}, {0.06, 0.272, 29}, {0.06, 0.165, 28},
+                          {0.04, 0.0464, 17}};
+  for (const Expect& c : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t n = coverWithSpheres(Shape::cylinder(c.r, c.L), 0.01).size();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ count    ] cylinder r=%.3f L=%.4f tau=0.01: %zu spheres (%.2f ms)\n", c.r, c.L, n, ms);
+    EXPECT_LE(n, c.maxCount) << "r=" << c.r << " L=" << c.L;
+  }
+  std::size_t total = 0;
+  for (const double L : {0.2722, 0.12, 0.107, 0.273, 0.10, 0.088, 0.272, 0.10, 0.165}) {
+    total += coverWithSpheres(Shape::cylinder(0.06, L), 0.01).size();
+  }
+  total += coverWithSpheres(Shape::cylinder(0.04, 0.0464), 0.01).size();
+  std::printf("[ count    ] Baxter right arm, 10 cylinders, tau=0.01: %zu spheres\n", total);
+  EXPECT_LE(total, 29u + 27 + 29 + 29 + 29 + 30 + 29 + 29 + 28 + 17);
+}
+
+TEST(SphereCover, CapsuleAndBoxCounts) {
+  // Capsule chain: 1 + ceil((L - 2 tau) / (2 sqrt(2 r tau + tau^2))).
+  EXPECT_EQ(coverWithSpheres(Shape::capsule(0.05, 0.3), 0.01).size(), 1u + 5u);
+  EXPECT_EQ(coverWithSpheres(Shape::capsule(0.05, 0.015), 0.01).size(), 1u);
+  // A box no larger than what one sphere may cover.
+  EXPECT_EQ(coverWithSpheres(Shape::box(Vector3d(0.004, 0.004, 0.004)), 0.01).size(), 1u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Invalid arguments.
+// ---------------------------------------------------------------------------------------
+TEST(SphereCover, InvalidArgumentsThrow) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const Shape cyl = Shape::cylinder(0.06, 0.2);
+  for (const double tau : {0.0, -0.01, nan, inf}) {
+    EXPECT_THROW(coverWithSpheres(cyl, tau), std::invalid_argument) << tau;
+  }
+  EXPECT_THROW(Shape::sphere(0.0), std::invalid_argument);
+  EXPECT_THROW(Shape::sphere(-1.0), std::invalid_argument);
+  EXPECT_THROW(Shape::sphere(nan), std::invalid_argument);
+  EXPECT_THROW(Shape::cylinder(0.1, 0.0), std::invalid_argument);
+  EXPECT_THROW(Shape::cylinder(inf, 0.1), std::invalid_argument);
+  EXPECT_THROW(Shape::capsule(0.1, -0.1), std::invalid_argument);
+  EXPECT_THROW(Shape::box(Vector3d(0.1, 0.0, 0.1)), std::invalid_argument);
+  EXPECT_THROW(Shape::box(Vector3d(0.1, 0.1, nan)), std::invalid_argument);
+  Shape hand;  // built without a factory
+  hand.type = ShapeType::Cylinder;
+  hand.radius = 0.05;
+  hand.length = 0.0;
+  EXPECT_THROW(coverWithSpheres(hand, 0.01), std::invalid_argument);
+}
+
+TEST(Shapes, NamesAndBoundingRadius) {
+  EXPECT_STREQ(safeplan::shapeTypeName(ShapeType::Box), "box");
+  EXPECT_STREQ(safeplan::shapeTypeName(ShapeType::Sphere), "sphere");
+  EXPECT_STREQ(safeplan::shapeTypeName(ShapeType::Cylinder), "cylinder");
+  EXPECT_STREQ(safeplan::shapeTypeName(ShapeType::Capsule), "capsule");
+  EXPECT_DOUBLE_EQ(Shape::box(Vector3d(2, 4, 4)).boundingRadius(), 3.0);
+  EXPECT_DOUBLE_EQ(Shape::sphere(0.5).boundingRadius(), 0.5);
+  EXPECT_DOUBLE_EQ(Shape::cylinder(3, 8).boundingRadius(), 5.0);
+  EXPECT_DOUBLE_EQ(Shape::capsule(0.5, 2).boundingRadius(), 1.5);
+}
+
+// ---------------------------------------------------------------------------------------
+// sphere_distance kernels vs the exact signed distance of the centre minus the radius.
+// ---------------------------------------------------------------------------------------
+TEST(SphereDistance, KernelsMatchExactSignedDistance) {
+  namespace sd = safeplan::sphere_distance;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> size(0.01, 0.5);
+  std::uniform_real_distribution<double> rad(0.0, 0.2);
+  for (int i = 0; i < 2000; ++i) {
+    const Vector3d boxSize(size(rng), size(rng), size(rng));
+    const double r = size(rng), L = size(rng), radius = rad(rng);
+    const Shape shapes[] = {Shape::box(boxSize), Shape::sphere(r), Shape::cylinder(r, L), Shape::capsule(r, L)};
+    for (const Shape& s : shapes) {
+      const double b = s.boundingRadius();
+      // Half the centres inside the shape (uniform), half anywhere in a larger box.
+      Vector3d c;
+      if (i % 2 == 0) {
+        c = volumeSamples(s, rng, 1)[0];
+      } else {
+        std::uniform_real_distribution<double> u(-2.0 * b, 2.0 * b);
+        c = Vector3d(u(rng), u(rng), u(rng));
+      }
+      double got = 0.0;
+      switch (s.type) {
+        case ShapeType::Box:
+          got = sd::toBox(c.x(), c.y(), c.z(), radius, 0.5 * s.size.x(), 0.5 * s.size.y(), 0.5 * s.size.z());
+          break;
+        case ShapeType::Sphere:
+          got = sd::toSphere(c.x(), c.y(), c.z(), radius, s.radius);
+          break;
+        case ShapeType::Cylinder:
+          got = sd::toCylinder(c.x(), c.y(), c.z(), radius, s.radius, 0.5 * s.length);
+          break;
+        case ShapeType::Capsule:
+          got = sd::toCapsule(c.x(), c.y(), c.z(), radius, s.radius, 0.5 * s.length);
+          break;
+      }
+      EXPECT_NEAR(got, signedDistance(s, c) - radius, 1e-12)
+          << safeplan::shapeTypeName(s.type) << " centre " << c.transpose();
+    }
+  }
+}
+
+}  // namespace

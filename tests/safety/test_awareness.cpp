@@ -1,0 +1,90 @@
+// Human awareness (paper §4.3): the gaze deviation of one viewer, the worst over viewers,
+// and the worst along a segment at the end-effector resolution.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "safeplan/safety/awareness.hpp"
+#include "test_support.hpp"
+
+namespace safeplan {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(GazeDeviation, AngleBetweenGazeAndTheEndEffector) {
+  const Viewer v{"alice", Eigen::Vector3d(1.0, 0.0, 0.6), Eigen::Vector3d(-1.0, 0.0, 0.0)};
+  EXPECT_NEAR(gazeDeviation(v, Eigen::Vector3d(0.2, 0.0, 0.6), 2.0), 0.0, 1e-12);       // straight ahead
+  EXPECT_NEAR(gazeDeviation(v, Eigen::Vector3d(1.0, 0.5, 0.6), 2.0), kPi / 2, 1e-12);   // to the side
+  EXPECT_NEAR(gazeDeviation(v, Eigen::Vector3d(1.5, 0.0, 0.6), 2.0), kPi, 1e-12);       // behind
+  EXPECT_NEAR(gazeDeviation(v, Eigen::Vector3d(0.5, 0.5, 0.6), 2.0), kPi / 4, 1e-12);
+  EXPECT_EQ(gazeDeviation(v, Eigen::Vector3d(3.5, 0.0, 0.6), 2.0), 0.0);  // beyond the threshold: fulfilled
+  EXPECT_EQ(gazeDeviation(v, v.head, 2.0), 0.0);
+  const Viewer unnormalised{"bob", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, -3.0)};
+  EXPECT_NEAR(gazeDeviation(unnormalised, Eigen::Vector3d(0.0, 0.0, -1.0), 2.0), 0.0, 1e-12);
+}
+
+TEST(GazeDeviation, WorstOverViewers) {
+  const std::vector<Viewer> viewers = {{"a", Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(-1.0, 0.0, 0.0)},
+                                       {"b", Eigen::Vector3d(0.0, 1.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0)}};
+  const Eigen::Vector3d ee(0.0, 0.0, 0.0);
+  EXPECT_NEAR(worstGazeDeviation(viewers, ee, 2.0), kPi / 2, 1e-12);  // b sees it at 90 degrees
+  EXPECT_EQ(worstGazeDeviation({}, ee, 2.0), 0.0);
+}
+
+struct RightArm {
+  RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  JointGroup group{model, "base", {"right_gripper"}};
+};
+
+TEST(SegmentAwareness, WorstAlongTheSegmentAtTheResolution) {
+  const RightArm b;
+  const Viewer v{"alice", Eigen::Vector3d(1.2, -0.6, 0.7), Eigen::Vector3d(-1.0, 0.0, -0.2)};
+  const SegmentAwareness awareness(b.model, b.group, {v}, {2.0, 0.02});
+  GroupKinematics fk(b.model, b.group);
+  std::mt19937_64 rng(21);
+  const int tip = b.group.tipLinkIndices().front();
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd qa = test::randomConfiguration(b.group, rng);
+    const Eigen::VectorXd qb = qa + 0.3 * (test::randomConfiguration(b.group, rng) - qa);
+    const double worst = awareness.segment(qa.data(), qb.data(), fk);
+    // The states segment() checks are at most `resolution` of end-effector travel apart.
+    const std::size_t n = awareness.intervals(qa.data(), qb.data());
+    double dense = 0.0, nearest = 1e9;
+    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const Eigen::VectorXd q = qa + t * (qb - qa);
+      dense = std::max(dense, awareness.state(q.data(), fk));
+      const Eigen::Vector3d ee = fk.rootTLink(tip).translation();
+      nearest = std::min(nearest, (ee - v.head).norm());
+      if (i > 0) {
+        // Travel over 1/1000 of the segment is below the spacing of segment()'s states.
+        ASSERT_LE((ee - previous).norm() * 1000.0 / static_cast<double>(n), 0.02 + 1e-9);
+      }
+      previous = ee;
+    }
+    // The deviation changes by at most (travel / distance to the head): states 2 cm apart
+    // miss at most 1 cm / nearest of the worst angle.
+    const double slack = 0.01 / nearest + 1e-3;
+    EXPECT_NEAR(worst, dense, slack) << "segment " << k;
+    EXPECT_GE(worst, awareness.state(qa.data(), fk));
+    EXPECT_GE(worst, awareness.state(qb.data(), fk));
+  }
+}
+
+TEST(SegmentAwareness, NoViewerMeansNoDeviationAndBadOptionsAreRejected) {
+  const RightArm b;
+  const SegmentAwareness awareness(b.model, b.group, {});
+  GroupKinematics fk(b.model, b.group);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  EXPECT_EQ(awareness.segment(q.data(), q.data(), fk), 0.0);
+  EXPECT_THROW(SegmentAwareness(b.model, b.group, {}, {0.0, 0.02}), std::invalid_argument);
+  EXPECT_THROW(SegmentAwareness(b.model, b.group, {}, {2.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(SegmentAwareness(b.model, b.group, {{"x", Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace safeplan

@@ -1,0 +1,194 @@
+// The physics harness end to end (issue 5): contacts with a balloon, distances that agree
+// with the distance engine, a person walking into the arm's way seen on time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/model/inverse_kinematics.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/scenario/scenario.hpp"
+#include "safeplan/sim/simulation.hpp"
+#include "test_support.hpp"
+
+namespace safeplan::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const Scenario& balloons() {
+  static const Scenario s = loadScenario(test::sourcePath("scenarios/balloons.yaml"));
+  return s;
+}
+
+PlanPath planOf(std::vector<Eigen::VectorXd> path) {
+  PlanPath p;
+  p.source = "test plan";
+  p.path = std::move(path);
+  return p;
+}
+
+std::size_t obstacleIndex(const Scenario& sc, const std::string& name) {
+  const auto all = sc.allObstacles();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].name == name) return i;
+  }
+  ADD_FAILURE() << "no obstacle " << name;
+  return 0;
+}
+
+// A configuration with the gripper at the near balloon's centre, found by IK from the start.
+Eigen::VectorXd intoTheNearBalloon(const Scenario& sc) {
+  GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
+  PoseGoal goal;
+  goal.tip_link = sc.scene.robot->linkIndex("right_gripper");
+  goal.root_T_tip.translation() = sc.allObstacles()[obstacleIndex(sc, "balloon_near")].root_T_obstacle.translation();
+  goal.position_tolerance = 0.01;
+  goal.orientation_tolerance = 4.0;  // any orientation
+  const auto q = solveIk(goal, fk, sc.start.data());
+  EXPECT_TRUE(q.has_value());
+  return q.value_or(sc.start);
+}
+
+TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
+  const Scenario& sc = balloons();
+  SimulationOptions options;
+  options.duration = 8.0;  // the 1.2 s plan, then time for the balloon to swing back
+  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}), options);
+  sim.run();
+  const SimulationSummary s = sim.summary();
+  bool touched_balloon = false;
+  for (const ContactSummary& c : s.contacts) touched_balloon |= c.other == "balloon_near" && c.total_impulse > 0.0;
+  EXPECT_TRUE(touched_balloon);
+  ASSERT_EQ(s.balloons.size(), 2u);
+  EXPECT_EQ(s.balloons[0].name, "balloon_near");
+  EXPECT_GT(s.balloons[0].max_displacement, 0.05);  // pushed well aside, not just grazed
+  EXPECT_LT(s.balloons[0].final_displacement, 0.01);  // and the rod's spring brought it back
+  EXPECT_LT(s.balloons[1].max_displacement, 1e-4);    // the far one was not touched
+  EXPECT_LT(s.min_clearance[0].distance, 0.0);      // the measurement saw the overlap too
+  // The contact is in the per-step series, at the times the arm was in the balloon.
+  std::size_t steps_with_contact = 0;
+  for (const StepRecord& r : sim.steps()) steps_with_contact += !r.contacts.empty();
+  EXPECT_GT(steps_with_contact, 0u);
+}
+
+TEST(Sim, APathThatKeepsClearRecordsNoContact) {
+  const Scenario& sc = balloons();
+  // Raise the shoulder, away from the balloons below the hand: verified clear by the engine.
+  Eigen::VectorXd away = sc.start;
+  away[1] -= 0.4;  // right_s1: negative lifts the arm
+  DistanceEngineOptions options;
+  options.reference = sc.reference;
+  const DistanceEngine engine(*sc.scene.robot, *sc.scene.group, sc.allObstacles(), sc.scene.self_collision_exemptions,
+                              options);
+  const auto ws = engine.makeWorkspace();
+  DistanceReport r;
+  for (int k = 0; k <= 100; ++k) {
+    const Eigen::VectorXd q = sc.start + (away - sc.start) * (k / 100.0);
+    engine.evaluate(q.data(), DistanceModel::Exact, *ws, r);
+    ASSERT_GT(r.min_distance, 0.03) << "the test path itself must be clear, at " << k;
+    ASSERT_FALSE(r.self_collision);
+  }
+  Simulation sim(sc, planOf({sc.start, away, sc.start}));
+  sim.run();
+  const SimulationSummary s = sim.summary();
+  EXPECT_TRUE(s.contacts.empty()) << s.contacts.front().link << " / " << s.contacts.front().other;
+  for (const BalloonSummary& b : s.balloons) EXPECT_LT(b.max_displacement, 1e-4) << b.name;
+  EXPECT_GT(s.min_clearance[0].distance, 0.0);
+  EXPECT_FALSE(s.goal_reached);  // it came back to the start, which is not the goal
+  EXPECT_LT(s.tracking_rms, 0.01);
+}
+
+TEST(Sim, MeasuredDistancesAgreeWithTheDistanceEngine) {
+  const Scenario& sc = balloons();
+  // Through the balloon, so the balloon moves and the obstacles' poses are the simulated ones.
+  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}));
+  int compared = 0;
+  while (!sim.finished()) {
+    for (int i = 0; i < 24 && !sim.finished(); ++i) sim.advance();  // every 0.1 s
+    const PhysicsWorld& world = sim.world();
+    // The engine built afresh from the obstacles where the simulation has them now, at the
+    // simulated joint values, with its own (double precision) kinematics.
+    DistanceEngineOptions options;
+    options.reference = sc.reference;
+    const DistanceEngine engine(*sc.scene.robot, *sc.scene.group, world.obstacles(), sc.scene.self_collision_exemptions,
+                                options);
+    const auto ws = engine.makeWorkspace();
+    DistanceReport expected;
+    const Eigen::VectorXd q = world.groupPositions();
+    engine.obstacleDistances(q.data(), DistanceModel::Exact, *ws, expected);
+    const std::vector<double> measured = sim.measurement().allPairDistances(world);
+    ASSERT_EQ(measured.size(), expected.pair_distance.size());
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      ASSERT_NEAR(measured[i], expected.pair_distance[i], 1e-3) << "pair " << i << " at t=" << world.time();
+    }
+    // The step's category minima are the minima over all pairs (the pruning loses nothing).
+    const StepMeasurement& m = sim.steps().back().measurement;
+    for (std::size_t c = 0; c < 4; ++c) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t s = 0; s < engine.linkSlots().size(); ++s) {
+        for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
+          if (static_cast<std::size_t>(engine.obstacles()[o].category) == c) best = std::min(best, expected.distance(s, o));
+        }
+      }
+      EXPECT_NEAR(m.category_min[c].distance, best, 1e-3) << "category " << c << " at t=" << world.time();
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
+}
+
+TEST(Sim, APersonWalkingIntoTheArmsWayIsSeenOnTime) {
+  // Carl walks from 2.4 m in front of the robot to 1.0 m in 2 s, past the arm held still.
+  const fs::path dir = fs::temp_directory_path() / ("safeplan-sim-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "walk.yaml").string();
+  const std::string q = "{right_s0: 0.0, right_s1: -0.55, right_e0: 0.0, right_e1: 0.75, right_w0: 0.0, right_w1: 1.26, right_w2: 0.0}";
+  std::ofstream(path) << "robot: {urdf: " << test::baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
+                      << "start: " << q << "\ngoal: {joints: " << q << "}\n"
+                      << "humans:\n  - name: carl\n    height: 1.75\n    feet: [2.4, -0.8]\n    heading: 3.14159\n"
+                      << "    timeline:\n      - {time: 0.0, feet: [2.4, -0.8]}\n      - {time: 2.0, feet: [1.0, -0.8]}\n";
+  const Scenario sc = loadScenario(path);
+  fs::remove_all(dir);
+  const double threshold = 0.2;
+  // When the distance engine says carl comes within the threshold of the arm at the start.
+  const auto nearest = [&](double t) {
+    const humans::HumanModel carl = humans::buildHuman(sc.timelines[0]->at(t));
+    DistanceEngineOptions options;
+    options.reference = sc.reference;
+    const DistanceEngine engine(*sc.scene.robot, *sc.scene.group, carl.parts(), sc.scene.self_collision_exemptions, options);
+    DistanceReport r;
+    engine.obstacleDistances(sc.start.data(), DistanceModel::Exact, *engine.makeWorkspace(), r);
+    return r.min_distance;
+  };
+  ASSERT_GT(nearest(0.0), threshold);
+  ASSERT_LT(nearest(2.0), threshold);
+  double lo = 0.0, hi = 2.0;
+  for (int i = 0; i < 40; ++i) (nearest(0.5 * (lo + hi)) < threshold ? hi : lo) = 0.5 * (lo + hi);
+  const double scripted = hi;
+
+  SimulationOptions options;
+  options.duration = 2.5;
+  Simulation sim(sc, planOf({sc.start}), options);
+  sim.run();
+  double seen = -1.0;
+  for (const StepRecord& r : sim.steps()) {
+    const auto& m = r.measurement.category_min;
+    if (std::min({m[1].distance, m[2].distance, m[3].distance}) < threshold) {
+      seen = r.time;
+      break;
+    }
+  }
+  ASSERT_GE(seen, 0.0) << "never seen nearer than the threshold";
+  EXPECT_NEAR(seen, scripted, 1.0 / options.control_rate) << "scripted " << scripted << " s, seen " << seen << " s";
+  RecordProperty("scripted_s", std::to_string(scripted));
+  RecordProperty("seen_s", std::to_string(seen));
+  EXPECT_GT(sim.summary().time_near_humans, 0.0);
+}
+
+}  // namespace
+}  // namespace safeplan::sim
