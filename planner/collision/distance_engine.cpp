@@ -853,10 +853,7 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
 
 double DistanceEngine::motionBound(std::size_t slot, const double* qa, const double* qb) const {
   const std::size_t dof = group_.dof();
-  const double* coefficient = motion_coefficients_.data() + slot * dof;
-  double bound = 0.0;
-  for (std::size_t j = 0; j < dof; ++j) bound += coefficient[j] * std::abs(qb[j] - qa[j]);
-  return bound;
+  return safeplan::motionBound(motion_coefficients_.data() + slot * dof, qa, qb, dof);
 }
 
 void DistanceEngine::evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws, DistanceReport& report) const {

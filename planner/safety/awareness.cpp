@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "safeplan/collision/motion_bound.hpp"
+#include "safeplan/model/configuration.hpp"
 
 namespace safeplan {
 namespace {
@@ -55,9 +56,7 @@ std::size_t SegmentAwareness::intervals(const double* qa, const double* qb) cons
   const std::size_t dof = group_.dof();
   double travel = 0.0;  // bound on the travel of the farthest-moving tip
   for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) {
-    double bound = 0.0;
-    for (std::size_t j = 0; j < dof; ++j) bound += tip_motion_[t * dof + j] * std::abs(qb[j] - qa[j]);
-    travel = std::max(travel, bound);
+    travel = std::max(travel, motionBound(tip_motion_.data() + t * dof, qa, qb, dof));
   }
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / options_.resolution)));
 }
@@ -71,7 +70,7 @@ double SegmentAwareness::segment(const double* qa, const double* qb, GroupKinema
   worst = std::max(state(qa, fk), state(qb, fk));  // the ends exactly, not by interpolation
   for (std::size_t i = 1; i < n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n);
-    for (std::size_t j = 0; j < dof; ++j) q[static_cast<Eigen::Index>(j)] = qa[j] + t * (qb[j] - qa[j]);
+    interpolate(qa, qb, t, dof, q.data());
     worst = std::max(worst, state(q.data(), fk));
   }
   return worst;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "safeplan/model/configuration.hpp"
+
 namespace safeplan {
 namespace {
 
@@ -108,7 +110,7 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
     for (std::size_t i = 0; i < d.pose_t.size(); ++i) {
       if (d.pose_t[i] == t) return d.poses[i * n_slots + slot];
     }
-    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + t * (qb[j] - qa[j]);  // Eq. 5
+    interpolate(qa, qb, t, dof, d.q.data());
     d.distance->kinematics().setConfiguration(d.q.data());
     remember(t);
     return d.poses[(d.pose_t.size() - 1) * n_slots + slot];
@@ -220,7 +222,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
     const ClearanceWorkspace::Data::SelfInterval iv = d.self_stack.back();
     d.self_stack.pop_back();
     const double tm = 0.5 * (iv.ta + iv.tb);
-    for (std::size_t j = 0; j < dof; ++j) d.q[static_cast<Eigen::Index>(j)] = qa[j] + tm * (qb[j] - qa[j]);
+    interpolate(qa, qb, tm, dof, d.q.data());
     d.self_eta_m.resize(iv.end - iv.begin);
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
       if (pool[i].lambda < kSmallest) return false;

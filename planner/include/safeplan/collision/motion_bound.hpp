@@ -1,5 +1,7 @@
 #pragma once
 // Motion bounds of links along straight joint-space segments (paper Appendix A, Eq. 10).
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "safeplan/model/joint_group.hpp"
@@ -15,5 +17,13 @@ namespace safeplan {
 /// motion_bound.cpp.
 void appendMotionCoefficients(const RobotModel& model, const JointGroup& group, int link,
                               const std::vector<LocalSphere>& spheres, std::vector<double>& out);
+
+/// Eq. 10's lambda from such coefficients (`dof` of them, group order): the bound
+/// sum_j R_j |qb_j - qa_j| on how far the points move from qa to qb.
+inline double motionBound(const double* coefficients, const double* qa, const double* qb, std::size_t dof) {
+  double bound = 0.0;
+  for (std::size_t j = 0; j < dof; ++j) bound += coefficients[j] * std::abs(qb[j] - qa[j]);
+  return bound;
+}
 
 }  // namespace safeplan

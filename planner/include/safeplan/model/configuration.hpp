@@ -1,6 +1,7 @@
 #pragma once
 // Joint configurations given by name ("right_s0=0.1,right_e1=1.2"), checked against a
 // robot's joints and limits.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,5 +29,11 @@ Eigen::VectorXd modelConfiguration(const RobotModel& model,
 
 /// The group's part of a full model configuration, in group order.
 Eigen::VectorXd groupConfiguration(const JointGroup& group, const Eigen::VectorXd& model_values);
+
+/// Eq. 5, the straight joint-space segment: out = (1 - t) qa + t qb, computed as
+/// qa + t (qb - qa) (exactly qa at t = 0), `dof` values. The one interpolation of segments.
+inline void interpolate(const double* qa, const double* qb, double t, std::size_t dof, double* out) {
+  for (std::size_t j = 0; j < dof; ++j) out[j] = qa[j] + t * (qb[j] - qa[j]);
+}
 
 }  // namespace safeplan
