@@ -443,7 +443,7 @@ void BiRRTStar::Instance::removeSubtree(Tree& tree, Motion* m) {
     stack.pop_back();
     p->removed = true;
     tree.nn->remove(p);
-    counters_.states.store(counters_.states.load(std::memory_order_relaxed) - 1, std::memory_order_relaxed);
+    counters_.add(counters_.states, -1);
     counters_.add(counters_.pruned);
     for (Motion* c : p->children) stack.push_back(c);
     p->children.clear();

@@ -30,11 +30,7 @@ json sampleJson(const PlanSample& s) {
     j["improvement"] = p.improvement;
     j["cost"] = s.solved ? costJson(p.best) : json(nullptr);
     j["g_score"] = s.solved ? json(p.g_score) : json(nullptr);
-    j["states"] = p.states;
-    j["rewire_tests"] = p.rewire_tests;
-    j["rejected"] = p.rejected;
-    j["pruned"] = p.pruned;
-    j["iterations"] = p.iterations;
+    omplx::forEachCounter([&](const char* name, std::uint64_t v) { j[name] = v; }, p.counters);
   } else {
     j["ompl_cost"] = s.solved ? finiteOrNull(s.ompl_cost) : json(nullptr);
   }

@@ -327,10 +327,7 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
     out.first_solution_time = birrt->firstSolutionTime();
     for (const omplx::ProgressSample& p : birrt->timeline()) out.timeline.push_back({p.time, p.solved, p, 0.0});
     const omplx::BiRRTStarCounters c = birrt->counters();
-    out.counters = {{"iterations", c.iterations},       {"states", c.states},
-                    {"rewire_tests", c.rewire_tests},   {"rejected", c.rejected},
-                    {"pruned", c.pruned},               {"segment_evaluations", c.segment_evaluations},
-                    {"connections", c.connections},     {"shared_received", c.shared_received}};
+    omplx::forEachCounter([&](const char* name, std::uint64_t v) { out.counters[name] = v; }, c);
   } else {
     if (out.solved && out.first_solution_time < 0.0) out.first_solution_time = out.planning_time;
     ob::PlannerData data(si);

@@ -45,12 +45,7 @@ void SolutionBoard::sampleLocked(bool improvement) {
     s.best = best_->cost;
     s.g_score = g(best_->cost, *reference_, weights_);
   }
-  const BiRRTStarCounters t = totals();
-  s.states = t.states;
-  s.rewire_tests = t.rewire_tests;
-  s.rejected = t.rejected;
-  s.pruned = t.pruned;
-  s.iterations = t.iterations;
+  s.counters = totals();
   timeline_.push_back(s);
 }
 
@@ -67,14 +62,9 @@ double SolutionBoard::firstSolutionTime() const {
 BiRRTStarCounters SolutionBoard::totals() const {
   BiRRTStarCounters t;
   for (const InstanceCounters& c : counters_) {
-    t.iterations += c.iterations.load(std::memory_order_relaxed);
-    t.states += c.states.load(std::memory_order_relaxed);
-    t.rewire_tests += c.rewire_tests.load(std::memory_order_relaxed);
-    t.rejected += c.rejected.load(std::memory_order_relaxed);
-    t.pruned += c.pruned.load(std::memory_order_relaxed);
-    t.segment_evaluations += c.segment_evaluations.load(std::memory_order_relaxed);
-    t.connections += c.connections.load(std::memory_order_relaxed);
-    t.shared_received += c.shared_received.load(std::memory_order_relaxed);
+    forEachCounter([](const char*, std::uint64_t& total, const std::atomic<std::uint64_t>& v) {
+      total += v.load(std::memory_order_relaxed);
+    }, t, c);
   }
   return t;
 }

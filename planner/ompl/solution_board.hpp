@@ -15,10 +15,11 @@
 namespace safeplan::omplx {
 
 /// Counters of one instance: written by its thread only, read by anyone (relaxed atomics).
-struct InstanceCounters {
-  std::atomic<std::uint64_t> iterations{0}, states{0}, rewire_tests{0}, rejected{0}, pruned{0};
-  std::atomic<std::uint64_t> segment_evaluations{0}, connections{0}, shared_received{0};
-  void add(std::atomic<std::uint64_t>& c, std::uint64_t n = 1) { c.store(c.load(std::memory_order_relaxed) + n, std::memory_order_relaxed); }
+struct InstanceCounters : CounterSet<std::atomic<std::uint64_t>> {
+  /// Only the owning thread writes: a relaxed load and store, no read-modify-write.
+  static void add(std::atomic<std::uint64_t>& c, std::int64_t n = 1) {
+    c.store(c.load(std::memory_order_relaxed) + static_cast<std::uint64_t>(n), std::memory_order_relaxed);
+  }
 };
 
 class SolutionBoard {

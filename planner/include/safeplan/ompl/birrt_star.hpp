@@ -72,6 +72,36 @@ struct BiRRTStarSettings {
   double timeline_period = 0.01;  ///< [s] between timeline samples (and at each improvement)
 };
 
+/// The planner's counters (Fig. 14 plots states and rewire tests). One template for the
+/// totals (T = std::uint64_t) and for each instance's own (T = std::atomic<std::uint64_t>:
+/// written by the instance's thread, read by anyone).
+template <class T>
+struct CounterSet {
+  T iterations{};
+  T states{};               ///< states in the trees (all instances, for the totals)
+  T rewire_tests{};         ///< exact segment costs computed for choose-parent and rewire options
+  T rejected{};             ///< samples rejected by §5.1.1
+  T pruned{};               ///< states removed by §5.1.7
+  T segment_evaluations{};  ///< every exact segment cost computed
+  T connections{};          ///< times the two sides met
+  T shared_received{};      ///< C-Forest solutions taken from other instances
+};
+using BiRRTStarCounters = CounterSet<std::uint64_t>;
+
+/// Calls f(name, set.counter...) for every counter, with the same counter of each set: the
+/// one list of the counters' names (as PLAN.json writes them), in this order.
+template <class F, class... Sets>
+void forEachCounter(F&& f, Sets&... sets) {
+  f("iterations", sets.iterations...);
+  f("states", sets.states...);
+  f("rewire_tests", sets.rewire_tests...);
+  f("rejected", sets.rejected...);
+  f("pruned", sets.pruned...);
+  f("segment_evaluations", sets.segment_evaluations...);
+  f("connections", sets.connections...);
+  f("shared_received", sets.shared_received...);
+}
+
 /// One sample of the statistics over time.
 struct ProgressSample {
   double time = 0.0;        ///< [s] since solve() started
@@ -79,18 +109,7 @@ struct ProgressSample {
   bool improvement = false; ///< taken at an improvement of the best solution
   Cost best;                ///< best solution's cost (both objectives, both layers); when solved
   double g_score = 0.0;     ///< g(best, reference) of Eq. 2; when solved
-  std::uint64_t states = 0;        ///< states in all trees of all instances
-  std::uint64_t rewire_tests = 0;  ///< exact segment costs computed for choose-parent and rewire options
-  std::uint64_t rejected = 0;      ///< samples rejected by §5.1.1
-  std::uint64_t pruned = 0;        ///< states removed by §5.1.7
-  std::uint64_t iterations = 0;
-};
-
-struct BiRRTStarCounters {
-  std::uint64_t iterations = 0, states = 0, rewire_tests = 0, rejected = 0, pruned = 0;
-  std::uint64_t segment_evaluations = 0;  ///< every exact segment cost computed
-  std::uint64_t connections = 0;          ///< times the two sides met
-  std::uint64_t shared_received = 0;      ///< C-Forest solutions taken from other instances
+  BiRRTStarCounters counters;  ///< totals over all instances at that time
 };
 
 struct BiRRTStarSolution {
