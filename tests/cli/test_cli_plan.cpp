@@ -105,5 +105,39 @@ TEST(CliPlan, BadInputExitsWith2NamingTheOption) {
   EXPECT_EQ(run("plan " + balloons + " --planner prm --out " + out).status, 2);
 }
 
+// Issue 10's bug: a start 0-1 cm from an obstacle loads (exact model) but the planners'
+// sphere model sees it in contact; plan must say so at once, exit 2, and write nothing.
+TEST(CliPlan, StartWithinTheSphereToleranceExitsWith2NamingStart) {
+  const std::string start =
+      "right_s0=0.187764,right_s1=-0.974003,right_e0=0.799217,right_e1=2.16558,right_w0=-2.17295,right_w1=0.749765,"
+      "right_w2=-1.38327";
+  const fs::path scenario = tempFile("start-near.yaml");
+  {
+    std::ofstream f(scenario);
+    f << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
+      << "start: {right_s0: 0.187764, right_s1: -0.974003, right_e0: 0.799217, right_e1: 2.16558, right_w0: -2.17295, "
+         "right_w1: 0.749765, right_w2: -1.38327}\n"
+      << "goal: {joints: {right_s0: -0.482604, right_s1: 0.110577, right_e0: 2.32471, right_e1: 0.0406302, "
+         "right_w0: -1.06678, right_w1: 0.868917, right_w2: 0.74015}}\n"
+      << "obstacles:\n  - {name: ball, category: object, shape: sphere, radius: 0.03, position: [0.121067, -0.297853, "
+         "0.567238]}\n";
+  }
+  // The precondition, by the tool itself: free by the exact model, within the tolerance.
+  const auto exact = run("distance " + scenario.string() + " --model exact --q " + start);
+  ASSERT_EQ(exact.status, 0) << exact.err;
+  const double d = nlohmann::json::parse(exact.out)["min_distance"].get<double>();
+  ASSERT_GT(d, 0.0);
+  ASSERT_LT(d, 0.01);
+  const auto spheres = run("distance " + scenario.string() + " --model spheres --q " + start);
+  ASSERT_EQ(spheres.status, 0) << spheres.err;
+  ASSERT_TRUE(nlohmann::json::parse(spheres.out)["in_collision"].get<bool>());
+
+  const fs::path out = tempFile("start-near-plan.json");
+  expectBadInput("plan " + scenario.string() + " --iterations 50 --threads 1 --out " + out.string(),
+                 scenario.string() + ":2: start:", "tolerance, 0.010000 m");
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(scenario);
+}
+
 }  // namespace
 }  // namespace safeplan::test

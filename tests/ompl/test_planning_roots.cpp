@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -94,50 +95,39 @@ std::optional<NearBall> ballWithinTolerance(const Scenario& sc, const Eigen::Vec
   return std::nullopt;
 }
 
-PlanRequest quick() {
+// plan() on the scenario file must fail at once with one InputError at `field`.
+void expectRefused(const std::string& path, const std::string& field, int line, const std::vector<std::string>& says) {
+  const Scenario sc = loadScenario(path);  // free by the exact model: loads
   PlanRequest r;
   r.iterations = 50;
   r.threads = 1;
-  return r;
+  try {
+    plan(sc, r);
+    ADD_FAILURE() << path << ": planned";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), path);
+    EXPECT_EQ(e.field(), field);
+    EXPECT_EQ(e.line(), line);
+    const std::string what = e.what();
+    for (const std::string& part : says) EXPECT_NE(what.find(part), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line";
+  }
 }
 
 TEST(PlanRoots, StartWithinTheSphereToleranceIsBadInputNamingStartObstacleAndTolerance) {
-  const std::string plain = writeScenario("plain", Eigen::Vector3d(-1.5, 0.0, 0.0), 0.03);
-  const Scenario base = loadScenario(plain);
+  const Scenario base = loadScenario(writeScenario("plain", Eigen::Vector3d(-1.5, 0.0, 0.0), 0.03));
   const auto ball = ballWithinTolerance(base, base.start, base.goal.joints, 0.03);
   ASSERT_TRUE(ball.has_value()) << "no place found for the test's ball";
-  const std::string path = writeScenario("start_near", ball->centre, 0.03);
-  const Scenario sc = loadScenario(path);  // free by the exact model: loads
-  try {
-    plan(sc, quick());
-    ADD_FAILURE() << "planned from a start the sphere model sees in contact";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), path);
-    EXPECT_EQ(e.field(), "start");
-    EXPECT_EQ(e.line(), 2);
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'ball'"), std::string::npos) << what;
-    EXPECT_NE(what.find("tolerance, 0.010000 m"), std::string::npos) << what;
-    EXPECT_NE(what.find("exact distance is " + std::to_string(ball->exact)), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line";
-  }
+  expectRefused(writeScenario("start_near", ball->centre, 0.03), "start", 2,
+                {"'ball'", "tolerance, 0.010000 m", "exact distance is " + std::to_string(ball->exact)});
 }
 
 TEST(PlanRoots, GoalWithinTheSphereToleranceIsBadInputNamingGoal) {
   const Scenario base = loadScenario(writeScenario("plain", Eigen::Vector3d(-1.5, 0.0, 0.0), 0.03));
   const auto ball = ballWithinTolerance(base, base.goal.joints, base.start, 0.03);
   ASSERT_TRUE(ball.has_value()) << "no place found for the test's ball";
-  const std::string path = writeScenario("goal_near", ball->centre, 0.03);
-  const Scenario sc = loadScenario(path);
-  try {
-    plan(sc, quick());
-    ADD_FAILURE() << "planned to a goal the sphere model sees in contact";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), path);
-    EXPECT_EQ(e.field(), "goal.joints");
-    EXPECT_EQ(e.line(), 4);
-    EXPECT_NE(std::string(e.what()).find("'ball'"), std::string::npos) << e.what();
-  }
+  expectRefused(writeScenario("goal_near", ball->centre, 0.03), "goal.joints", 4,
+                {"'ball'", "tolerance, 0.010000 m", "exact distance is " + std::to_string(ball->exact)});
 }
 
 TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {
@@ -146,16 +136,7 @@ TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {
   const std::string path = (dir / "far_pose.yaml").string();
   std::ofstream(path) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
                       << kStart << "goal: {pose: {position: [2.5, -0.3, 0.3], rpy: [0, 0, 0]}}\n";
-  const Scenario sc = loadScenario(path);
-  try {
-    plan(sc, quick());
-    ADD_FAILURE() << "planned to an unreachable pose";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), path);
-    EXPECT_EQ(e.field(), "goal.pose");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("no configuration of the group reaches"), std::string::npos) << e.what();
-  }
+  expectRefused(path, "goal.pose", 3, {"no configuration of the group reaches"});
 }
 
 // Moved from the scenario tests with the IK: every goal configuration of a pose goal
