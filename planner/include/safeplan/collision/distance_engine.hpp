@@ -88,6 +88,7 @@ class DistanceEngine {
   double singlePrecisionMargin() const;
   /// Values of all robot joints used for the joints outside the group.
   const Eigen::VectorXd& referenceConfiguration() const { return options_.reference; }
+  const DistanceEngineOptions& options() const { return options_; }
 
   /// A workspace sized for this engine (allocates once).
   std::unique_ptr<DistanceWorkspace> makeWorkspace() const;

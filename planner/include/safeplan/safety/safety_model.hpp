@@ -27,13 +27,20 @@ struct SafetyModelOptions {
 class SafetyModel {
  public:
   /// `model` and `group` must outlive this. Obstacle poses and viewers in the root frame.
+  /// Builds its own distance engine from options.distance.
   SafetyModel(const RobotModel& model, const JointGroup& group, std::vector<Obstacle> obstacles,
               const std::vector<SelfCollisionExemption>& exemptions, std::vector<Viewer> viewers,
               SafetyModelOptions options = {});
+  /// With a distance engine built elsewhere (a scenario's, shared by everything that judges
+  /// it); options.distance is replaced by the engine's own. Precondition: `engine` is not
+  /// null, and nobody moves its obstacles (DistanceEngine::setObstaclePoses) while this
+  /// model is in use.
+  SafetyModel(std::shared_ptr<const DistanceEngine> engine, std::vector<Viewer> viewers, SafetyModelOptions options = {});
 
-  const RobotModel& model() const { return engine_.model(); }
-  const JointGroup& group() const { return engine_.group(); }
-  const DistanceEngine& engine() const { return engine_; }
+  const RobotModel& model() const { return engine_->model(); }
+  const JointGroup& group() const { return engine_->group(); }
+  const DistanceEngine& engine() const { return *engine_; }
+  const std::shared_ptr<const DistanceEngine>& sharedEngine() const { return engine_; }
   const SegmentClearance& clearance() const { return clearance_; }
   const SegmentAwareness& awareness() const { return awareness_; }
   const CostEvaluator& evaluator() const { return evaluator_; }
@@ -47,7 +54,7 @@ class SafetyModel {
 
  private:
   SafetyModelOptions options_;
-  DistanceEngine engine_;
+  std::shared_ptr<const DistanceEngine> engine_;
   SegmentClearance clearance_;
   SegmentAwareness awareness_;
   CostEvaluator evaluator_;
