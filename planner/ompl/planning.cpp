@@ -44,13 +44,12 @@ std::shared_ptr<SafetyModel> makeSafetyModel(const Scenario& scenario, double al
 
 std::shared_ptr<SafetyModel> makeSafetyModel(const Scenario& scenario, double alpha_clearance, double alpha_awareness) {
   SafetyModelOptions options;
-  options.distance.reference = scenario.reference;
   options.clearance.epsilon = scenario.planner.epsilon;
   options.awareness = scenario.awareness;
   options.weights.alpha_clearance = alpha_clearance;
   options.weights.alpha_awareness = alpha_awareness;
-  return std::make_shared<SafetyModel>(*scenario.scene.robot, *scenario.scene.group, scenario.allObstacles(),
-                                       scenario.scene.self_collision_exemptions, scenario.viewers(), options);
+  // The scenario's own engine (built once when it was loaded), not a second one.
+  return std::make_shared<SafetyModel>(checkedEngine(scenario), scenario.viewers(), options);
 }
 
 std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q) {

@@ -1,6 +1,7 @@
 #include "safeplan/scenario/scenario.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "safeplan/model/configuration.hpp"
@@ -184,6 +185,32 @@ std::vector<Obstacle> Scenario::allObstacles() const {
 
 std::vector<Viewer> Scenario::viewers() const { return humans::viewersOf(humans); }
 
+void rebuildEngine(Scenario& scenario) {
+  DistanceEngineOptions options;
+  options.reference = scenario.reference;
+  scenario.engine = std::make_shared<DistanceEngine>(*scenario.scene.robot, *scenario.scene.group, scenario.allObstacles(),
+                                                     scenario.scene.self_collision_exemptions, options);
+}
+
+const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario) {
+  const auto fail = [](const std::string& what) {
+    throw std::logic_error("Scenario::engine " + what + ": call rebuildEngine() after editing a scenario's obstacles or people");
+  };
+  if (!scenario.engine) fail("is not built");
+  const std::vector<Obstacle> expected = scenario.allObstacles();
+  const std::vector<Obstacle>& built = scenario.engine->obstacles();
+  if (built.size() != expected.size()) fail("has another number of obstacles");
+  for (std::size_t i = 0; i < built.size(); ++i) {
+    const Obstacle& a = built[i];
+    const Obstacle& b = expected[i];
+    if (a.name != b.name || a.shape.type != b.shape.type || a.shape.size != b.shape.size || a.shape.radius != b.shape.radius ||
+        a.shape.length != b.shape.length || a.root_T_obstacle.matrix() != b.root_T_obstacle.matrix() || a.weight != b.weight) {
+      fail("does not match obstacle '" + b.name + "'");
+    }
+  }
+  return scenario.engine;
+}
+
 Scenario loadScenario(const std::string& path) {
   const yaml::Field root = yaml::loadFile(path);
   root.requireMap({"robot", "start", "goal", "obstacles", "floor_z", "humans", "awareness", "planner", "simulation"});
@@ -270,9 +297,8 @@ Scenario loadScenario(const std::string& path) {
   sc.start = groupConfiguration(group, sc.reference);
   sc.start_location = start.location();
 
-  DistanceEngineOptions options;
-  options.reference = sc.reference;
-  const DistanceEngine engine(model, group, sc.allObstacles(), sc.scene.self_collision_exemptions, options);
+  rebuildEngine(sc);
+  const DistanceEngine& engine = *sc.engine;
   if (const std::string c = contactAt(engine, sc.start); !c.empty()) start.fail("the start configuration is not free: " + c);
 
   const yaml::Field goal = root.at("goal");
@@ -316,11 +342,13 @@ World loadWorld(const std::string& path) {
     w.scenario = loadScenario(path);
     w.scene = w.scenario->scene;
     w.obstacles = w.scenario->allObstacles();
+    w.engine = w.scenario->engine;
     w.viewers = w.scenario->viewers();
     w.awareness = w.scenario->awareness;
   } else {
     w.scene = loadScene(path);
     w.obstacles = w.scene.obstacles;
+    w.engine = std::make_shared<DistanceEngine>(*w.scene.robot, *w.scene.group, w.obstacles, w.scene.self_collision_exemptions);
   }
   return w;
 }

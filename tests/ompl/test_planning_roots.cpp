@@ -139,6 +139,15 @@ TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {
   expectRefused(path, "goal.pose", 3, {"no configuration of the group reaches"});
 }
 
+TEST(PlanRoots, PlanningSharesTheScenariosDistanceEngine) {
+  const Scenario sc = loadScenario(sourcePath("scenarios/balloons.yaml"));
+  PlanRequest r;
+  r.iterations = 20;
+  r.threads = 1;
+  const PlanOutcome out = plan(sc, r);
+  EXPECT_EQ(out.model->sharedEngine().get(), sc.engine.get()) << "plan() built a second engine";
+}
+
 // Moved from the scenario tests with the IK: every goal configuration of a pose goal
 // reaches the pose and is free by the exact model too.
 TEST(PlanRoots, PoseGoalsGetFreeConfigurationsThatReachThem) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -38,6 +39,18 @@ TEST(Scenario, BalloonsLoadsWithItsPeopleAndTheirGaze) {
   EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[0].rod].name, "rod_near");
   EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[1].balloon].name, "balloon_far");
   EXPECT_DOUBLE_EQ(s.simulation.balloons[1].mass, 0.02);
+}
+
+TEST(Scenario, OneDistanceEngineMatchesItsObstaclesUntilEditedAndRebuilt) {
+  Scenario s = loadScenario(test::sourcePath("scenarios/balloons.yaml"));
+  ASSERT_TRUE(s.engine);
+  EXPECT_EQ(checkedEngine(s).get(), s.engine.get());
+  EXPECT_EQ(s.engine->obstacles().size(), s.allObstacles().size());
+  s.scene.obstacles[0].root_T_obstacle.translation().x() += 0.1;  // edited by hand
+  EXPECT_THROW(checkedEngine(s), std::logic_error);
+  rebuildEngine(s);
+  EXPECT_EQ(checkedEngine(s)->obstacles()[0].root_T_obstacle.translation().x(),
+            s.scene.obstacles[0].root_T_obstacle.translation().x());
 }
 
 TEST(Scenario, PoseGoalsAreLeftToThePlanner) {

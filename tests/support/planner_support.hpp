@@ -122,6 +122,7 @@ inline Scenario randomScene(std::uint64_t seed, int boxes = 6) {
     o.root_T_obstacle = randomPose(rng, Eigen::Vector3d(0.2, -1.2, -0.4), Eigen::Vector3d(1.1, 0.0, 0.7));
     sc.scene.obstacles.push_back(o);
   }
+  rebuildEngine(sc);
   const auto model = makeSafetyModel(sc, 0.7);
   const auto ws = model->evaluator().makeWorkspace();
   auto valid = [&](const Eigen::VectorXd& q) { return model->stateValid(q.data(), *ws); };
@@ -134,6 +135,7 @@ inline Scenario randomScene(std::uint64_t seed, int boxes = 6) {
   } while (!valid(sc.goal.joints) || (sc.goal.joints - sc.start).norm() < 1.5);
   sc.goal.kind = GoalSpec::Kind::Joints;
   for (std::size_t j = 0; j < group.dof(); ++j) sc.reference[group.modelJointIndices()[j]] = sc.start[static_cast<Eigen::Index>(j)];
+  rebuildEngine(sc);
   return sc;
 }
 

@@ -32,9 +32,7 @@ Runner addCost(CLI::App& app) {
     // The same reader as the simulation's (PLAN.json is a PATH.json with more keys).
     const auto path = readPlanFile(a->path, group).path;
     const double epsilon = a->epsilon > 0 ? a->epsilon : (world.scenario ? world.scenario->planner.epsilon : 0.01);
-    DistanceEngineOptions options;
-    if (world.scenario) options.reference = world.scenario->reference;
-    const DistanceEngine engine(robot, group, world.obstacles, world.scene.self_collision_exemptions, options);
+    const DistanceEngine& engine = *world.engine;  // the one the file's loading built
     const SegmentClearance clearance(engine, {epsilon, modelFrom(a->model)});
     const SegmentAwareness awareness(robot, group, world.viewers, world.awareness);
     const CostEvaluator evaluator(clearance, awareness);

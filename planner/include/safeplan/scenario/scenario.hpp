@@ -36,6 +36,7 @@
 // line and the field. What depends on the planner's model is checked by plan(): a start or
 // goal inside the sphere model's tolerance of an obstacle, a goal pose that no valid
 // configuration reaches (the same kind of error, at start_location / goal_location).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@
 #include <Eigen/Core>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/collision/distance_engine.hpp"
 #include "safeplan/safety/awareness.hpp"
 #include "safeplan/humans/human_model.hpp"
 #include "safeplan/humans/timeline.hpp"
@@ -104,6 +106,14 @@ struct Scenario {
   PlannerSettings planner;
   SimulationSettings simulation;
 
+  /// The distance engine of allObstacles() at the reference configuration (default options:
+  /// the sphere model's 1 cm tolerance), built once by loadScenario() and shared by
+  /// everything that judges this scenario in the process: the loading checks, plan() and the
+  /// simulation's measurement. The simulation moves its obstacles while it runs
+  /// (DistanceEngine::setObstaclePoses) and puts them back, so planning and simulating one
+  /// scenario never overlap in time. After editing the obstacles or people, rebuildEngine().
+  std::shared_ptr<DistanceEngine> engine;
+
   /// The objects and every person's parts: what the distance engine sees.
   std::vector<Obstacle> allObstacles() const;
   /// Head and gaze of every person, for the awareness objective.
@@ -112,6 +122,13 @@ struct Scenario {
 
 Scenario loadScenario(const std::string& path);
 
+/// (Re)builds scenario.engine from its current objects, people and reference configuration.
+void rebuildEngine(Scenario& scenario);
+/// scenario.engine after checking the precondition that it matches allObstacles() (names,
+/// shapes, poses, weights); throws std::logic_error when the scenario was edited without
+/// rebuildEngine().
+const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario);
+
 /// What the command-line tools need from either kind of file: the robot and its group,
 /// everything to keep clear of (objects and people's parts), the people as viewers.
 struct World {
@@ -119,6 +136,7 @@ struct World {
   std::vector<Obstacle> obstacles;  ///< objects and human parts
   std::vector<Viewer> viewers;
   AwarenessOptions awareness;
+  std::shared_ptr<DistanceEngine> engine;  ///< of `obstacles` (a scenario's own, shared)
   std::optional<Scenario> scenario;  ///< set when the file is a scenario
 };
 
