@@ -53,6 +53,13 @@ std::string frameName(std::size_t k) {
 
 }  // namespace
 
+SceneView frameView(const Simulation& sim, std::vector<Eigen::Vector3d> path, bool colour_by_clearance) {
+  SceneView view = viewOf(sim.world());
+  view.path = std::move(path);
+  if (colour_by_clearance && !sim.steps().empty()) view.weighted_clearance = sim.steps().back().measurement.weighted.distance;
+  return view;
+}
+
 std::pair<int, int> parseImageSize(const std::string& text, const std::string& field) {
   const std::size_t x = text.find('x');
   int w = 0, h = 0;
@@ -82,12 +89,8 @@ void FrameRecorder::capture(const Simulation& sim) {
   // Frame k is due at k / fps; half a control step of slack takes the nearest state.
   const double slack = 0.5 / sim.options().control_rate;
   while (static_cast<double>(frames_) / options_.fps <= sim.time() + slack) {
-    SceneView view = viewOf(sim.world());
-    view.path = path_;
-    if (options_.colour_by_clearance && !sim.steps().empty()) {
-      view.weighted_clearance = sim.steps().back().measurement.weighted.distance;
-    }
-    writePng((fs::path(folder_) / frameName(frames_)).string(), renderer_.render(view));
+    writePng((fs::path(folder_) / frameName(frames_)).string(),
+             renderer_.render(frameView(sim, path_, options_.colour_by_clearance)));
     ++frames_;
   }
 }
@@ -107,6 +110,15 @@ std::optional<std::string> FrameRecorder::encodeVideo() const {
   }
   file.commit();
   return video.string();
+}
+
+FrameRecording FrameRecorder::record(Simulation& sim) {
+  capture(sim);
+  while (!sim.finished()) {
+    sim.advance();
+    capture(sim);
+  }
+  return {folder_, frames_, options_, encodeVideo()};
 }
 
 }  // namespace safeplan::sim

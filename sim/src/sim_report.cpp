@@ -1,14 +1,14 @@
 #include "safeplan/sim/sim_report.hpp"
 
-#include "safeplan/base/json.hpp"
-
 #include <cmath>
+
+#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/json.hpp"
 
 namespace safeplan::sim {
 namespace {
 
 using nlohmann::json;
-
 
 json vector(const Eigen::VectorXd& v) {
   json a = json::array();
@@ -70,7 +70,16 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
           {"trajectory_duration", s.trajectory_duration}};
 }
 
-json simReportJson(const Simulation& sim, const std::string& scenario_path, const std::string& plan_path) {
+json framesJson(const FrameRecording& frames) {
+  return {{"folder", frames.folder},
+          {"count", frames.count},
+          {"fps", frames.options.fps},
+          {"size", {frames.options.width, frames.options.height}},
+          {"video", frames.video ? json(*frames.video) : json(nullptr)}};
+}
+
+json simReportJson(const Simulation& sim, const std::string& scenario_path, const std::string& plan_path,
+                   const std::optional<FrameRecording>& frames) {
   const SimulationOptions& o = sim.options();
   const Scenario& sc = sim.world().scenario();
   json settings = {{"scenario", scenario_path},
@@ -91,6 +100,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
                    {"distance_model", distanceModelName(o.distance_model)},
                    {"distance_source", "safeplan distance engine at the simulated poses"},
                    {"awareness_threshold", sc.awareness.threshold}};
+  if (frames) settings["frames"] = framesJson(*frames);
   json t = json::array(), q = json::array(), qd = json::array(), err = json::array(), weighted = json::array();
   json per_category = json::object();
   for (const char* c : kCategories) per_category[c] = json::array();
@@ -127,6 +137,11 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
             {"awareness", awareness},
             {"contacts", contacts}}},
           {"summary", summaryJson(sim, sim.summary())}};
+}
+
+void writeSimReport(const std::string& path, const json& report, const std::string& field) {
+  // Indented by one space, as SIM.json has always been written: the same bytes for the same run.
+  writeFileAtomically(path, report.dump(1) + "\n", field);
 }
 
 }  // namespace safeplan::sim

@@ -1,5 +1,6 @@
 // The physics harness end to end (issue 5): contacts with a balloon, distances that agree
-// with the distance engine, a person walking into the arm's way seen on time.
+// with the distance engine, a person walking into the arm's way seen on time, SIM.json built
+// and written whole by the library, the frames' part included.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,10 +9,13 @@
 
 #include <unistd.h>
 
+#include "safeplan/base/error.hpp"
 #include "safeplan/collision/distance_engine.hpp"
 #include "safeplan/model/inverse_kinematics.hpp"
 #include "safeplan/model/kinematics.hpp"
 #include "safeplan/scenario/scenario.hpp"
+#include "safeplan/sim/frame_recorder.hpp"
+#include "safeplan/sim/sim_report.hpp"
 #include "safeplan/sim/simulation.hpp"
 #include "test_support.hpp"
 
@@ -188,6 +192,45 @@ TEST(Sim, APersonWalkingIntoTheArmsWayIsSeenOnTime) {
   RecordProperty("scripted_s", std::to_string(scripted));
   RecordProperty("seen_s", std::to_string(seen));
   EXPECT_GT(sim.summary().time_near_humans, 0.0);
+}
+
+// The batch command calls the library in-process, so the library must write SIM.json whole,
+// frames included, without the command line's help.
+TEST(Sim, TheLibraryWritesTheWholeReportWithItsFrames) {
+  const Scenario& sc = balloons();
+  const fs::path dir = fs::temp_directory_path() / ("safeplan-sim-report-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  SimulationOptions options;
+  options.duration = 0.3;
+  Simulation sim(sc, planOf({sc.start}), options);
+  FrameRecorder recorder((dir / "frames").string(), FrameOptions{10.0, 32, 24, false}, {});
+  const FrameRecording frames = recorder.record(sim);
+  EXPECT_TRUE(sim.finished());
+  EXPECT_EQ(frames.count, 4u);  // t = 0, 0.1, 0.2, 0.3 s
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00003.png"));
+
+  const nlohmann::json report = simReportJson(sim, "S.yaml", "P.json", frames);
+  EXPECT_EQ(report["settings"]["scenario"], "S.yaml");
+  EXPECT_EQ(report["settings"]["plan"], "P.json");
+  const auto& f = report["settings"]["frames"];
+  EXPECT_EQ(f["folder"], (dir / "frames").string());
+  EXPECT_EQ(f["count"], 4);
+  EXPECT_EQ(f["fps"], 10.0);
+  EXPECT_EQ(f["size"], nlohmann::json({32, 24}));
+  EXPECT_EQ(f["video"], frames.video ? nlohmann::json(*frames.video) : nlohmann::json(nullptr));
+  EXPECT_EQ(report["series"]["t"].size(), sim.steps().size());
+  EXPECT_EQ(report["summary"], summaryJson(sim, sim.summary()));
+  EXPECT_FALSE(simReportJson(sim, "S.yaml", "P.json")["settings"].contains("frames"));
+
+  const fs::path out = dir / "SIM.json";
+  writeSimReport(out.string(), report);
+  std::ifstream in(out);
+  EXPECT_EQ(nlohmann::json::parse(in), report);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u) << "a temporary file left beside SIM.json";
+  EXPECT_THROW(writeSimReport((dir / "no-such-folder" / "SIM.json").string(), report), InputError);
+  fs::remove_all(dir);
 }
 
 }  // namespace

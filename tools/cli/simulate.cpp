@@ -1,19 +1,17 @@
 // safeplan simulate SCENARIO --plan PLAN.json --out SIM.json [--frames DIR] [--fps F]
 //   [--size WxH] [--duration S]: executes a plan in the Bullet harness (issue 5), writes
 // SIM.json (settings, per-step series, summary) whole or not at all, prints the summary.
-#include <cmath>
-#include <filesystem>
+// The run, its frames and SIM.json are the library's (sim/); this only reads the options.
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/base/atomic_file.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
-#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/sim/sim_report.hpp"
 #include "safeplan/sim/simulation.hpp"
 
@@ -60,25 +58,18 @@ Runner addSimulate(CLI::App& app) {
     options.proximity_threshold = a->threshold;
     options.distance_model = modelFrom(a->model);
     sim::Simulation simulation(scenario, plan, options);
-    std::optional<sim::FrameRecorder> recorder;
-    if (!a->frames.empty()) {
-      recorder.emplace(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
-                       sim::plannedPath(scenario, plan.path));
-      recorder->capture(simulation);
+    std::optional<sim::FrameRecording> frames;
+    if (a->frames.empty()) {
+      simulation.run();
+    } else {
+      sim::FrameRecorder recorder(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
+                                  sim::plannedPath(scenario, plan.path));
+      frames = recorder.record(simulation);
     }
-    while (!simulation.finished()) {
-      simulation.advance();
-      if (recorder) recorder->capture(simulation);
-    }
-    json report = sim::simReportJson(simulation, a->scenario, a->plan);
-    if (recorder) {
-      const auto video = recorder->encodeVideo();
-      report["settings"]["frames"] = {{"folder", a->frames}, {"count", recorder->frames()}, {"fps", a->fps},
-                                      {"size", {width, height}}, {"video", video ? json(*video) : json(nullptr)}};
-    }
-    writeFileAtomically(a->out, report.dump(1) + "\n", "--out");
-    json printed = report["summary"];
-    if (recorder) printed["frames"] = report["settings"]["frames"];
+    const json report = sim::simReportJson(simulation, a->scenario, a->plan, frames);
+    sim::writeSimReport(a->out, report, "--out");
+    json printed = report.at("summary");
+    if (frames) printed["frames"] = report.at("settings").at("frames");
     std::cout << printed.dump(2) << "\n";
     return kExitOk;
   };

@@ -1,6 +1,7 @@
 #pragma once
 // Frames of a simulation run (issue 5): PNG images at a chosen rate and size, and an MP4 made
 // of them when ffmpeg is on the PATH.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,6 +23,18 @@ struct FrameOptions {
   bool colour_by_clearance = false;  ///< robot coloured by its weighted clearance at the frame
 };
 
+/// What a recorded run left behind (SIM.json's settings.frames, sim_report.hpp).
+struct FrameRecording {
+  std::string folder;
+  std::size_t count = 0;  ///< frame_00000.png ... frame_{count-1}.png
+  FrameOptions options;
+  std::optional<std::string> video;  ///< folder/video.mp4, when ffmpeg made one
+};
+
+/// The scene of `sim` as it is now, with the planned end-effector `path` drawn and, when
+/// `colour_by_clearance`, the robot coloured by the latest weighted clearance: what a frame shows.
+SceneView frameView(const Simulation& sim, std::vector<Eigen::Vector3d> path, bool colour_by_clearance);
+
 class FrameRecorder {
  public:
   /// Creates `folder` if needed (InputError naming it when it cannot). `path` is the planned
@@ -35,6 +48,10 @@ class FrameRecorder {
   /// Encodes folder/video.mp4 (H.264) from the frames when ffmpeg is on the PATH; the path of
   /// the video, or nullopt without ffmpeg or frames. Throws InputError when ffmpeg fails.
   std::optional<std::string> encodeVideo() const;
+
+  /// The whole recording: runs `sim` to its end, capturing before the first step and after
+  /// every one, then encodes the video.
+  FrameRecording record(Simulation& sim);
 
  private:
   std::string folder_;
