@@ -8,6 +8,7 @@ add_library(safeplan_sim STATIC
   src/renderer.cpp
   src/sim_report.cpp
   src/simulation.cpp
+  src/still_frame.cpp
   src/time_parameterization.cpp
 )
 target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

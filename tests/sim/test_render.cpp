@@ -1,6 +1,7 @@
 // Off-screen rendering (issue 5): a frame of the balloons scenario is drawn (no pixel keeps
 // the marker colour the buffer was filled with), and the robot base and a balloon centre
-// project onto pixels of their own colours. PNG output round-trips.
+// project onto pixels of their own colours. PNG output round-trips. A still frame at a time
+// is the library's, written whole.
 #include <gtest/gtest.h>
 
 #include <png.h>
@@ -16,6 +17,7 @@
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/physics_world.hpp"
 #include "safeplan/sim/renderer.hpp"
+#include "safeplan/sim/still_frame.hpp"
 #include "test_support.hpp"
 
 namespace safeplan::sim {
@@ -130,6 +132,22 @@ TEST(Render, PngRoundTrips) {
     ASSERT_EQ(pixels[i], img.rgba[i]) << "byte " << i;
   }
   EXPECT_THROW(writePng("/nonexistent-folder/x.png", img), InputError);
+}
+
+TEST(Render, AStillFrameIsSimulatedUpToItsTimeAndWritten) {
+  const Scenario& sc = balloons();
+  const std::string path = (std::filesystem::temp_directory_path() / ("safeplan-still-" + std::to_string(::getpid()) + ".png")).string();
+  const double t = renderStill(sc, std::nullopt, StillOptions{0.1, 40, 30, true}, path);
+  EXPECT_NEAR(t, 0.1, 0.5 / 240.0);  // the control step nearest the time asked for
+  png_image read;
+  std::memset(&read, 0, sizeof read);
+  read.version = PNG_IMAGE_VERSION;
+  ASSERT_TRUE(png_image_begin_read_from_file(&read, path.c_str()));
+  png_image_free(&read);
+  std::filesystem::remove(path);
+  EXPECT_EQ(read.width, 40u);
+  EXPECT_EQ(read.height, 30u);
+  EXPECT_THROW(renderStill(sc, std::nullopt, StillOptions{}, "/nonexistent-folder/x.png"), InputError);
 }
 
 }  // namespace

@@ -1,18 +1,18 @@
 // safeplan render SCENARIO [--plan PLAN.json] [--t T] --out FRAME.png: one frame of the
 // simulated scene (issue 5), off-screen with OSMesa. The scene is simulated up to T (the plan
 // executed, the people on their timelines, the balloons as the arm left them); without a plan
-// the robot holds the scenario's start.
+// the robot holds the scenario's start. The simulation and the frame are the library's
+// (sim/still_frame.hpp); this only reads the options.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "safeplan/base/error.hpp"
+#include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
-#include "safeplan/ompl/plan_file.hpp"
-#include "safeplan/sim/renderer.hpp"
-#include "safeplan/sim/simulation.hpp"
+#include "safeplan/sim/still_frame.hpp"
 
 namespace safeplan::cli {
 
@@ -34,23 +34,10 @@ Runner addRender(CLI::App& app) {
     if (!*cmd) return -1;
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
-    PlanPath plan;
-    if (a->plan.empty()) {
-      plan.source = "the scenario's start";
-      plan.path = {scenario.start};
-    } else {
-      plan = readPlanFile(a->plan, *scenario.scene.group);
-    }
-    sim::SimulationOptions options;
-    options.duration = a->t;
-    sim::Simulation simulation(scenario, plan, options);
-    simulation.run();
-    sim::SceneView view = sim::viewOf(simulation.world());
-    if (!a->plan.empty()) view.path = sim::plannedPath(scenario, plan.path);
-    if (a->clearance_colours) view.weighted_clearance = simulation.steps().back().measurement.weighted.distance;
-    sim::Renderer renderer(width, height);
-    sim::writePng(a->out, renderer.render(view));
-    std::cout << json{{"out", a->out}, {"t", simulation.time()}, {"size", {width, height}}}.dump() << "\n";
+    std::optional<PlanPath> plan;
+    if (!a->plan.empty()) plan = readPlanFile(a->plan, *scenario.scene.group);
+    const double t = sim::renderStill(scenario, plan, sim::StillOptions{a->t, width, height, a->clearance_colours}, a->out);
+    std::cout << json{{"out", a->out}, {"t", t}, {"size", {width, height}}}.dump() << "\n";
     return kExitOk;
   };
 }
