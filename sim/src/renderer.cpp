@@ -63,17 +63,26 @@ Colour clearanceColour(double d, double full) {
   return x < 0.5 ? mix(red, yellow, 2 * x) : mix(yellow, green, 2 * x - 1);
 }
 
+Colour categoryColour(ObstacleCategory category) {
+  switch (category) {
+    case ObstacleCategory::HumanHead: return palette::kHead;
+    case ObstacleCategory::HumanTorso: return palette::kTorso;
+    case ObstacleCategory::HumanLimb: return palette::kLimb;
+    case ObstacleCategory::Object: break;
+  }
+  return palette::kObject;
+}
+
 SceneView viewOf(const PhysicsWorld& world) {
   const Scenario& sc = world.scenario();
   SceneView v;
   v.robot = sc.scene.robot.get();
   v.link_poses = world.linkPoses();
-  v.obstacles = world.obstacles();
-  v.is_balloon.assign(v.obstacles.size(), false);
-  v.is_rod.assign(v.obstacles.size(), false);
+  v.obstacles.reserve(world.obstacles().size());
+  for (const Obstacle& o : world.obstacles()) v.obstacles.push_back({o, categoryColour(o.category)});
   for (const BalloonSpec& b : sc.simulation.balloons) {
-    v.is_balloon[b.balloon] = true;  // the objects come first in obstacles(), same indices
-    v.is_rod[b.rod] = true;
+    v.obstacles[b.balloon].colour = palette::kBalloon;  // the objects come first in obstacles(), same indices
+    v.obstacles[b.rod].colour = palette::kRod;
   }
   v.floor_z = sc.floor_z;
   v.camera = sc.simulation.camera;
@@ -222,21 +231,9 @@ const Image& Renderer::render(const SceneView& view) {
       for (const CollisionPrimitive& p : links[l].collisions) impl_->drawAt(view.link_poses[l] * p.link_T_shape, p.shape);
     }
   }
-  for (std::size_t o = 0; o < view.obstacles.size(); ++o) {
-    const Obstacle& ob = view.obstacles[o];
-    if (o < view.is_balloon.size() && view.is_balloon[o]) {
-      setColour(palette::kBalloon);
-    } else if (o < view.is_rod.size() && view.is_rod[o]) {
-      setColour(palette::kRod);
-    } else {
-      switch (ob.category) {
-        case ObstacleCategory::HumanHead: setColour(palette::kHead); break;
-        case ObstacleCategory::HumanTorso: setColour(palette::kTorso); break;
-        case ObstacleCategory::HumanLimb: setColour(palette::kLimb); break;
-        case ObstacleCategory::Object: setColour(palette::kObject); break;
-      }
-    }
-    impl_->drawAt(ob.root_T_obstacle, ob.shape);
+  for (const DrawnObstacle& d : view.obstacles) {
+    setColour(d.colour);
+    impl_->drawAt(d.obstacle.root_T_obstacle, d.obstacle.shape);
   }
   if (view.path.size() >= 2) {
     glDisable(GL_LIGHTING);

@@ -51,13 +51,21 @@ struct Image {
   }
 };
 
+/// The palette colour of an obstacle of `category` (objects, and people part by part).
+Colour categoryColour(ObstacleCategory category);
+
+/// An obstacle and the colour it is drawn in: its category's, or a balloon's or a rod's (the
+/// planner sees those as objects; the picture tells them apart).
+struct DrawnObstacle {
+  Obstacle obstacle;
+  Colour colour = palette::kObject;
+};
+
 /// What to draw.
 struct SceneView {
   const RobotModel* robot = nullptr;
   std::vector<Eigen::Isometry3d> link_poses;  ///< every URDF link, root frame
-  std::vector<Obstacle> obstacles;            ///< objects, balloons, rods, people's parts
-  std::vector<bool> is_balloon;               ///< per obstacle: drawn in the balloon colour
-  std::vector<bool> is_rod;                   ///< per obstacle: drawn in the rod colour
+  std::vector<DrawnObstacle> obstacles;       ///< objects, balloons, rods, people's parts
   double floor_z = -0.92;
   std::vector<Eigen::Vector3d> path;          ///< planned end-effector path, root frame
   std::optional<double> weighted_clearance;   ///< set: the robot is coloured by it
