@@ -65,12 +65,7 @@ void readPosture(const yaml::Field& f, humans::HumanPosture& p) {
   }
 }
 
-struct HumanEntry {
-  humans::HumanModel model;
-  std::optional<humans::Timeline> timeline;
-};
-
-HumanEntry readHuman(const yaml::Field& item, double floor_z, double snapshot_time, const std::string& frame) {
+ScenarioHuman readHuman(const yaml::Field& item, double floor_z, double snapshot_time, const std::string& frame) {
   if (item.has("parts")) {
     item.requireMap({"name", "parts", "head_pose"});
     const std::string name = item.at("name").asString();
@@ -178,11 +173,16 @@ std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector
 
 std::vector<Obstacle> Scenario::allObstacles() const {
   std::vector<Obstacle> all = scene.obstacles;
-  for (const auto& h : humans) all.insert(all.end(), h.parts().begin(), h.parts().end());
+  for (const ScenarioHuman& h : humans) all.insert(all.end(), h.model.parts().begin(), h.model.parts().end());
   return all;
 }
 
-std::vector<Viewer> Scenario::viewers() const { return humans::viewersOf(humans); }
+std::vector<Viewer> Scenario::viewers() const {
+  std::vector<Viewer> out;
+  out.reserve(humans.size());
+  for (const ScenarioHuman& h : humans) out.push_back(humans::viewerOf(h.model));
+  return out;
+}
 
 Scenario loadScenario(const std::string& path) {
   const yaml::Field root = yaml::loadFile(path);
@@ -254,13 +254,12 @@ Scenario loadScenario(const std::string& path) {
     list.requireSequence();
     std::vector<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      HumanEntry h = readHuman(list.at(i), sc.floor_z, sc.planner.snapshot_time, model.rootLink());
+      ScenarioHuman h = readHuman(list.at(i), sc.floor_z, sc.planner.snapshot_time, model.rootLink());
       for (const auto& n : names) {
         if (n == h.model.name()) list.at(i).at("name").fail("duplicate human name '" + n + "'");
       }
       names.push_back(h.model.name());
-      sc.humans.push_back(std::move(h.model));
-      sc.timelines.push_back(std::move(h.timeline));
+      sc.humans.push_back(std::move(h));
     }
   }
 

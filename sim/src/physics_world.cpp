@@ -391,7 +391,7 @@ void PhysicsWorld::Impl::buildObstacles() {
     bodies.push_back(std::move(body));
   }
   // People: one kinematic body per part.
-  people = scenario.humans;
+  for (const ScenarioHuman& h : scenario.humans) people.push_back(h.model);
   std::size_t index = objects.size();
   for (const auto& person : people) {
     first_part.push_back(index);
@@ -425,8 +425,9 @@ void PhysicsWorld::Impl::buildObstacles() {
 
 void PhysicsWorld::Impl::updatePeople(double t) {
   for (std::size_t i = 0; i < people.size(); ++i) {
-    if (!scenario.timelines[i]) continue;
-    people[i] = humans::buildHuman(scenario.timelines[i]->at(scenario.planner.snapshot_time + t));
+    const std::optional<humans::Timeline>& timeline = scenario.humans[i].timeline;
+    if (!timeline) continue;
+    people[i] = humans::buildHuman(timeline->at(scenario.planner.snapshot_time + t));
     const auto& parts = people[i].parts();
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const std::size_t o = first_part[i] + k;

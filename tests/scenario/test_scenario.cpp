@@ -22,9 +22,9 @@ TEST(Scenario, BalloonsLoadsWithItsPeopleAndTheirGaze) {
   EXPECT_EQ(s.scene.group->dof(), 7u);
   EXPECT_EQ(s.goal.kind, GoalSpec::Kind::Joints);
   ASSERT_EQ(s.humans.size(), 2u);
-  EXPECT_FALSE(s.timelines[0].has_value());
-  ASSERT_TRUE(s.timelines[1].has_value());
-  EXPECT_DOUBLE_EQ(s.timelines[1]->endTime(), 8.0);
+  EXPECT_FALSE(s.humans[0].timeline.has_value());
+  ASSERT_TRUE(s.humans[1].timeline.has_value());
+  EXPECT_DOUBLE_EQ(s.humans[1].timeline->endTime(), 8.0);
   EXPECT_EQ(s.allObstacles().size(), 4u + 2u * 10u);  // balloons and rods, ten parts each
   const auto viewers = s.viewers();
   ASSERT_EQ(viewers.size(), 2u);

@@ -161,7 +161,7 @@ TEST(Sim, APersonWalkingIntoTheArmsWayIsSeenOnTime) {
   const double threshold = 0.2;
   // When the distance engine says carl comes within the threshold of the arm at the start.
   const auto nearest = [&](double t) {
-    const humans::HumanModel carl = humans::buildHuman(sc.timelines[0]->at(t));
+    const humans::HumanModel carl = humans::buildHuman(sc.humans[0].timeline->at(t));
     DistanceEngineOptions options;
     options.reference = sc.reference;
     const DistanceEngine engine(*sc.scene.robot, *sc.scene.group, carl.parts(), sc.scene.self_collision_exemptions, options);

@@ -111,7 +111,6 @@ inline DenseCheck denseCheck(const Scenario& scenario, const std::vector<Eigen::
 inline Scenario randomScene(std::uint64_t seed, int boxes = 6) {
   Scenario sc = loadScenario(sourcePath("scenarios/balloons.yaml"));
   sc.humans.clear();
-  sc.timelines.clear();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> edge(0.05, 0.25);
   sc.scene.obstacles.clear();

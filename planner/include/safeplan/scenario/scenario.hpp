@@ -91,14 +91,20 @@ struct SimulationSettings {
   std::vector<BalloonSpec> balloons;
 };
 
+/// A person in the scenario: as the planner sees them, and how they move when scripted.
+/// One struct, so that a person's model and timeline cannot come apart.
+struct ScenarioHuman {
+  humans::HumanModel model;                  ///< at planner.snapshot_time
+  std::optional<humans::Timeline> timeline;  ///< set when scripted: played by the simulation
+};
+
 struct Scenario {
   Scene scene;                ///< robot, group, self-collision exemptions, objects
   Eigen::VectorXd reference;  ///< every robot joint: start values (joints outside the group too)
   Eigen::VectorXd start;      ///< group order
   GoalSpec goal;
   InputLocation start_location, goal_location;  ///< where start and goal stand in the file, for errors
-  std::vector<humans::HumanModel> humans;                 ///< at planner.snapshot_time
-  std::vector<std::optional<humans::Timeline>> timelines; ///< per human, when scripted
+  std::vector<ScenarioHuman> humans;  ///< in file order
   double floor_z = -0.92;
   AwarenessOptions awareness;
   PlannerSettings planner;
