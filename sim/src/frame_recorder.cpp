@@ -90,7 +90,7 @@ void FrameRecorder::capture(const Simulation& sim) {
   const double slack = 0.5 / sim.options().control_rate;
   while (static_cast<double>(frames_) / options_.fps <= sim.time() + slack) {
     writePng((fs::path(folder_) / frameName(frames_)).string(),
-             renderer_.render(frameView(sim, path_, options_.colour_by_clearance)));
+             renderer_.render(frameView(sim, path_, options_.colour_by_clearance)), "--frames");
     ++frames_;
   }
 }

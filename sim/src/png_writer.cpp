@@ -36,18 +36,18 @@ bool writeRgb(std::FILE* file, const std::uint8_t* rgb, int width, int height) {
 
 }  // namespace
 
-void writePng(const std::string& path, const Image& image) {
+void writePng(const std::string& path, const Image& image, const std::string& field) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
   for (std::size_t i = 0, j = 0; j < rgb.size(); i += 4, j += 3) {
     rgb[j] = image.rgba[i];
     rgb[j + 1] = image.rgba[i + 1];
     rgb[j + 2] = image.rgba[i + 2];
   }
-  AtomicFile file(path, "");
+  AtomicFile file(path, field);
   std::FILE* out = std::fopen(file.path().c_str(), "wb");
-  if (!out) throw InputError(path, 0, "", "cannot write the image (does its folder exist?)");
+  if (!out) throw InputError(path, 0, field, "cannot write the image (does its folder exist?)");
   const bool ok = writeRgb(out, rgb.data(), image.width, image.height);
-  if (std::fclose(out) != 0 || !ok) throw InputError(path, 0, "", "writing the PNG image failed");
+  if (std::fclose(out) != 0 || !ok) throw InputError(path, 0, field, "writing the PNG image failed");
   file.commit();
 }
 

@@ -7,7 +7,7 @@
 namespace safeplan::sim {
 
 double renderStill(const Scenario& scenario, const std::optional<PlanPath>& plan, const StillOptions& options,
-                   const std::string& out) {
+                   const std::string& out, const std::string& out_field) {
   PlanPath executed;
   if (plan) {
     executed = *plan;
@@ -23,7 +23,7 @@ double renderStill(const Scenario& scenario, const std::optional<PlanPath>& plan
   const SceneView view = frameView(simulation, plan ? plannedPath(scenario, plan->path) : std::vector<Eigen::Vector3d>{},
                                    options.colour_by_clearance);
   Renderer renderer(options.width, options.height);
-  writePng(out, renderer.render(view));
+  writePng(out, renderer.render(view), out_field);
   return simulation.time();
 }
 

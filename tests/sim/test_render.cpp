@@ -147,7 +147,13 @@ TEST(Render, AStillFrameIsSimulatedUpToItsTimeAndWritten) {
   std::filesystem::remove(path);
   EXPECT_EQ(read.width, 40u);
   EXPECT_EQ(read.height, 30u);
-  EXPECT_THROW(renderStill(sc, std::nullopt, StillOptions{}, "/nonexistent-folder/x.png"), InputError);
+  try {
+    renderStill(sc, std::nullopt, StillOptions{0.0, 40, 30, false}, "/nonexistent-folder/x.png");
+    ADD_FAILURE() << "wrote into a folder that does not exist";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "/nonexistent-folder/x.png");
+    EXPECT_EQ(e.field(), "--out");
+  }
 }
 
 }  // namespace

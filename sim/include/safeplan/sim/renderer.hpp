@@ -105,7 +105,7 @@ class Renderer {
 };
 
 /// Writes the image as an RGB PNG through a temporary file and a rename. Throws InputError
-/// naming the file when it cannot.
-void writePng(const std::string& path, const Image& image);
+/// naming the file and `field` (the option or setting that gave the path) when it cannot.
+void writePng(const std::string& path, const Image& image, const std::string& field = "");
 
 }  // namespace safeplan::sim

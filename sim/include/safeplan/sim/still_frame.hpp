@@ -18,8 +18,9 @@ struct StillOptions {
 /// Simulates `scenario` up to options.time, `plan` executed (nullopt: the robot holds the
 /// scenario's start, and no path is drawn), and writes that frame to `out` as a PNG through a
 /// temporary file and a rename. Returns the simulated time of the frame [s] (the control step
-/// nearest options.time). Throws InputError naming `out` when it cannot be written.
+/// nearest options.time). Throws InputError naming `out` and `out_field` (the option that
+/// gave it) when it cannot be written.
 double renderStill(const Scenario& scenario, const std::optional<PlanPath>& plan, const StillOptions& options,
-                   const std::string& out);
+                   const std::string& out, const std::string& out_field = "--out");
 
 }  // namespace safeplan::sim
