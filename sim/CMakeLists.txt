@@ -1,5 +1,5 @@
-# The physics harness (issue 5): time parameterization, plan files, the Bullet world,
-# measurement, SIM.json and the OSMesa renderer.
+# The physics harness (issue 5): time parameterization, the Bullet world, measurement,
+# SIM.json, the OSMesa renderer, frames and stills. PLAN.json is read by safeplan_ompl.
 add_library(safeplan_sim STATIC
   src/frame_recorder.cpp
   src/measurement.cpp
