@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "safeplan/base/error.hpp"
 #include "safeplan/model/configuration.hpp"
 
 namespace safeplan {
@@ -80,7 +81,7 @@ ClearanceWorkspace::~ClearanceWorkspace() = default;
 SegmentClearance::SegmentClearance(const DistanceEngine& engine, ClearanceOptions options)
     : engine_(engine), options_(options) {
   if (!(options_.epsilon > 0.0) || !std::isfinite(options_.epsilon)) {
-    throw std::invalid_argument("clearance epsilon must be a positive number of metres");
+    throw SettingError("epsilon", "expected a positive clearance accuracy [m]");
   }
 }
 

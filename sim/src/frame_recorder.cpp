@@ -79,10 +79,10 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& f
 
 FrameRecorder::FrameRecorder(std::string folder, FrameOptions options, std::vector<Eigen::Vector3d> path)
     : folder_(std::move(folder)), options_(options), path_(std::move(path)), renderer_(options.width, options.height) {
+  if (!(options_.fps > 0.0)) throw SettingError("fps", "expected a positive frame rate [1/s]");  // before any folder is made
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec || !fs::is_directory(folder_)) throw InputError(folder_, 0, "--frames", "cannot create the frames folder");
-  if (!(options_.fps > 0.0)) throw InputError("command line", 0, "--fps", "expected a positive frame rate");
 }
 
 void FrameRecorder::capture(const Simulation& sim) {

@@ -15,6 +15,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "safeplan/base/error.hpp"
 #include "safeplan/humans/awareness.hpp"
 #include "safeplan/humans/human_model.hpp"
 
@@ -504,7 +505,7 @@ void PhysicsWorld::Impl::collectContacts() {
 PhysicsWorld::PhysicsWorld(const Scenario& scenario, PhysicsOptions options)
     : impl_(std::make_unique<Impl>(scenario, options)) {
   if (!(options.physics_rate > 0) || !std::isfinite(options.physics_rate)) {
-    throw std::invalid_argument("physics rate must be positive");
+    throw SettingError("physics_rate", "expected a positive, finite rate [Hz]");
   }
   if (!(options.shape_margin > 0)) throw std::invalid_argument("shape margin must be positive");
   impl_->h = 1.0 / options.physics_rate;

@@ -11,8 +11,8 @@ namespace safeplan::sim {
 namespace {
 
 TrajectoryLimits limitsFor(const JointGroup& group, const SimulationOptions& o) {
-  if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) throw std::invalid_argument("velocity scale must be in (0, 1]");
-  if (!(o.acceleration_per_velocity > 0.0)) throw std::invalid_argument("acceleration per velocity must be positive");
+  if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) throw SettingError("velocity_scale", "expected a share of the velocity limits in (0, 1]");
+  if (!(o.acceleration_per_velocity > 0.0)) throw SettingError("acceleration_per_velocity", "expected a positive number [1/s]");
   TrajectoryLimits l;
   l.velocity = group.velocityLimits() * o.velocity_scale;
   for (Eigen::Index j = 0; j < l.velocity.size(); ++j) {
@@ -42,9 +42,9 @@ Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, Simulatio
       world_(scenario, options.physics),
       measurement_(scenario, options.distance_model) {
   if (!(options_.control_rate > 0.0) || options_.control_rate > options_.physics.physics_rate) {
-    throw std::invalid_argument("the control rate must be positive and at most the physics rate");
+    throw SettingError("control_rate", "expected a positive rate [Hz] that does not exceed the physics rate");
   }
-  if (!(options_.proximity_threshold > 0.0)) throw std::invalid_argument("the proximity threshold must be positive");
+  if (!(options_.proximity_threshold > 0.0)) throw SettingError("threshold", "expected a positive proximity threshold [m]");
   if (options_.duration >= 0.0) {
     duration_ = options_.duration;
   } else if (scenario.simulation.duration > 0.0) {

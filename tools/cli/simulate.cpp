@@ -31,14 +31,12 @@ Runner addSimulate(CLI::App& app) {
   cmd->add_option("--out", a->out, "SIM.json to write (through a temporary file and a rename)")->required();
   cmd->add_option("--duration", a->duration, "simulated time [s] (default: the scenario's, else the plan's + 0.5 s)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--control-rate", a->control_rate, "measurement rate [Hz] (default 240)")->check(CLI::PositiveNumber);
-  cmd->add_option("--physics-rate", a->physics_rate, "physics rate [Hz] (default 1000)")->check(CLI::PositiveNumber);
-  cmd->add_option("--velocity-scale", a->velocity_scale, "share of the URDF velocity limits, (0, 1] (default 1)")
-      ->check(CLI::Range(1e-3, 1.0));
-  cmd->add_option("--threshold", a->threshold, "proximity threshold for the time near people [m] (default 0.2)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--control-rate", a->control_rate, "measurement rate [Hz] (default 240)");
+  cmd->add_option("--physics-rate", a->physics_rate, "physics rate [Hz] (default 1000)");
+  cmd->add_option("--velocity-scale", a->velocity_scale, "share of the URDF velocity limits, (0, 1] (default 1)");
+  cmd->add_option("--threshold", a->threshold, "proximity threshold for the time near people [m] (default 0.2)");
   cmd->add_option("--frames", a->frames, "folder for PNG frames (and video.mp4 when ffmpeg is present)");
-  cmd->add_option("--fps", a->fps, "frame rate [1/s] (default 25)")->check(CLI::PositiveNumber);
+  cmd->add_option("--fps", a->fps, "frame rate [1/s] (default 25)");
   cmd->add_option("--size", a->size, "frame size WxH in pixels (default 640x480)");
   cmd->add_flag("--clearance-colours", a->clearance_colours, "colour the robot by its current weighted clearance");
   addModelOption(cmd, a->model);
@@ -47,9 +45,6 @@ Runner addSimulate(CLI::App& app) {
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
     const PlanPath plan = readPlanFile(a->plan, *scenario.scene.group);
-    if (a->control_rate > a->physics_rate) {
-      throw InputError("command line", 0, "--control-rate", "must not exceed the physics rate");
-    }
     sim::SimulationOptions options;
     options.duration = a->duration;
     options.control_rate = a->control_rate;
