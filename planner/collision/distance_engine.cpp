@@ -2,16 +2,12 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 #include <limits>
 #include <stdexcept>
 
 #include "fcl_shapes.hpp"
 #include "safeplan/collision/motion_bound.hpp"
+#include "safeplan/collision/simd.hpp"
 #include "safeplan/collision/sphere_cover.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
 #include "lanes/sphere_lanes.hpp"
@@ -55,51 +51,34 @@ ObstacleKernel makeKernel(const Obstacle& o) {
 // The sphere hot loop (paper §6.1), VAMP-style: sphere centres as structure of arrays,
 // spheres of one link and one radius stored contiguously as *groups* of 8 or 4 (padded by
 // repeating the last sphere, which leaves every minimum unchanged), and one loop per
-// obstacle shape, written with explicit 4-lane vectors so that it vectorises without
+// obstacle shape, written with 4-double vectors (simd::D4) so that it vectorises without
 // -ffast-math and no call, virtual dispatch or allocation sits inside it.
 //
 // Within a group every sphere has the same radius r, so the sphere with the smallest signed
 // distance is the one whose centre has the smallest signed distance to the obstacle. The
-// loop therefore minimises a *key*, a monotone function of the centre's signed distance that
-// needs no square root (for box, sphere and capsule obstacles), and one square root per
-// group turns the minimum key back into a distance.
+// loop therefore minimises the shape's key (sphere_distance.hpp), a monotone function of the
+// centre's signed distance that needs no square root for box, sphere and capsule obstacles,
+// and one square root per group turns the minimum key back into a distance. The formulas
+// are those of the single-precision lanes, with the depth inside kept (Inside::Depth).
 constexpr std::size_t kLanes = 8;
 
-// Four doubles in one register (GCC/Clang vector extension; AVX2 where the build enables
-// it, two SSE2 halves otherwise). Element-wise operators and ?: are lane-wise.
-using Vec4 = double __attribute__((vector_size(32)));
+using simd::D4;
+namespace sd = sphere_distance;
 
-inline Vec4 load4(const double* p) {
-  Vec4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+// The shape of an obstacle kernel as a type, for the one dispatch on it outside the loops:
+// f(Box<>{}) and so on.
+template <class F>
+inline decltype(auto) withShape(ShapeType type, F&& f) {
+  switch (type) {
+    case ShapeType::Box: return f(sd::Box<>{});
+    case ShapeType::Sphere: return f(sd::Sphere<>{});
+    case ShapeType::Cylinder: return f(sd::Cylinder<>{});
+    case ShapeType::Capsule: break;
+  }
+  return f(sd::Capsule<>{});
 }
-inline double vmax(double a, double b) { return a > b ? a : b; }
-inline double vmin(double a, double b) { return a < b ? a : b; }
-inline double vabs(double a) { return std::abs(a); }
-inline double vsqrt(double a) { return std::sqrt(a); }
-inline double vselect(bool c, double a, double b) { return c ? a : b; }
-#if defined(__AVX__)
-// Single instructions where the build has AVX (the portable forms below compile to a
-// compare and a blend each, because of their NaN and signed-zero semantics).
-inline Vec4 vmax(Vec4 a, Vec4 b) { return _mm256_max_pd(a, b); }
-inline Vec4 vmin(Vec4 a, Vec4 b) { return _mm256_min_pd(a, b); }
-inline Vec4 vabs(Vec4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
-inline Vec4 vsqrt(Vec4 a) { return _mm256_sqrt_pd(a); }
-#else
-inline Vec4 vmax(Vec4 a, Vec4 b) { return a > b ? a : b; }
-inline Vec4 vmin(Vec4 a, Vec4 b) { return a < b ? a : b; }
-inline Vec4 vabs(Vec4 a) { return a < 0.0 ? -a : a; }
-inline Vec4 vsqrt(Vec4 a) {
-  Vec4 r;
-  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(a[l]);
-  return r;
-}
-#endif
-template <class C>
-inline Vec4 vselect(C c, Vec4 a, Vec4 b) { return c ? a : b; }
 
-// Centre expressed in the obstacle frame.
+// A centre (wx, wy, wz) of the root frame in the obstacle frame.
 template <class T>
 struct LocalPoint {
   T x, y, z;
@@ -111,56 +90,20 @@ inline LocalPoint<T> toObstacleFrame(const ObstacleKernel& k, T wx, T wy, T wz) 
           k.r[6] * dx + k.r[7] * dy + k.r[8] * dz};
 }
 
-// Box: key = squared outside distance when the centre is outside, minus the squared depth
-// when inside; signed centre distance = sign(key) sqrt(|key|).
-struct BoxKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T qx = vabs(p.x) - k.a, qy = vabs(p.y) - k.b, qz = vabs(p.z) - k.c;
-    const T zero = qx * 0.0;
-    const T ox = vmax(qx, zero), oy = vmax(qy, zero), oz = vmax(qz, zero);
-    const T outside = ox * ox + oy * oy + oz * oz;
-    const T inside = vmin(vmax(qx, vmax(qy, qz)), zero);
-    return vselect(outside > zero, outside, -(inside * inside));
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel&, T key) {
-    const T root = vsqrt(vabs(key));
-    return vselect(key >= key * 0.0, root, -root);
-  }
+// The obstacle's shape parameters in every lane of T.
+template <class T>
+struct ShapeParameters {
+  T a, b, c;
+  explicit ShapeParameters(const ObstacleKernel& k)
+      : a(simd::splat<T>(k.a)), b(simd::splat<T>(k.b)), c(simd::splat<T>(k.c)) {}
 };
-// Sphere obstacle: key = squared centre distance.
-struct SphereKey {
-  template <class T>
-  static T key(const ObstacleKernel&, const LocalPoint<T>& p) { return p.x * p.x + p.y * p.y + p.z * p.z; }
-  template <class T>
-  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
-};
-// Capsule: key = squared distance to the axis segment.
-struct CapsuleKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T zero = p.z * 0.0;
-    const T z = vmax(vmin(p.z, zero + k.b), zero - k.b);
-    const T dz = p.z - z;
-    return p.x * p.x + p.y * p.y + dz * dz;
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
-};
-// Cylinder: the radial distance needs a square root anyway; key = signed centre distance.
-struct CylinderKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T zero = p.z * 0.0;
-    const T qr = vsqrt(p.x * p.x + p.y * p.y) - k.a;
-    const T qz = vabs(p.z) - k.b;
-    const T orr = vmax(qr, zero), oz = vmax(qz, zero);
-    return vsqrt(orr * orr + oz * oz) + vmin(vmax(qr, qz), zero);
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel&, T key) { return key; }
-};
+
+// Signed distance of a sphere (centre in the root frame, radius r) to the obstacle.
+template <class Shape>
+inline double sphereToObstacle(const ObstacleKernel& k, const Eigen::Vector3d& centre, double r) {
+  const LocalPoint<double> p = toObstacleFrame<double>(k, centre.x(), centre.y(), centre.z());
+  return sd::sphereTo<Shape>(p.x, p.y, p.z, r, k.a, k.b, k.c);
+}
 
 }  // namespace
 
@@ -550,61 +493,60 @@ void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, 
 }  // namespace
 
 namespace {
-// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
-// written to out[slot * stride].
 // Smallest key over the spheres [begin, end) of one group (8 or 4 of them).
-template <class Key>
-inline double groupKey(const ObstacleKernel& k, const DistanceWorkspace::Data& d, std::size_t begin, std::size_t end) {
+template <class Shape>
+inline double groupKey(const ObstacleKernel& k, const ShapeParameters<D4>& p, const DistanceWorkspace::Data& d,
+                       std::size_t begin, std::size_t end) {
+  using simd::load, simd::vmin;
   const double* wx = d.wx.data();
   const double* wy = d.wy.data();
   const double* wz = d.wz.data();
-  Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + begin), load4(wy + begin), load4(wz + begin)));
-  if (end - begin == kLanes) {  // the same pattern at every query: predicted
-    m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + begin + 4), load4(wy + begin + 4), load4(wz + begin + 4))));
-  }
+  auto key = [&](std::size_t i) {
+    const LocalPoint<D4> c = toObstacleFrame(k, load<D4>(wx + i), load<D4>(wy + i), load<D4>(wz + i));
+    return Shape::key(c.x, c.y, c.z, p.a, p.b, p.c);
+  };
+  D4 m = key(begin);
+  if (end - begin == kLanes) m = vmin(m, key(begin + 4));  // the same pattern at every query: predicted
   return vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
 }
 
 // The distance of one slot's spheres to one obstacle (pairDistance()).
-template <class Key>
+template <class Shape>
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
+  const ShapeParameters<D4> p(k);
   double best = kInf;
   for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
-    const double dist = Key::centreDistance(k, groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1])) -
-                        im.group_radius[g];
-    best = std::min(best, dist);
+    const double key = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
+    best = std::min(best, Shape::distance(key, k.a, k.b, k.c) - im.group_radius[g]);
   }
   return best;
 }
 
-// The same for an obstacle of any shape: the one dispatch on the shape, outside the loops.
+// The same for an obstacle of any shape.
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
-  switch (k.type) {
-    case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
-    case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
-    case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
-    case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
-  }
-  return kInf;
+  return withShape(k.type, [&](auto shape) { return slotDistance<decltype(shape)>(im, slot, k, d); });
 }
 
-template <class Key>
+// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
+// written to out[slot * stride].
+template <class Shape>
 void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
                      DistanceWorkspace::Data& d, double* out, std::size_t stride) {
+  using simd::load, simd::store;
+  const ShapeParameters<D4> p(k);
   // One pass over every group (the obstacle's constants held in registers throughout): the
   // smallest key of each group...
   const std::size_t groups = im.group_count;
   double* group_key = d.group_key.data();
   for (std::size_t g = 0; g < groups; ++g) {
-    group_key[g] = groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1]);
+    group_key[g] = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
   }
   // ...turned into the distance of the group's spheres, four groups at a time...
   double* group_distance = d.group_distance.data();
   for (std::size_t g = 0; g < d.group_key.size(); g += 4) {
-    const Vec4 dist = Key::centreDistance(k, load4(group_key + g)) - load4(im.group_radius.data() + g);
-    std::memcpy(group_distance + g, &dist, sizeof dist);
+    store(group_distance + g, Shape::distance(load<D4>(group_key + g), p.a, p.b, p.c) - load<D4>(im.group_radius.data() + g));
   }
   // ...and the minimum over each slot's groups.
   for (std::size_t s = 0; s < slot_count; ++s) {
@@ -678,12 +620,9 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
     }
     for (const std::size_t o : ln.unlaned) {
       const ObstacleKernel& k = im.kernels[o];
-      switch (k.type) {
-        case ShapeType::Box: sphereDistances<BoxKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Sphere: sphereDistances<SphereKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Cylinder: sphereDistances<CylinderKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Capsule: sphereDistances<CapsuleKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-      }
+      withShape(k.type, [&](auto shape) {
+        sphereDistances<decltype(shape)>(im, n_slots, k, d, &report.pair_distance[o], n_obs);
+      });
     }
   } else {
     for (int li : link_slots_) placePrimitives(im, fk, d, li);
@@ -770,8 +709,10 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   double bound = kInf;
   for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
     for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
-      const double spheres = (d.primitive_centre[pa] - d.primitive_centre[pb]).norm() - im.primitives[pa].bounding_radius -
-                             im.primitives[pb].bounding_radius;
+      // The primitives' bounding spheres: the distance of sphere b to sphere a.
+      const Eigen::Vector3d gap = d.primitive_centre[pb] - d.primitive_centre[pa];
+      const double spheres = sd::sphereTo<sd::Sphere<>>(gap.x(), gap.y(), gap.z(), im.primitives[pb].bounding_radius,
+                                                        im.primitives[pa].bounding_radius, 0.0, 0.0);
       bound = std::min(bound, spheres > near ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
     }
   }
@@ -838,15 +779,9 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
     const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
-      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
-      double centre = 0.0;
-      switch (k.type) {
-        case ShapeType::Box: centre = BoxKey::centreDistance(k, BoxKey::key(k, p)); break;
-        case ShapeType::Sphere: centre = SphereKey::centreDistance(k, SphereKey::key(k, p)); break;
-        case ShapeType::Cylinder: centre = CylinderKey::centreDistance(k, CylinderKey::key(k, p)); break;
-        case ShapeType::Capsule: centre = CapsuleKey::centreDistance(k, CapsuleKey::key(k, p)); break;
-      }
-      out[s * n_obs + o] = centre - im.slot_bound_radius[s];
+      out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
+        return sphereToObstacle<decltype(shape)>(k, c, im.slot_bound_radius[s]);
+      });
     }
   }
 }

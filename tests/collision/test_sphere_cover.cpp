@@ -1,7 +1,8 @@
 // Tests for the sphere coverings (paper §6.1) and the sphere-to-primitive distance kernels.
 //
 // The two postconditions of coverWithSpheres are checked directly, with an exact
-// point-to-primitive signed distance written here independently of sphere_distance.hpp:
+// point-to-primitive signed distance written here independently of sphere_distance.hpp (the
+// distance loops' formulas, tested against it at the end):
 //   COVERAGE   dense random samples of the volume and of the boundary (faces, edges, rims,
 //              corners added explicitly) each lie in some sphere (1e-12 slack);
 //   PROTRUSION random points on every sphere surface, plus the points reached along the
@@ -17,6 +18,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -411,10 +414,23 @@ TEST(Shapes, NamesAndBoundingRadius) {
 }
 
 // ---------------------------------------------------------------------------------------
-// sphere_distance kernels vs the exact signed distance of the centre minus the radius.
+// The per-shape formulas of the distance loops (sphere_distance.hpp) vs the exact signed
+// distance of the centre minus the radius: with the depth inside (Inside::Depth: the
+// double-precision loop, its recheck of near pairs and the bounds) and, in single precision,
+// as the obstacle lanes evaluate them (Inside::Zero: a centre inside counts as 0).
 // ---------------------------------------------------------------------------------------
+namespace sd = safeplan::sphere_distance;
+
+// One shape's formula for a sphere (centre c, radius) in double precision with the depth
+// inside, and in single precision as the lanes evaluate it.
+template <template <sd::Inside> class S>
+std::pair<double, float> formulas(const Vector3d& c, double radius, double a, double b, double cc) {
+  const auto f = [](double v) { return static_cast<float>(v); };
+  return {sd::sphereTo<S<sd::Inside::Depth>>(c.x(), c.y(), c.z(), radius, a, b, cc),
+          sd::sphereTo<S<sd::Inside::Zero>>(f(c.x()), f(c.y()), f(c.z()), f(radius), f(a), f(b), f(cc))};
+}
+
 TEST(SphereDistance, KernelsMatchExactSignedDistance) {
-  namespace sd = safeplan::sphere_distance;
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> size(0.01, 0.5);
   std::uniform_real_distribution<double> rad(0.0, 0.2);
@@ -433,22 +449,28 @@ TEST(SphereDistance, KernelsMatchExactSignedDistance) {
         c = Vector3d(u(rng), u(rng), u(rng));
       }
       double got = 0.0;
+      float lane = 0.0f;
       switch (s.type) {
         case ShapeType::Box:
-          got = sd::toBox(c.x(), c.y(), c.z(), radius, 0.5 * s.size.x(), 0.5 * s.size.y(), 0.5 * s.size.z());
+          std::tie(got, lane) = formulas<sd::Box>(c, radius, 0.5 * s.size.x(), 0.5 * s.size.y(), 0.5 * s.size.z());
           break;
         case ShapeType::Sphere:
-          got = sd::toSphere(c.x(), c.y(), c.z(), radius, s.radius);
+          std::tie(got, lane) = formulas<sd::Sphere>(c, radius, s.radius, 0.0, 0.0);
           break;
         case ShapeType::Cylinder:
-          got = sd::toCylinder(c.x(), c.y(), c.z(), radius, s.radius, 0.5 * s.length);
+          std::tie(got, lane) = formulas<sd::Cylinder>(c, radius, s.radius, 0.5 * s.length, 0.0);
           break;
         case ShapeType::Capsule:
-          got = sd::toCapsule(c.x(), c.y(), c.z(), radius, s.radius, 0.5 * s.length);
+          std::tie(got, lane) = formulas<sd::Capsule>(c, radius, s.radius, 0.5 * s.length, 0.0);
           break;
       }
       EXPECT_NEAR(got, signedDistance(s, c) - radius, 1e-12)
           << safeplan::shapeTypeName(s.type) << " centre " << c.transpose();
+      // The lanes: a centre inside a box or a cylinder at distance 0 (the engine redoes those
+      // pairs in double precision); signed for spheres and capsules.
+      const bool clamped = s.type == ShapeType::Box || s.type == ShapeType::Cylinder;
+      const double lane_expected = clamped ? std::max(signedDistance(s, c), 0.0) : signedDistance(s, c);
+      EXPECT_NEAR(lane, lane_expected - radius, 1e-5) << safeplan::shapeTypeName(s.type) << " centre " << c.transpose();
     }
   }
 }

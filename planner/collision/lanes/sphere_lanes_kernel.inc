@@ -1,62 +1,32 @@
 // The body of the obstacle-lane sphere loop (sphere_lanes.hpp), included by each kernel
-// translation unit after it has defined, in an unnamed namespace:
-//   - vector types V8 (8 floats) and, optionally, V16 (16 floats), GCC vector extensions;
-//   - vmin, vmax, vabs, vsqrt, vexcess(x, h) = max(|x| - h, 0) for h >= 0, and splat<V>(float)
-//     (every lane set to the value) for each of them, as few instructions as the target allows;
-//   - SAFEPLAN_LANES_WIDE: 1 when V16 is available.
+// translation unit (sphere_lanes_portable.cpp, sphere_lanes_avx512.cpp), which builds it for
+// its own instruction set: 8-float vectors (simd::F8), and 16-float ones (simd::F16) where
+// the file is built for AVX-512 (SAFEPLAN_SIMD_F16). The vector operations are simd.hpp's,
+// the per-shape formulas sphere_distance.hpp's, as for the double-precision loop.
 // Everything here has internal linkage (see sphere_lanes.hpp for why that matters).
 // No allocation, no call and no virtual dispatch inside the loops: one template per shape.
+#include "safeplan/collision/simd.hpp"
+#include "safeplan/collision/sphere_distance.hpp"
 
 namespace {
 
-template <class V>
-inline V loadLanes(const float* p) {
-  V v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
+using safeplan::simd::F8;
+using safeplan::simd::load;
+using safeplan::simd::splat;
+using safeplan::simd::store;
+using safeplan::simd::vmin;
+#if SAFEPLAN_SIMD_F16
+using safeplan::simd::F16;
+#endif
 
-// Each shape: key(x, y, z) of a centre at (x, y, z) in the obstacle frame, monotone in the
-// centre's distance to the obstacle (so the minimum key over a run of one radius marks its
-// closest sphere), and distance(key) turning the run's minimum key into that distance.
-struct BoxLane {
-  template <class V>
-  static V key(V x, V y, V z, V a, V b, V c) {
-    const V ox = vexcess(x, a), oy = vexcess(y, b), oz = vexcess(z, c);
-    return ox * ox + oy * oy + oz * oz;  // squared outside distance; 0 inside
-  }
-  template <class V>
-  static V distance(V key, V, V, V) { return vsqrt(key); }
-};
-
-struct SphereLane {
-  template <class V>
-  static V key(V x, V y, V z, V, V, V) { return x * x + y * y + z * z; }
-  template <class V>
-  static V distance(V key, V radius, V, V) { return vsqrt(key) - radius; }  // signed
-};
-
-struct CapsuleLane {
-  template <class V>
-  static V key(V x, V y, V z, V, V half_length, V) {
-    const V dz = z - vmax(vmin(z, half_length), -half_length);
-    return x * x + y * y + dz * dz;
-  }
-  template <class V>
-  static V distance(V key, V radius, V, V) { return vsqrt(key) - radius; }  // signed
-};
-
-struct CylinderLane {
-  template <class V>
-  static V key(V x, V y, V z, V radius, V half_length, V) {
-    const V zero = {};
-    const V orr = vmax(vsqrt(x * x + y * y) - radius, zero);
-    const V oz = vexcess(z, half_length);
-    return orr * orr + oz * oz;  // squared outside distance; 0 inside
-  }
-  template <class V>
-  static V distance(V key, V, V, V) { return vsqrt(key); }
-};
+// The shapes as the lanes evaluate them: a centre inside a box or a cylinder counts as
+// distance 0 (sphere_lanes.hpp: those pairs are contacts, which the engine redoes in double
+// precision), which saves the inside terms in the innermost loop.
+namespace sd = safeplan::sphere_distance;
+using BoxLane = sd::Box<sd::Inside::Zero>;
+using SphereLane = sd::Sphere<sd::Inside::Zero>;
+using CylinderLane = sd::Cylinder<sd::Inside::Zero>;
+using CapsuleLane = sd::Capsule<sd::Inside::Zero>;
 
 // The obstacles of one block of lanes, loaded once per block.
 template <class V>
@@ -117,8 +87,8 @@ template <class V, class Shape>
 inline void laneBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lanes::ObstacleLanes& ob, std::size_t lane,
                       const safeplan::lanes::SlotPose* poses, float* out) {
   BlockObstacles<V> o;
-  for (int i = 0; i < 9; ++i) o.m[i] = loadLanes<V>(ob.m[i] + lane);
-  for (int i = 0; i < 3; ++i) o.b[i] = loadLanes<V>(ob.b[i] + lane), o.p[i] = loadLanes<V>(ob.p[i] + lane);
+  for (int i = 0; i < 9; ++i) o.m[i] = load<V>(ob.m[i] + lane);
+  for (int i = 0; i < 3; ++i) o.b[i] = load<V>(ob.b[i] + lane), o.p[i] = load<V>(ob.p[i] + lane);
   const auto broadcast = [&sp](std::uint32_t i) { return Centres<V>{splat<V>(sp.x[i]), splat<V>(sp.y[i]), splat<V>(sp.z[i])}; };
   V ae[kSlotChunk][12];
   for (std::size_t first = 0; first < sp.slots; first += kSlotChunk) {
@@ -127,12 +97,12 @@ inline void laneBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lan
     for (std::size_t s = first; s < last; ++s) {
       const V best = slotMinimum<V, Shape>(ae[s - first], o, sp.run_begin, sp.run_radius, sp.slot_run_begin[s],
                                            sp.slot_run_begin[s + 1], 1, broadcast);
-      __builtin_memcpy(out + s * ob.lanes + lane, &best, sizeof best);
+      store<V>(out + s * ob.lanes + lane, best);
     }
   }
 }
 
-#if SAFEPLAN_LANES_WIDE
+#if SAFEPLAN_SIMD_F16
 // A remainder of K <= 8 obstacles still costs a whole vector per sphere in laneBlock(). Here
 // one 16-lane vector holds K obstacles x S = 16 / K consecutive spheres instead: lane j is
 // obstacle j / S against sphere i + j % S. The runs are padded to a multiple of 4 spheres by
@@ -140,18 +110,18 @@ inline void laneBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lan
 using I16 = int __attribute__((vector_size(64)));
 
 template <int S>
-inline V16 phaseLoad(const float* p);  // lanes j -> p[j % S]
+inline F16 phaseLoad(const float* p);  // lanes j -> p[j % S]
 template <>
-inline V16 phaseLoad<4>(const float* p) { return _mm512_broadcast_f32x4(_mm_loadu_ps(p)); }
+inline F16 phaseLoad<4>(const float* p) { return _mm512_broadcast_f32x4(_mm_loadu_ps(p)); }
 template <>
-inline V16 phaseLoad<2>(const float* p) {
+inline F16 phaseLoad<2>(const float* p) {
   double two;
   __builtin_memcpy(&two, p, sizeof two);
   return _mm512_castpd_ps(_mm512_set1_pd(two));
 }
 
 template <int S>
-inline V16 spreadObstacles(const float* p) {  // lanes j -> p[j / S], p[0 .. 16 / S) read
+inline F16 spreadObstacles(const float* p) {  // lanes j -> p[j / S], p[0 .. 16 / S) read
   static_assert(S == 2 || S == 4);
   const I16 index = S == 4 ? I16{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3}
                            : I16{0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7};
@@ -160,7 +130,7 @@ inline V16 spreadObstacles(const float* p) {  // lanes j -> p[j / S], p[0 .. 16 
 }
 
 template <int S>
-inline V16 minOverPhases(V16 v) {  // every lane: the minimum over its obstacle's S lanes
+inline F16 minOverPhases(F16 v) {  // every lane: the minimum over its obstacle's S lanes
   const I16 swap1 = {1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14};
   v = vmin(v, __builtin_shuffle(v, swap1));
   if constexpr (S == 4) {
@@ -174,18 +144,18 @@ template <int S, class Shape>
 inline void packedBlock(const safeplan::lanes::SphereRuns& sp, const safeplan::lanes::ObstacleLanes& ob, std::size_t lane,
                         const safeplan::lanes::SlotPose* poses, float* out) {
   constexpr int K = 16 / S;
-  BlockObstacles<V16> o;
+  BlockObstacles<F16> o;
   for (int i = 0; i < 9; ++i) o.m[i] = spreadObstacles<S>(ob.m[i] + lane);
   for (int i = 0; i < 3; ++i) o.b[i] = spreadObstacles<S>(ob.b[i] + lane), o.p[i] = spreadObstacles<S>(ob.p[i] + lane);
   const auto phases = [&sp](std::uint32_t i) {
-    return Centres<V16>{phaseLoad<S>(sp.x4 + i), phaseLoad<S>(sp.y4 + i), phaseLoad<S>(sp.z4 + i)};
+    return Centres<F16>{phaseLoad<S>(sp.x4 + i), phaseLoad<S>(sp.y4 + i), phaseLoad<S>(sp.z4 + i)};
   };
   for (std::size_t s = 0; s < sp.slots; ++s) {
-    V16 ae[12];
+    F16 ae[12];
     linkToObstacle(o, poses[s], ae);
-    const V16 best = slotMinimum<V16, Shape>(ae, o, sp.run_begin4, sp.run_radius, sp.slot_run_begin[s],
+    const F16 best = slotMinimum<F16, Shape>(ae, o, sp.run_begin4, sp.run_radius, sp.slot_run_begin[s],
                                              sp.slot_run_begin[s + 1], S, phases);
-    const V16 folded = minOverPhases<S>(best);
+    const F16 folded = minOverPhases<S>(best);
     float* row = out + s * ob.lanes + lane;
     for (int k = 0; k < K; ++k) row[k] = folded[k * S];
   }
@@ -197,15 +167,15 @@ inline void segmentLanes(const safeplan::lanes::SphereRuns& sp, const safeplan::
                          const safeplan::lanes::LaneSegment& seg, const safeplan::lanes::SlotPose* poses, float* out) {
   std::size_t lane = seg.begin;
   const std::size_t used_end = seg.begin + seg.used;
-#if SAFEPLAN_LANES_WIDE
-  for (; lane + 16 <= used_end || (lane + 8 < used_end); lane += 16) laneBlock<V16, Shape>(sp, ob, lane, poses, out);
+#if SAFEPLAN_SIMD_F16
+  for (; lane + 16 <= used_end || (lane + 8 < used_end); lane += 16) laneBlock<F16, Shape>(sp, ob, lane, poses, out);
   if (lane + 4 < used_end) {
     packedBlock<2, Shape>(sp, ob, lane, poses, out);  // 5 to 8 obstacles left
   } else if (lane < used_end) {
     packedBlock<4, Shape>(sp, ob, lane, poses, out);  // 1 to 4 obstacles left
   }
 #else
-  for (; lane < used_end; lane += 8) laneBlock<V8, Shape>(sp, ob, lane, poses, out);
+  for (; lane < used_end; lane += 8) laneBlock<F8, Shape>(sp, ob, lane, poses, out);
 #endif
 }
 

@@ -1,15 +1,8 @@
 // The obstacle-lane sphere loop (sphere_lanes.hpp) for the project's own compile flags:
-// 8 floats per vector, one AVX register where the build enables AVX, two SSE halves
-// otherwise.
+// 8 floats per vector (simd.hpp), one AVX register where the build enables AVX, two SSE
+// halves otherwise.
 #include "sphere_lanes.hpp"
 
-#include "sphere_lanes_v8.inc"
-
-namespace {
-inline V8 vexcess(V8 x, V8 h) { return vmax(vabs(x) - h, V8{}); }
-}  // namespace
-
-#define SAFEPLAN_LANES_WIDE 0
 #include "sphere_lanes_kernel.inc"
 
 namespace safeplan::lanes {
