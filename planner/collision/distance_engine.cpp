@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "fcl_shapes.hpp"
 #include "safeplan/collision/motion_bound.hpp"
@@ -126,23 +127,29 @@ struct DistanceEngine::Impl {
 
   // The same spheres for the obstacle-lane loop of obstacleDistances() (sphere_lanes.hpp):
   // single precision, link frame, in runs of one radius; the obstacles that loop covers, one
-  // per lane; and the bound on its rounding error (see buildLanes()).
+  // per lane; and the bound on its rounding error (see placeObstacles()).
   struct Lanes {
     std::vector<float> x, y, z, run_radius, x4, y4, z4;
     std::vector<std::uint32_t> run_begin, run_begin4, slot_run_begin;
     std::vector<float> m[9], b[3], p[3];
     std::vector<lanes::LaneSegment> segments;
     std::vector<int> lane_obstacle;      // per lane; -1 for padding
-    // The lanes that hold obstacles, as runs of consecutive lanes holding consecutive
-    // obstacles (one run when the obstacles are all of one shape).
+    // At the current poses (placeObstacles()): laned[o] when obstacle o's lane serves it;
+    // those lanes as runs of consecutive lanes holding consecutive obstacles (one run when
+    // the obstacles are all of one shape and all served); the obstacles left to the
+    // double-precision loop.
+    std::vector<char> laned;
     struct LaneRun {
       std::size_t lane, obstacle, count;
     };
     std::vector<LaneRun> runs;
-    std::vector<std::size_t> unlaned;   // obstacles left to the double-precision loop
+    std::vector<std::size_t> unlaned;
+    double reach = 0.0;                 // [m] rho + P of the margin's derivation
+    double budget = 0.0;                // [m] the largest margin an obstacle's lane may need
     double margin = 0.0;                // [m] |single - double precision result| <= margin
     lanes::Kernel kernel = nullptr;
-    const char* kernel_name = "double";
+    const char* float_name = "double";  // the kernel's name
+    const char* kernel_name = "double"; // what serves the lanes' obstacles now
 
     lanes::SphereRuns sphereRuns() const {
       return {x.data(), y.data(), z.data(), run_begin.data(), x4.data(), y4.data(), z4.data(), run_begin4.data(),
@@ -179,6 +186,9 @@ struct DistanceEngine::Impl {
   std::vector<Primitive> primitives;
   std::vector<std::size_t> link_prim_begin, link_prim_end;  // per link index
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacle_geometry;
+  // The obstacles as FCL objects at their poses (placeObstacles()), shared by the workspaces:
+  // queries only read them.
+  std::vector<fcl::CollisionObjectd> obstacle_objects;
 };
 
 struct DistanceWorkspace::Data {
@@ -191,7 +201,6 @@ struct DistanceWorkspace::Data {
   // at (0: placed at some other pose).
   std::vector<std::uint64_t> placed_version;
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
-  std::vector<fcl::CollisionObjectd> obstacles;
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
 };
 
@@ -222,13 +231,17 @@ float roundedUp(double v) {
 //    difference, squares, a sum, a square root, the radius) adds <= 6u L.
 // So the error is below 53u L. The margin is 128u L + 1e-9 (the 1e-9 for the radii), more
 // than twice the estimate; DistanceEngine tests measure the real differences against the
-// double-precision loop. An obstacle goes into the lanes only while its margin stays within
+// double-precision loop. An obstacle's lane serves it only while its margin stays within
 // half of floatAllowance(); the rest (obstacles many metres away) keep the double loop.
 constexpr double kUnitRoundoff = 0x1p-24;
 constexpr double kMarginFactor = 128.0;
 
-void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
-                const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
+// The lanes' layout, which the obstacle poses do not change: every obstacle of every shape
+// gets a lane (boxes first, then spheres, cylinders, capsules, each in obstacle order, each
+// shape's lanes padded to whole blocks), and the loop that serves them is chosen once.
+// placeObstacles() fills in the poses.
+void layoutLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
+                 const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
   auto& ln = im.lanes;
   // P: along the chain, each joint origin adds at most its offset (rotations keep lengths),
   // a prismatic joint its travel as well.
@@ -249,10 +262,13 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
   for (std::size_t i = 0; i < ln.x.size(); ++i) {
     rho = std::max(rho, std::sqrt(double(ln.x[i]) * ln.x[i] + double(ln.y[i]) * ln.y[i] + double(ln.z[i]) * ln.z[i]));
   }
-  const double budget = 0.5 * floatAllowance(options.sphere_tolerance);
-  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (rho + p_bound + extent) + 1e-9; };
+  ln.reach = rho + p_bound;
+  ln.budget = 0.5 * floatAllowance(options.sphere_tolerance);
+  ln.laned.assign(obstacles.size(), 0);
+  ln.runs.reserve(obstacles.size());
+  ln.unlaned.reserve(obstacles.size());
+  if (link_slots.empty()) return;  // nothing to measure: no lanes
 
-  double widest = 0.0;  // largest T + S among the obstacles in the lanes
   const ShapeType order[] = {ShapeType::Box, ShapeType::Sphere, ShapeType::Cylinder, ShapeType::Capsule};
   const lanes::LaneShape lane_shape[] = {lanes::LaneShape::Box, lanes::LaneShape::Sphere, lanes::LaneShape::Cylinder,
                                          lanes::LaneShape::Capsule};
@@ -260,15 +276,7 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
     const std::size_t begin = ln.lane_obstacle.size();
     for (std::size_t o = 0; o < obstacles.size(); ++o) {
       if (obstacles[o].shape.type != order[k]) continue;
-      const double extent = obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
-      if (!(marginFor(extent) <= budget) || link_slots.empty()) continue;  // also catches an infinite reach
-      widest = std::max(widest, extent);
       const ObstacleKernel& kernel = im.kernels[o];
-      const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
-      for (int i = 0; i < 9; ++i) ln.m[i].push_back(static_cast<float>(kernel.r[i]));
-      for (int i = 0; i < 3; ++i) {
-        ln.b[i].push_back(static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z())));
-      }
       ln.p[0].push_back(static_cast<float>(kernel.a));
       ln.p[1].push_back(static_cast<float>(kernel.b));
       ln.p[2].push_back(static_cast<float>(kernel.c));
@@ -276,18 +284,60 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
     }
     if (ln.lane_obstacle.size() == begin) continue;
     const std::size_t used = ln.lane_obstacle.size() - begin;
-    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {  // padding, far away
-      for (int i = 0; i < 9; ++i) ln.m[i].push_back(i % 4 == 0 ? 1.0f : 0.0f);
-      for (int i = 0; i < 3; ++i) ln.b[i].push_back(1.0e6f), ln.p[i].push_back(0.1f);
+    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {
+      for (int i = 0; i < 3; ++i) ln.p[i].push_back(0.1f);
       ln.lane_obstacle.push_back(-1);
     }
     ln.segments.push_back({lane_shape[k], begin, ln.lane_obstacle.size(), used});
   }
-  std::vector<bool> laned(obstacles.size(), false);
+  for (auto& m : ln.m) m.assign(ln.lane_obstacle.size(), 0.0f);  // placeObstacles() fills these
+  for (auto& b : ln.b) b.assign(ln.lane_obstacle.size(), 0.0f);
+  if (ln.segments.empty()) return;
+  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
+  ln.float_name = ln.kernel ? "float-avx512" : "float-portable";
+  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+}
+
+// Everything derived from the obstacle poses: the obstacles' kernels (the double-precision
+// loop, the recheck and the bounds), their lanes (an obstacle is served by its lane only
+// while its margin stays within the budget; otherwise its lane holds padding and the double
+// loop serves it), the margin, and the FCL objects of the exact model. Both the constructor
+// and setObstaclePoses() place the obstacles with this function, so that a moved engine and
+// one built at the new poses hold the same numbers. No allocation.
+void placeObstacles(const std::vector<Obstacle>& obstacles, DistanceEngine::Impl& im) {
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    im.kernels[o] = makeKernel(obstacles[o]);
+    im.obstacle_objects[o].setTransform(obstacles[o].root_T_obstacle);
+    im.obstacle_objects[o].computeAABB();
+  }
+  auto& ln = im.lanes;
+  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (ln.reach + extent) + 1e-9; };
+  double widest = 0.0;  // largest T + S among the obstacles the lanes serve
+  std::fill(ln.laned.begin(), ln.laned.end(), 0);
+  for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
+    const int index = ln.lane_obstacle[lane];
+    const auto o = static_cast<std::size_t>(index);
+    const double extent =
+        index < 0 ? 0.0 : obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
+    if (index < 0 || !(marginFor(extent) <= ln.budget)) {  // also catches an infinite reach or pose
+      // Padding, far away; never read back.
+      for (int i = 0; i < 9; ++i) ln.m[i][lane] = i % 4 == 0 ? 1.0f : 0.0f;
+      for (int i = 0; i < 3; ++i) ln.b[i][lane] = 1.0e6f;
+      continue;
+    }
+    widest = std::max(widest, extent);
+    ln.laned[o] = 1;
+    const ObstacleKernel& kernel = im.kernels[o];
+    const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
+    for (int i = 0; i < 9; ++i) ln.m[i][lane] = static_cast<float>(kernel.r[i]);
+    for (int i = 0; i < 3; ++i) {
+      ln.b[i][lane] = static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z()));
+    }
+  }
+  ln.runs.clear();
   for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
     const int o = ln.lane_obstacle[lane];
-    if (o < 0) continue;
-    laned[static_cast<std::size_t>(o)] = true;
+    if (o < 0 || !ln.laned[static_cast<std::size_t>(o)]) continue;
     const auto obstacle = static_cast<std::size_t>(o);
     if (!ln.runs.empty() && ln.runs.back().lane + ln.runs.back().count == lane &&
         ln.runs.back().obstacle + ln.runs.back().count == obstacle) {
@@ -296,14 +346,12 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
       ln.runs.push_back({lane, obstacle, 1});
     }
   }
+  ln.unlaned.clear();
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    if (!laned[o]) ln.unlaned.push_back(o);
+    if (!ln.laned[o]) ln.unlaned.push_back(o);
   }
   ln.margin = marginFor(widest);
-  if (ln.segments.empty()) return;
-  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
-  ln.kernel_name = ln.kernel ? "float-avx512" : "float-portable";
-  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+  ln.kernel_name = ln.runs.empty() ? "double" : ln.float_name;
 }
 }  // namespace
 
@@ -332,7 +380,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 
   Impl& im = *impl_;
   // The covers keep a little of the tolerance for the rounding of the single-precision loop
-  // (buildLanes()), so that its results too are at most the tolerance below the exact ones.
+  // (placeObstacles()), so that its results too are at most the tolerance below the exact ones.
   const double cover_tolerance = options_.sphere_tolerance - floatAllowance(options_.sphere_tolerance);
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
@@ -413,11 +461,14 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
     im.static_begin.push_back(im.static_kernels.size());
   }
+  im.obstacle_objects.reserve(obstacles_.size());
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
+    im.obstacle_objects.emplace_back(im.obstacle_geometry.back());
   }
-  buildLanes(model, link_slots_, obstacles_, options_, im);
+  layoutLanes(model, link_slots_, obstacles_, options_, im);
+  placeObstacles(obstacles_, im);
   im.link_prim_begin.assign(links.size(), 0);
   im.link_prim_end.assign(links.size(), 0);
   for (std::size_t li = 0; li < links.size(); ++li) {
@@ -431,6 +482,15 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 }
 
 DistanceEngine::~DistanceEngine() = default;
+
+void DistanceEngine::setObstaclePoses(const std::vector<Eigen::Isometry3d>& root_T_obstacle) {
+  if (root_T_obstacle.size() != obstacles_.size()) {
+    throw std::invalid_argument("setObstaclePoses: " + std::to_string(root_T_obstacle.size()) + " poses for " +
+                                std::to_string(obstacles_.size()) + " obstacles");
+  }
+  for (std::size_t o = 0; o < obstacles_.size(); ++o) obstacles_[o].root_T_obstacle = root_T_obstacle[o];
+  placeObstacles(obstacles_, *impl_);
+}
 
 std::size_t DistanceEngine::sphereCount() const { return impl_->sphere_count; }
 const char* DistanceEngine::sphereLoopName() const { return impl_->lanes.kernel_name; }
@@ -460,10 +520,6 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
     const Eigen::Isometry3d pose = kinematics_.rootTLink(im.primitives[p].link) * im.primitives[p].link_T_shape;
     data_->primitives[p].setTransform(pose);
     data_->primitive_centre[p] = pose.translation();
-  }
-  data_->obstacles.reserve(engine.obstacles().size());
-  for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
-    data_->obstacles.emplace_back(im.obstacle_geometry[o], engine.obstacles()[o].root_T_obstacle);
   }
 }
 
@@ -578,7 +634,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       d.placed_version[s] = fk.version();
     };
     const auto& ln = im.lanes;
-    if (!ln.lane_obstacle.empty()) {
+    if (!ln.runs.empty()) {
       // Most pairs: the single-precision obstacle-lane loop, minus its error bound.
       for (std::size_t s = 0; s < n_slots; ++s) {
         const Eigen::Isometry3d& pose = fk.rootTLink(link_slots_[s]);
@@ -631,7 +687,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       for (std::size_t o = 0; o < n_obs; ++o) {
         double m = kInf;
         for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
-          m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[o]));
+          m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[o]));
         }
         report.pair_distance[s * n_obs + o] = m;
       }
@@ -764,7 +820,7 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   double m = kInf;
   for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
     d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
-    m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[obstacle]));
+    m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[obstacle]));
   }
   return m;
 }

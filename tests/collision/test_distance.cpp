@@ -128,6 +128,82 @@ TEST(DistanceEngine, SinglePrecisionLoopStaysWithinItsMarginOfTheDoubleOne) {
               pairs, rechecked, worst_error_over_margin);
 }
 
+// setObstaclePoses(): an engine built at poses A and moved to poses B answers exactly as an
+// engine built at B, with both models, for every shape, with a workspace made (and used)
+// before the move; one obstacle moves from beyond the single-precision bound into reach
+// and another the other way, so that the lanes' assignment changes too.
+TEST(DistanceEngine, MovedObstaclesMeasureExactlyAsAnEngineBuiltThere) {
+  const Baxter b;
+  std::mt19937_64 rng(3101);
+  const Eigen::Vector3d lo(-0.2, -1.3, -0.5), hi(1.3, 0.3, 1.0);
+  std::size_t pairs = 0, contacts = 0;
+  for (int scene = 0; scene < 4; ++scene) {
+    std::vector<Obstacle> at_a = test::randomObstacles(rng, 13);
+    at_a[0].shape = Shape::box(Eigen::Vector3d(0.2, 0.1, 0.3));  // every shape at least once
+    at_a[1].shape = Shape::sphere(0.08);
+    at_a[2].shape = Shape::cylinder(0.06, 0.4);
+    at_a[3].shape = Shape::capsule(0.05, 0.3);
+    std::vector<Eigen::Isometry3d> poses_b;
+    for (std::size_t o = 0; o < at_a.size(); ++o) poses_b.push_back(test::randomPose(rng, lo, hi));
+    at_a[4].root_T_obstacle.translation() = Eigen::Vector3d(400.0, 0.0, 0.0);  // far at A only
+    poses_b[5].translation() = Eigen::Vector3d(0.0, -400.0, 0.0);               // far at B only
+    std::vector<Obstacle> at_b = at_a;
+    for (std::size_t o = 0; o < at_b.size(); ++o) at_b[o].root_T_obstacle = poses_b[o];
+
+    DistanceEngine moved(b.model, b.right_arm, at_a, b.exemptions);
+    const auto ws_moved = moved.makeWorkspace();
+    DistanceReport rm, rf;
+    const Eigen::VectorXd q0 = test::randomConfiguration(b.right_arm, rng);
+    moved.evaluate(q0.data(), DistanceModel::Spheres, *ws_moved, rm);  // the workspace holds poses A's state
+    moved.evaluate(q0.data(), DistanceModel::Exact, *ws_moved, rm);
+    moved.setObstaclePoses(poses_b);
+    const DistanceEngine fresh(b.model, b.right_arm, at_b, b.exemptions);
+    const auto ws_fresh = fresh.makeWorkspace();
+
+    ASSERT_EQ(moved.obstacles().size(), at_b.size());
+    for (std::size_t o = 0; o < at_b.size(); ++o) {
+      EXPECT_EQ(moved.obstacles()[o].name, at_b[o].name);
+      EXPECT_TRUE(moved.obstacles()[o].root_T_obstacle.matrix() == poses_b[o].matrix());
+    }
+    EXPECT_STREQ(moved.sphereLoopName(), fresh.sphereLoopName());
+    EXPECT_EQ(moved.singlePrecisionMargin(), fresh.singlePrecisionMargin());
+    std::vector<double> bounds_moved, bounds_fresh;
+    for (int c = 0; c < 25; ++c) {
+      const Eigen::VectorXd q = c == 0 ? q0 : test::randomConfiguration(b.right_arm, rng);
+      for (const auto model : {DistanceModel::Spheres, DistanceModel::Exact}) {
+        moved.obstacleDistances(q.data(), model, *ws_moved, rm);
+        fresh.obstacleDistances(q.data(), model, *ws_fresh, rf);
+        ASSERT_EQ(rm.pair_distance.size(), rf.pair_distance.size());
+        for (std::size_t i = 0; i < rf.pair_distance.size(); ++i) {
+          ASSERT_EQ(rm.pair_distance[i], rf.pair_distance[i])
+              << distanceModelName(model) << " scene " << scene << " configuration " << c << " pair " << i;
+          ++pairs;
+          contacts += rf.pair_distance[i] <= 0.0 ? 1 : 0;
+        }
+        EXPECT_EQ(rm.min_distance, rf.min_distance);
+        EXPECT_EQ(rm.closest_link_slot, rf.closest_link_slot);
+        EXPECT_EQ(rm.closest_obstacle, rf.closest_obstacle);
+        EXPECT_EQ(rm.in_collision, rf.in_collision);
+        for (std::size_t s = 0; s < fresh.linkSlots().size(); ++s) {
+          for (std::size_t o = 0; o < at_b.size(); ++o) {
+            ASSERT_EQ(moved.pairDistance(q.data(), s, o, model, *ws_moved), fresh.pairDistance(q.data(), s, o, model, *ws_fresh))
+                << distanceModelName(model) << " scene " << scene << " configuration " << c;
+          }
+        }
+      }
+      moved.obstacleDistanceBounds(q.data(), *ws_moved, bounds_moved);
+      fresh.obstacleDistanceBounds(q.data(), *ws_fresh, bounds_fresh);
+      ASSERT_EQ(bounds_moved, bounds_fresh);
+    }
+    // One pose per obstacle, or nothing changes.
+    EXPECT_THROW(moved.setObstaclePoses({}), std::invalid_argument);
+    EXPECT_THROW(moved.setObstaclePoses(std::vector<Eigen::Isometry3d>(at_b.size() + 1)), std::invalid_argument);
+    EXPECT_TRUE(moved.obstacles()[0].root_T_obstacle.matrix() == poses_b[0].matrix());
+  }
+  EXPECT_GT(contacts, 0u);  // contacts, whose values come from the double-precision recheck, were compared
+  std::printf("compared %zu pairs (%zu in contact)\n", pairs, contacts);
+}
+
 TEST(DistanceEngine, ReportsTheClosestPairAndPerPairDistances) {
   const Baxter b;
   // One sphere obstacle 0.2 m in front of the neutral-pose gripper.

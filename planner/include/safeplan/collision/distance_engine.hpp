@@ -10,14 +10,15 @@
 //             obstacleDistances() evaluates most pairs of this model in single precision,
 //             one obstacle per SIMD lane, and subtracts a bound on the rounding; the covers
 //             are built a little inside the tolerance so that this stays within it.
-// The engine is immutable once built and can be shared by threads; all per-query state
-// lives in a DistanceWorkspace (one per thread).
+// Queries do not change the engine, so threads can share it; all per-query state lives in a
+// DistanceWorkspace (one per thread). Only setObstaclePoses() changes it, while no query runs.
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "safeplan/model/joint_group.hpp"
 #include "safeplan/model/kinematics.hpp"
@@ -73,6 +74,17 @@ class DistanceEngine {
   const RobotModel& model() const { return model_; }
   const JointGroup& group() const { return group_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+
+  /// Moves the obstacles without rebuilding the engine (the simulation's people and balloons,
+  /// each control step): obstacles()[o] gets the pose root_T_obstacle[o], in the robot root
+  /// frame; shapes, names and categories stay. Everything derived from the poses follows (the
+  /// obstacles' kernels for the sphere loops and the bounds, the single-precision lanes and
+  /// their rounding margin, the FCL objects of the exact model), so that every query
+  /// afterwards gives exactly what an engine built at these poses would give. Workspaces
+  /// made before stay valid. No allocation.
+  /// Precondition: not thread-safe; no query (with any workspace) may run concurrently.
+  /// Throws std::invalid_argument, changing nothing, unless there is one pose per obstacle.
+  void setObstaclePoses(const std::vector<Eigen::Isometry3d>& root_T_obstacle);
   /// Link slots: the links that move with the group and have collision geometry.
   const std::vector<int>& linkSlots() const { return link_slots_; }
   /// Checked self-collision pairs (link indices).
