@@ -1,6 +1,7 @@
 // Google Benchmark programs for the hot path of the planner: forward kinematics of
 // Baxter's 7-joint right arm, and link-obstacle distances with the sphere model and with
-// exact FCL distances on the same geometry (20 random boxes).
+// exact FCL distances on the same geometry (20 random boxes); segment clearance on the
+// balloons scenario; moving 24 obstacles with setObstaclePoses() against a new engine.
 //
 // Every benchmark iteration is one configuration, taken in turn from a pre-generated ring
 // of random configurations within the joint limits, so "Time" is the time per
@@ -217,6 +218,78 @@ void BM_ObstacleDistancesTolerance(benchmark::State& state, int centimetres) {
   BM_ObstacleDistancesWith(state, centimetres == 2 ? setup().engine_2cm : setup().engine_3cm, DistanceModel::Spheres);
 }
 
+// Moving obstacles (the simulation's people and balloons, every control step): 24 obstacles,
+// six of each shape, sizes of people's parts and balloons, in the right arm's region;
+// setObstaclePoses() alternates between two sets of poses, against building a new engine at
+// them (the alternative without it), alone and with the workspace a new engine also needs.
+constexpr int kMovingObstacles = 24;
+const char* const kSetPosesName = "BM_SetObstaclePoses/24_obstacles";
+const char* const kNewEngineName = "BM_NewEngine/24_obstacles";
+const char* const kNewEngineWorkspaceName = "BM_NewEngine/24_obstacles_with_workspace";
+
+struct MovingSetup {
+  std::vector<Obstacle> at[2];                 // the obstacles at either set of poses
+  std::vector<Eigen::Isometry3d> poses[2];
+
+  MovingSetup() {
+    std::mt19937_64 rng(0x5afe0004ULL);
+    std::uniform_real_distribution<double> size(0.05, 0.3), x(0.0, 1.2), y(-1.2, 0.4), z(-0.4, 1.0);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    for (int i = 0; i < kMovingObstacles; ++i) {
+      Obstacle o;
+      o.name = "moving" + std::to_string(i);
+      o.category = ObstacleCategory::Object;
+      o.weight = defaultWeight(o.category);
+      switch (i % 4) {
+        case 0: o.shape = Shape::box(Eigen::Vector3d(size(rng), size(rng), size(rng))); break;
+        case 1: o.shape = Shape::sphere(0.5 * size(rng)); break;
+        case 2: o.shape = Shape::cylinder(0.5 * size(rng), 2.0 * size(rng)); break;
+        default: o.shape = Shape::capsule(0.5 * size(rng), 2.0 * size(rng)); break;
+      }
+      for (int k = 0; k < 2; ++k) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized().toRotationMatrix();
+        pose.translation() = Eigen::Vector3d(x(rng), y(rng), z(rng));
+        poses[k].push_back(pose);
+        o.root_T_obstacle = pose;
+        at[k].push_back(o);
+      }
+    }
+  }
+};
+
+const MovingSetup& movingSetup() {
+  static const MovingSetup s;
+  return s;
+}
+
+void BM_SetObstaclePoses(benchmark::State& state) {
+  const Setup& s = setup();
+  const MovingSetup& m = movingSetup();
+  DistanceEngine engine(s.model, s.group, m.at[0], adjacentLinkExemptions(s.model));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    engine.setObstaclePoses(m.poses[++k & 1]);
+    benchmark::ClobberMemory();
+  }
+  state.counters["obstacles"] = static_cast<double>(engine.obstacles().size());
+}
+
+void BM_NewEngine(benchmark::State& state, bool with_workspace) {
+  const Setup& s = setup();
+  const MovingSetup& m = movingSetup();
+  const std::vector<SelfCollisionExemption> exemptions = adjacentLinkExemptions(s.model);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const DistanceEngine engine(s.model, s.group, m.at[++k & 1], exemptions);
+    if (with_workspace) {
+      auto ws = engine.makeWorkspace();
+      benchmark::DoNotOptimize(ws.get());
+    }
+    benchmark::DoNotOptimize(&engine);
+  }
+}
+
 // A console reporter that also keeps the real time per iteration of every benchmark of
 // the run and prints the summary (and the ratio exact/spheres) at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -266,6 +339,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
     if (c_spheres > 0 && c_exact_all > 0) {
       out << "ratio clearance exact every pair / spheres ranked = " << format("%.2f", c_exact_all / c_spheres) << "\n";
+    }
+    const double set_poses = mean(kSetPosesName), new_engine = mean(kNewEngineName);
+    if (set_poses > 0) out << "  setObstaclePoses, 24 obstacles: " << format("%.3f", set_poses * 1e6) << " us\n";
+    if (new_engine > 0) out << "  new engine, 24 obstacles:       " << format("%.3f", new_engine * 1e6) << " us\n";
+    if (set_poses > 0 && new_engine > 0) {
+      out << "ratio new engine/setObstaclePoses = " << format("%.0f", new_engine / set_poses) << "\n";
     }
     if (spheres > 0 && exact > 0) {
       out << "ratio exact/spheres = " << format("%.2f", exact / spheres) << "\n";
@@ -317,6 +396,10 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
       ->Unit(benchmark::kMicrosecond);
+
+  benchmark::RegisterBenchmark(kSetPosesName, BM_SetObstaclePoses)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kNewEngineName, BM_NewEngine, false)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kNewEngineWorkspaceName, BM_NewEngine, true)->Unit(benchmark::kMicrosecond);
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
