@@ -93,7 +93,8 @@ class DistanceEngine {
   std::size_t sphereCount() const;
   double sphereTolerance() const { return options_.sphere_tolerance; }
   /// The loop obstacleDistances() uses for the Spheres model: "float-avx512",
-  /// "float-portable", or "double" when no obstacle qualifies for the single-precision one.
+  /// "float-portable", or "double" when no obstacle qualifies for the single-precision one
+  /// at the current obstacle poses (one many metres away from the robot does not).
   const char* sphereLoopName() const;
   /// [m] The bound on the single-precision loop's rounding error, which obstacleDistances()
   /// subtracts from its results (0 with the double loop).
