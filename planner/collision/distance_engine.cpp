@@ -99,13 +99,6 @@ struct ShapeParameters {
       : a(simd::splat<T>(k.a)), b(simd::splat<T>(k.b)), c(simd::splat<T>(k.c)) {}
 };
 
-// Signed distance of a sphere (centre in the root frame, radius r) to the obstacle.
-template <class Shape>
-inline double sphereToObstacle(const ObstacleKernel& k, const Eigen::Vector3d& centre, double r) {
-  const LocalPoint<double> p = toObstacleFrame<double>(k, centre.x(), centre.y(), centre.z());
-  return sd::sphereTo<Shape>(p.x, p.y, p.z, r, k.a, k.b, k.c);
-}
-
 }  // namespace
 
 struct DistanceEngine::Impl {
@@ -835,8 +828,9 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
     const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
+      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
       out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
-        return sphereToObstacle<decltype(shape)>(k, c, im.slot_bound_radius[s]);
+        return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, im.slot_bound_radius[s], k.a, k.b, k.c);
       });
     }
   }
