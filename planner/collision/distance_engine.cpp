@@ -2,16 +2,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "fcl_shapes.hpp"
 #include "safeplan/collision/motion_bound.hpp"
+#include "safeplan/collision/simd.hpp"
 #include "safeplan/collision/sphere_cover.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
 #include "lanes/sphere_lanes.hpp"
@@ -55,51 +52,34 @@ ObstacleKernel makeKernel(const Obstacle& o) {
 // The sphere hot loop (paper §6.1), VAMP-style: sphere centres as structure of arrays,
 // spheres of one link and one radius stored contiguously as *groups* of 8 or 4 (padded by
 // repeating the last sphere, which leaves every minimum unchanged), and one loop per
-// obstacle shape, written with explicit 4-lane vectors so that it vectorises without
+// obstacle shape, written with 4-double vectors (simd::D4) so that it vectorises without
 // -ffast-math and no call, virtual dispatch or allocation sits inside it.
 //
 // Within a group every sphere has the same radius r, so the sphere with the smallest signed
 // distance is the one whose centre has the smallest signed distance to the obstacle. The
-// loop therefore minimises a *key*, a monotone function of the centre's signed distance that
-// needs no square root (for box, sphere and capsule obstacles), and one square root per
-// group turns the minimum key back into a distance.
+// loop therefore minimises the shape's key (sphere_distance.hpp), a monotone function of the
+// centre's signed distance that needs no square root for box, sphere and capsule obstacles,
+// and one square root per group turns the minimum key back into a distance. The formulas
+// are those of the single-precision lanes, with the depth inside kept (Inside::Depth).
 constexpr std::size_t kLanes = 8;
 
-// Four doubles in one register (GCC/Clang vector extension; AVX2 where the build enables
-// it, two SSE2 halves otherwise). Element-wise operators and ?: are lane-wise.
-using Vec4 = double __attribute__((vector_size(32)));
+using simd::D4;
+namespace sd = sphere_distance;
 
-inline Vec4 load4(const double* p) {
-  Vec4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+// The shape of an obstacle kernel as a type, for the one dispatch on it outside the loops:
+// f(Box<>{}) and so on.
+template <class F>
+inline decltype(auto) withShape(ShapeType type, F&& f) {
+  switch (type) {
+    case ShapeType::Box: return f(sd::Box<>{});
+    case ShapeType::Sphere: return f(sd::Sphere<>{});
+    case ShapeType::Cylinder: return f(sd::Cylinder<>{});
+    case ShapeType::Capsule: break;
+  }
+  return f(sd::Capsule<>{});
 }
-inline double vmax(double a, double b) { return a > b ? a : b; }
-inline double vmin(double a, double b) { return a < b ? a : b; }
-inline double vabs(double a) { return std::abs(a); }
-inline double vsqrt(double a) { return std::sqrt(a); }
-inline double vselect(bool c, double a, double b) { return c ? a : b; }
-#if defined(__AVX__)
-// Single instructions where the build has AVX (the portable forms below compile to a
-// compare and a blend each, because of their NaN and signed-zero semantics).
-inline Vec4 vmax(Vec4 a, Vec4 b) { return _mm256_max_pd(a, b); }
-inline Vec4 vmin(Vec4 a, Vec4 b) { return _mm256_min_pd(a, b); }
-inline Vec4 vabs(Vec4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
-inline Vec4 vsqrt(Vec4 a) { return _mm256_sqrt_pd(a); }
-#else
-inline Vec4 vmax(Vec4 a, Vec4 b) { return a > b ? a : b; }
-inline Vec4 vmin(Vec4 a, Vec4 b) { return a < b ? a : b; }
-inline Vec4 vabs(Vec4 a) { return a < 0.0 ? -a : a; }
-inline Vec4 vsqrt(Vec4 a) {
-  Vec4 r;
-  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(a[l]);
-  return r;
-}
-#endif
-template <class C>
-inline Vec4 vselect(C c, Vec4 a, Vec4 b) { return c ? a : b; }
 
-// Centre expressed in the obstacle frame.
+// A centre (wx, wy, wz) of the root frame in the obstacle frame.
 template <class T>
 struct LocalPoint {
   T x, y, z;
@@ -111,55 +91,12 @@ inline LocalPoint<T> toObstacleFrame(const ObstacleKernel& k, T wx, T wy, T wz) 
           k.r[6] * dx + k.r[7] * dy + k.r[8] * dz};
 }
 
-// Box: key = squared outside distance when the centre is outside, minus the squared depth
-// when inside; signed centre distance = sign(key) sqrt(|key|).
-struct BoxKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T qx = vabs(p.x) - k.a, qy = vabs(p.y) - k.b, qz = vabs(p.z) - k.c;
-    const T zero = qx * 0.0;
-    const T ox = vmax(qx, zero), oy = vmax(qy, zero), oz = vmax(qz, zero);
-    const T outside = ox * ox + oy * oy + oz * oz;
-    const T inside = vmin(vmax(qx, vmax(qy, qz)), zero);
-    return vselect(outside > zero, outside, -(inside * inside));
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel&, T key) {
-    const T root = vsqrt(vabs(key));
-    return vselect(key >= key * 0.0, root, -root);
-  }
-};
-// Sphere obstacle: key = squared centre distance.
-struct SphereKey {
-  template <class T>
-  static T key(const ObstacleKernel&, const LocalPoint<T>& p) { return p.x * p.x + p.y * p.y + p.z * p.z; }
-  template <class T>
-  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
-};
-// Capsule: key = squared distance to the axis segment.
-struct CapsuleKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T zero = p.z * 0.0;
-    const T z = vmax(vmin(p.z, zero + k.b), zero - k.b);
-    const T dz = p.z - z;
-    return p.x * p.x + p.y * p.y + dz * dz;
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel& k, T key) { return vsqrt(key) - k.a; }
-};
-// Cylinder: the radial distance needs a square root anyway; key = signed centre distance.
-struct CylinderKey {
-  template <class T>
-  static T key(const ObstacleKernel& k, const LocalPoint<T>& p) {
-    const T zero = p.z * 0.0;
-    const T qr = vsqrt(p.x * p.x + p.y * p.y) - k.a;
-    const T qz = vabs(p.z) - k.b;
-    const T orr = vmax(qr, zero), oz = vmax(qz, zero);
-    return vsqrt(orr * orr + oz * oz) + vmin(vmax(qr, qz), zero);
-  }
-  template <class T>
-  static T centreDistance(const ObstacleKernel&, T key) { return key; }
+// The obstacle's shape parameters in every lane of T.
+template <class T>
+struct ShapeParameters {
+  T a, b, c;
+  explicit ShapeParameters(const ObstacleKernel& k)
+      : a(simd::splat<T>(k.a)), b(simd::splat<T>(k.b)), c(simd::splat<T>(k.c)) {}
 };
 
 }  // namespace
@@ -183,23 +120,29 @@ struct DistanceEngine::Impl {
 
   // The same spheres for the obstacle-lane loop of obstacleDistances() (sphere_lanes.hpp):
   // single precision, link frame, in runs of one radius; the obstacles that loop covers, one
-  // per lane; and the bound on its rounding error (see buildLanes()).
+  // per lane; and the bound on its rounding error (see placeObstacles()).
   struct Lanes {
     std::vector<float> x, y, z, run_radius, x4, y4, z4;
     std::vector<std::uint32_t> run_begin, run_begin4, slot_run_begin;
     std::vector<float> m[9], b[3], p[3];
     std::vector<lanes::LaneSegment> segments;
     std::vector<int> lane_obstacle;      // per lane; -1 for padding
-    // The lanes that hold obstacles, as runs of consecutive lanes holding consecutive
-    // obstacles (one run when the obstacles are all of one shape).
+    // At the current poses (placeObstacles()): laned[o] when obstacle o's lane serves it;
+    // those lanes as runs of consecutive lanes holding consecutive obstacles (one run when
+    // the obstacles are all of one shape and all served); the obstacles left to the
+    // double-precision loop.
+    std::vector<char> laned;
     struct LaneRun {
       std::size_t lane, obstacle, count;
     };
     std::vector<LaneRun> runs;
-    std::vector<std::size_t> unlaned;   // obstacles left to the double-precision loop
+    std::vector<std::size_t> unlaned;
+    double reach = 0.0;                 // [m] rho + P of the margin's derivation
+    double budget = 0.0;                // [m] the largest margin an obstacle's lane may need
     double margin = 0.0;                // [m] |single - double precision result| <= margin
     lanes::Kernel kernel = nullptr;
-    const char* kernel_name = "double";
+    const char* float_name = "double";  // the kernel's name
+    const char* kernel_name = "double"; // what serves the lanes' obstacles now
 
     lanes::SphereRuns sphereRuns() const {
       return {x.data(), y.data(), z.data(), run_begin.data(), x4.data(), y4.data(), z4.data(), run_begin4.data(),
@@ -236,6 +179,9 @@ struct DistanceEngine::Impl {
   std::vector<Primitive> primitives;
   std::vector<std::size_t> link_prim_begin, link_prim_end;  // per link index
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacle_geometry;
+  // The obstacles as FCL objects at their poses (placeObstacles()), shared by the workspaces:
+  // queries only read them.
+  std::vector<fcl::CollisionObjectd> obstacle_objects;
 };
 
 struct DistanceWorkspace::Data {
@@ -248,7 +194,6 @@ struct DistanceWorkspace::Data {
   // at (0: placed at some other pose).
   std::vector<std::uint64_t> placed_version;
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
-  std::vector<fcl::CollisionObjectd> obstacles;
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
 };
 
@@ -279,13 +224,17 @@ float roundedUp(double v) {
 //    difference, squares, a sum, a square root, the radius) adds <= 6u L.
 // So the error is below 53u L. The margin is 128u L + 1e-9 (the 1e-9 for the radii), more
 // than twice the estimate; DistanceEngine tests measure the real differences against the
-// double-precision loop. An obstacle goes into the lanes only while its margin stays within
+// double-precision loop. An obstacle's lane serves it only while its margin stays within
 // half of floatAllowance(); the rest (obstacles many metres away) keep the double loop.
 constexpr double kUnitRoundoff = 0x1p-24;
 constexpr double kMarginFactor = 128.0;
 
-void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
-                const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
+// The lanes' layout, which the obstacle poses do not change: every obstacle of every shape
+// gets a lane (boxes first, then spheres, cylinders, capsules, each in obstacle order, each
+// shape's lanes padded to whole blocks), and the loop that serves them is chosen once.
+// placeObstacles() fills in the poses.
+void layoutLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
+                 const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
   auto& ln = im.lanes;
   // P: along the chain, each joint origin adds at most its offset (rotations keep lengths),
   // a prismatic joint its travel as well.
@@ -306,10 +255,13 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
   for (std::size_t i = 0; i < ln.x.size(); ++i) {
     rho = std::max(rho, std::sqrt(double(ln.x[i]) * ln.x[i] + double(ln.y[i]) * ln.y[i] + double(ln.z[i]) * ln.z[i]));
   }
-  const double budget = 0.5 * floatAllowance(options.sphere_tolerance);
-  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (rho + p_bound + extent) + 1e-9; };
+  ln.reach = rho + p_bound;
+  ln.budget = 0.5 * floatAllowance(options.sphere_tolerance);
+  ln.laned.assign(obstacles.size(), 0);
+  ln.runs.reserve(obstacles.size());
+  ln.unlaned.reserve(obstacles.size());
+  if (link_slots.empty()) return;  // nothing to measure: no lanes
 
-  double widest = 0.0;  // largest T + S among the obstacles in the lanes
   const ShapeType order[] = {ShapeType::Box, ShapeType::Sphere, ShapeType::Cylinder, ShapeType::Capsule};
   const lanes::LaneShape lane_shape[] = {lanes::LaneShape::Box, lanes::LaneShape::Sphere, lanes::LaneShape::Cylinder,
                                          lanes::LaneShape::Capsule};
@@ -317,15 +269,7 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
     const std::size_t begin = ln.lane_obstacle.size();
     for (std::size_t o = 0; o < obstacles.size(); ++o) {
       if (obstacles[o].shape.type != order[k]) continue;
-      const double extent = obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
-      if (!(marginFor(extent) <= budget) || link_slots.empty()) continue;  // also catches an infinite reach
-      widest = std::max(widest, extent);
       const ObstacleKernel& kernel = im.kernels[o];
-      const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
-      for (int i = 0; i < 9; ++i) ln.m[i].push_back(static_cast<float>(kernel.r[i]));
-      for (int i = 0; i < 3; ++i) {
-        ln.b[i].push_back(static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z())));
-      }
       ln.p[0].push_back(static_cast<float>(kernel.a));
       ln.p[1].push_back(static_cast<float>(kernel.b));
       ln.p[2].push_back(static_cast<float>(kernel.c));
@@ -333,18 +277,60 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
     }
     if (ln.lane_obstacle.size() == begin) continue;
     const std::size_t used = ln.lane_obstacle.size() - begin;
-    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {  // padding, far away
-      for (int i = 0; i < 9; ++i) ln.m[i].push_back(i % 4 == 0 ? 1.0f : 0.0f);
-      for (int i = 0; i < 3; ++i) ln.b[i].push_back(1.0e6f), ln.p[i].push_back(0.1f);
+    while ((ln.lane_obstacle.size() - begin) % lanes::kLaneBlock != 0) {
+      for (int i = 0; i < 3; ++i) ln.p[i].push_back(0.1f);
       ln.lane_obstacle.push_back(-1);
     }
     ln.segments.push_back({lane_shape[k], begin, ln.lane_obstacle.size(), used});
   }
-  std::vector<bool> laned(obstacles.size(), false);
+  for (auto& m : ln.m) m.assign(ln.lane_obstacle.size(), 0.0f);  // placeObstacles() fills these
+  for (auto& b : ln.b) b.assign(ln.lane_obstacle.size(), 0.0f);
+  if (ln.segments.empty()) return;
+  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
+  ln.float_name = ln.kernel ? "float-avx512" : "float-portable";
+  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+}
+
+// Everything derived from the obstacle poses: the obstacles' kernels (the double-precision
+// loop, the recheck and the bounds), their lanes (an obstacle is served by its lane only
+// while its margin stays within the budget; otherwise its lane holds padding and the double
+// loop serves it), the margin, and the FCL objects of the exact model. Both the constructor
+// and setObstaclePoses() place the obstacles with this function, so that a moved engine and
+// one built at the new poses hold the same numbers. No allocation.
+void placeObstacles(const std::vector<Obstacle>& obstacles, DistanceEngine::Impl& im) {
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    im.kernels[o] = makeKernel(obstacles[o]);
+    im.obstacle_objects[o].setTransform(obstacles[o].root_T_obstacle);
+    im.obstacle_objects[o].computeAABB();
+  }
+  auto& ln = im.lanes;
+  auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (ln.reach + extent) + 1e-9; };
+  double widest = 0.0;  // largest T + S among the obstacles the lanes serve
+  std::fill(ln.laned.begin(), ln.laned.end(), 0);
+  for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
+    const int index = ln.lane_obstacle[lane];
+    const auto o = static_cast<std::size_t>(index);
+    const double extent =
+        index < 0 ? 0.0 : obstacles[o].root_T_obstacle.translation().norm() + obstacles[o].shape.boundingRadius();
+    if (index < 0 || !(marginFor(extent) <= ln.budget)) {  // also catches an infinite reach or pose
+      // Padding, far away; never read back.
+      for (int i = 0; i < 9; ++i) ln.m[i][lane] = i % 4 == 0 ? 1.0f : 0.0f;
+      for (int i = 0; i < 3; ++i) ln.b[i][lane] = 1.0e6f;
+      continue;
+    }
+    widest = std::max(widest, extent);
+    ln.laned[o] = 1;
+    const ObstacleKernel& kernel = im.kernels[o];
+    const Eigen::Vector3d t(kernel.t[0], kernel.t[1], kernel.t[2]);
+    for (int i = 0; i < 9; ++i) ln.m[i][lane] = static_cast<float>(kernel.r[i]);
+    for (int i = 0; i < 3; ++i) {
+      ln.b[i][lane] = static_cast<float>(-(kernel.r[3 * i] * t.x() + kernel.r[3 * i + 1] * t.y() + kernel.r[3 * i + 2] * t.z()));
+    }
+  }
+  ln.runs.clear();
   for (std::size_t lane = 0; lane < ln.lane_obstacle.size(); ++lane) {
     const int o = ln.lane_obstacle[lane];
-    if (o < 0) continue;
-    laned[static_cast<std::size_t>(o)] = true;
+    if (o < 0 || !ln.laned[static_cast<std::size_t>(o)]) continue;
     const auto obstacle = static_cast<std::size_t>(o);
     if (!ln.runs.empty() && ln.runs.back().lane + ln.runs.back().count == lane &&
         ln.runs.back().obstacle + ln.runs.back().count == obstacle) {
@@ -353,14 +339,12 @@ void buildLanes(const RobotModel& model, const std::vector<int>& link_slots, con
       ln.runs.push_back({lane, obstacle, 1});
     }
   }
+  ln.unlaned.clear();
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    if (!laned[o]) ln.unlaned.push_back(o);
+    if (!ln.laned[o]) ln.unlaned.push_back(o);
   }
   ln.margin = marginFor(widest);
-  if (ln.segments.empty()) return;
-  if (options.allow_avx512) ln.kernel = lanes::avx512Kernel();
-  ln.kernel_name = ln.kernel ? "float-avx512" : "float-portable";
-  if (!ln.kernel) ln.kernel = &lanes::portableKernel;
+  ln.kernel_name = ln.runs.empty() ? "double" : ln.float_name;
 }
 }  // namespace
 
@@ -389,7 +373,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 
   Impl& im = *impl_;
   // The covers keep a little of the tolerance for the rounding of the single-precision loop
-  // (buildLanes()), so that its results too are at most the tolerance below the exact ones.
+  // (placeObstacles()), so that its results too are at most the tolerance below the exact ones.
   const double cover_tolerance = options_.sphere_tolerance - floatAllowance(options_.sphere_tolerance);
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
@@ -470,11 +454,14 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
     im.static_begin.push_back(im.static_kernels.size());
   }
+  im.obstacle_objects.reserve(obstacles_.size());
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
+    im.obstacle_objects.emplace_back(im.obstacle_geometry.back());
   }
-  buildLanes(model, link_slots_, obstacles_, options_, im);
+  layoutLanes(model, link_slots_, obstacles_, options_, im);
+  placeObstacles(obstacles_, im);
   im.link_prim_begin.assign(links.size(), 0);
   im.link_prim_end.assign(links.size(), 0);
   for (std::size_t li = 0; li < links.size(); ++li) {
@@ -488,6 +475,15 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
 }
 
 DistanceEngine::~DistanceEngine() = default;
+
+void DistanceEngine::setObstaclePoses(const std::vector<Eigen::Isometry3d>& root_T_obstacle) {
+  if (root_T_obstacle.size() != obstacles_.size()) {
+    throw std::invalid_argument("setObstaclePoses: " + std::to_string(root_T_obstacle.size()) + " poses for " +
+                                std::to_string(obstacles_.size()) + " obstacles");
+  }
+  for (std::size_t o = 0; o < obstacles_.size(); ++o) obstacles_[o].root_T_obstacle = root_T_obstacle[o];
+  placeObstacles(obstacles_, *impl_);
+}
 
 std::size_t DistanceEngine::sphereCount() const { return impl_->sphere_count; }
 const char* DistanceEngine::sphereLoopName() const { return impl_->lanes.kernel_name; }
@@ -518,10 +514,6 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
     data_->primitives[p].setTransform(pose);
     data_->primitive_centre[p] = pose.translation();
   }
-  data_->obstacles.reserve(engine.obstacles().size());
-  for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
-    data_->obstacles.emplace_back(im.obstacle_geometry[o], engine.obstacles()[o].root_T_obstacle);
-  }
 }
 
 DistanceWorkspace::~DistanceWorkspace() = default;
@@ -550,61 +542,60 @@ void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, 
 }  // namespace
 
 namespace {
-// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
-// written to out[slot * stride].
 // Smallest key over the spheres [begin, end) of one group (8 or 4 of them).
-template <class Key>
-inline double groupKey(const ObstacleKernel& k, const DistanceWorkspace::Data& d, std::size_t begin, std::size_t end) {
+template <class Shape>
+inline double groupKey(const ObstacleKernel& k, const ShapeParameters<D4>& p, const DistanceWorkspace::Data& d,
+                       std::size_t begin, std::size_t end) {
+  using simd::load, simd::vmin;
   const double* wx = d.wx.data();
   const double* wy = d.wy.data();
   const double* wz = d.wz.data();
-  Vec4 m = Key::key(k, toObstacleFrame(k, load4(wx + begin), load4(wy + begin), load4(wz + begin)));
-  if (end - begin == kLanes) {  // the same pattern at every query: predicted
-    m = vmin(m, Key::key(k, toObstacleFrame(k, load4(wx + begin + 4), load4(wy + begin + 4), load4(wz + begin + 4))));
-  }
+  auto key = [&](std::size_t i) {
+    const LocalPoint<D4> c = toObstacleFrame(k, load<D4>(wx + i), load<D4>(wy + i), load<D4>(wz + i));
+    return Shape::key(c.x, c.y, c.z, p.a, p.b, p.c);
+  };
+  D4 m = key(begin);
+  if (end - begin == kLanes) m = vmin(m, key(begin + 4));  // the same pattern at every query: predicted
   return vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
 }
 
 // The distance of one slot's spheres to one obstacle (pairDistance()).
-template <class Key>
+template <class Shape>
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
+  const ShapeParameters<D4> p(k);
   double best = kInf;
   for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
-    const double dist = Key::centreDistance(k, groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1])) -
-                        im.group_radius[g];
-    best = std::min(best, dist);
+    const double key = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
+    best = std::min(best, Shape::distance(key, k.a, k.b, k.c) - im.group_radius[g]);
   }
   return best;
 }
 
-// The same for an obstacle of any shape: the one dispatch on the shape, outside the loops.
+// The same for an obstacle of any shape.
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
-  switch (k.type) {
-    case ShapeType::Box: return slotDistance<BoxKey>(im, slot, k, d);
-    case ShapeType::Sphere: return slotDistance<SphereKey>(im, slot, k, d);
-    case ShapeType::Cylinder: return slotDistance<CylinderKey>(im, slot, k, d);
-    case ShapeType::Capsule: return slotDistance<CapsuleKey>(im, slot, k, d);
-  }
-  return kInf;
+  return withShape(k.type, [&](auto shape) { return slotDistance<decltype(shape)>(im, slot, k, d); });
 }
 
-template <class Key>
+// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
+// written to out[slot * stride].
+template <class Shape>
 void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
                      DistanceWorkspace::Data& d, double* out, std::size_t stride) {
+  using simd::load, simd::store;
+  const ShapeParameters<D4> p(k);
   // One pass over every group (the obstacle's constants held in registers throughout): the
   // smallest key of each group...
   const std::size_t groups = im.group_count;
   double* group_key = d.group_key.data();
   for (std::size_t g = 0; g < groups; ++g) {
-    group_key[g] = groupKey<Key>(k, d, im.group_begin[g], im.group_begin[g + 1]);
+    group_key[g] = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
   }
   // ...turned into the distance of the group's spheres, four groups at a time...
   double* group_distance = d.group_distance.data();
   for (std::size_t g = 0; g < d.group_key.size(); g += 4) {
-    const Vec4 dist = Key::centreDistance(k, load4(group_key + g)) - load4(im.group_radius.data() + g);
-    std::memcpy(group_distance + g, &dist, sizeof dist);
+    store(group_distance + g, Shape::distance(load<D4>(group_key + g), p.a, p.b, p.c) - load<D4>(im.group_radius.data() + g));
   }
   // ...and the minimum over each slot's groups.
   for (std::size_t s = 0; s < slot_count; ++s) {
@@ -636,7 +627,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       d.placed_version[s] = fk.version();
     };
     const auto& ln = im.lanes;
-    if (!ln.lane_obstacle.empty()) {
+    if (!ln.runs.empty()) {
       // Most pairs: the single-precision obstacle-lane loop, minus its error bound.
       for (std::size_t s = 0; s < n_slots; ++s) {
         const Eigen::Isometry3d& pose = fk.rootTLink(link_slots_[s]);
@@ -678,12 +669,9 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
     }
     for (const std::size_t o : ln.unlaned) {
       const ObstacleKernel& k = im.kernels[o];
-      switch (k.type) {
-        case ShapeType::Box: sphereDistances<BoxKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Sphere: sphereDistances<SphereKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Cylinder: sphereDistances<CylinderKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-        case ShapeType::Capsule: sphereDistances<CapsuleKey>(im, n_slots, k, d, &report.pair_distance[o], n_obs); break;
-      }
+      withShape(k.type, [&](auto shape) {
+        sphereDistances<decltype(shape)>(im, n_slots, k, d, &report.pair_distance[o], n_obs);
+      });
     }
   } else {
     for (int li : link_slots_) placePrimitives(im, fk, d, li);
@@ -692,7 +680,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       for (std::size_t o = 0; o < n_obs; ++o) {
         double m = kInf;
         for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
-          m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[o]));
+          m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[o]));
         }
         report.pair_distance[s * n_obs + o] = m;
       }
@@ -770,8 +758,10 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   double bound = kInf;
   for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
     for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
-      const double spheres = (d.primitive_centre[pa] - d.primitive_centre[pb]).norm() - im.primitives[pa].bounding_radius -
-                             im.primitives[pb].bounding_radius;
+      // The primitives' bounding spheres: the distance of sphere b to sphere a.
+      const Eigen::Vector3d gap = d.primitive_centre[pb] - d.primitive_centre[pa];
+      const double spheres = sd::sphereTo<sd::Sphere<>>(gap.x(), gap.y(), gap.z(), im.primitives[pb].bounding_radius,
+                                                        im.primitives[pa].bounding_radius, 0.0, 0.0);
       bound = std::min(bound, spheres > near ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
     }
   }
@@ -823,7 +813,7 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   double m = kInf;
   for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
     d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
-    m = std::min(m, fclSignedDistance(d.primitives[p], d.obstacles[obstacle]));
+    m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[obstacle]));
   }
   return m;
 }
@@ -839,14 +829,9 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
       const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
-      double centre = 0.0;
-      switch (k.type) {
-        case ShapeType::Box: centre = BoxKey::centreDistance(k, BoxKey::key(k, p)); break;
-        case ShapeType::Sphere: centre = SphereKey::centreDistance(k, SphereKey::key(k, p)); break;
-        case ShapeType::Cylinder: centre = CylinderKey::centreDistance(k, CylinderKey::key(k, p)); break;
-        case ShapeType::Capsule: centre = CapsuleKey::centreDistance(k, CapsuleKey::key(k, p)); break;
-      }
-      out[s * n_obs + o] = centre - im.slot_bound_radius[s];
+      out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
+        return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, im.slot_bound_radius[s], k.a, k.b, k.c);
+      });
     }
   }
 }
