@@ -7,13 +7,10 @@
 
 namespace safeplan::sim {
 
-Measurement::Measurement(const Scenario& scenario, DistanceModel model) : scenario_(scenario), model_(model) {
-  std::vector<Obstacle> at_origin = scenario.allObstacles();
-  for (Obstacle& o : at_origin) o.root_T_obstacle = Eigen::Isometry3d::Identity();
-  DistanceEngineOptions options;
-  options.reference = scenario.reference;
-  engine_ = std::make_unique<DistanceEngine>(*scenario.scene.robot, *scenario.scene.group, std::move(at_origin),
-                                             scenario.scene.self_collision_exemptions, options);
+Measurement::Measurement(const Scenario& scenario, DistanceModel model)
+    : scenario_(scenario), model_(model), engine_(checkedEngine(scenario)) {
+  for (const Obstacle& o : engine_->obstacles()) scenario_poses_.push_back(o.root_T_obstacle);
+  poses_ = scenario_poses_;
   ws_ = engine_->makeWorkspace();
   const auto& links = scenario.scene.robot->links();
   for (const int l : engine_->linkSlots()) {
@@ -29,19 +26,25 @@ Measurement::Measurement(const Scenario& scenario, DistanceModel model) : scenar
   for (const Obstacle& o : engine_->obstacles()) obstacle_radius_.push_back(o.shape.boundingRadius());
 }
 
-Measurement::~Measurement() = default;
+Measurement::~Measurement() { engine_->setObstaclePoses(scenario_poses_); }
+
+void Measurement::moveObstacles(const PhysicsWorld& world) const {
+  const auto& obstacles = world.obstacles();  // Scenario::allObstacles() order, as the engine's
+  for (std::size_t o = 0; o < obstacles.size(); ++o) poses_[o] = obstacles[o].root_T_obstacle;
+  engine_->setObstaclePoses(poses_);
+}
 
 const std::vector<int>& Measurement::linkSlots() const { return engine_->linkSlots(); }
 
 double Measurement::pair(const PhysicsWorld& world, std::size_t slot, std::size_t obstacle) const {
   const Eigen::Isometry3d& root_T_link = world.linkPoses()[static_cast<std::size_t>(engine_->linkSlots()[slot])];
-  const Eigen::Isometry3d& root_T_obstacle = world.obstacles()[obstacle].root_T_obstacle;
-  return engine_->pairDistanceAt(root_T_obstacle.inverse() * root_T_link, slot, obstacle, model_, *ws_);
+  return engine_->pairDistanceAt(root_T_link, slot, obstacle, model_, *ws_);  // after moveObstacles()
 }
 
 std::vector<double> Measurement::allPairDistances(const PhysicsWorld& world) const {
   const std::size_t n_obs = engine_->obstacles().size();
   std::vector<double> out(engine_->linkSlots().size() * n_obs);
+  moveObstacles(world);
   for (std::size_t s = 0; s < engine_->linkSlots().size(); ++s) {
     for (std::size_t o = 0; o < n_obs; ++o) out[s * n_obs + o] = pair(world, s, o);
   }
@@ -52,6 +55,7 @@ void Measurement::measure(const PhysicsWorld& world, StepMeasurement& out) const
   const auto& obstacles = world.obstacles();
   const std::size_t n_obs = obstacles.size();
   const auto& slots = engine_->linkSlots();
+  moveObstacles(world);
   // The spheres model may come out smaller than the exact distance by its tolerance.
   const double slack = model_ == DistanceModel::Spheres ? engine_->sphereTolerance() : 0.0;
   order_.clear();

@@ -4,12 +4,13 @@
 // and weighted (paper §4.2), and each person's awareness deviation from their current gaze
 // (paper §4.3).
 //
-// Distance source: the project's distance engine (distance_engine.hpp), Exact (FCL) by
-// default, at the links' simulated poses and the obstacles' current poses (balloons swing,
-// people walk). The engine is immutable with obstacles where it was built, so it is built with
-// every obstacle at the origin and asked about the link in the obstacle's frame,
-// obstacle_T_link = root_T_obstacle^-1 root_T_link: one engine serves any pose of either.
-// Bullet's closest points are not used for measuring (physics_world.hpp says why).
+// Distance source: the scenario's own distance engine (Scenario::engine, the one its loading
+// checks and the planner used), Exact (FCL) by default, at the links' simulated poses and
+// the obstacles' current poses (balloons swing, people walk): each measurement moves the
+// engine's obstacles there (DistanceEngine::setObstaclePoses), and the Measurement puts them
+// back where the scenario has them when it ends. So no planning of the same scenario may run
+// while a simulation of it does. Bullet's closest points are not used for measuring
+// (physics_world.hpp says why).
 #include <array>
 #include <limits>
 #include <memory>
@@ -41,9 +42,11 @@ struct StepMeasurement {
 
 class Measurement {
  public:
-  /// `scenario` must outlive this.
+  /// `scenario` must outlive this; its engine must match it (checkedEngine()).
   explicit Measurement(const Scenario& scenario, DistanceModel model = DistanceModel::Exact);
-  ~Measurement();
+  ~Measurement();  ///< the engine's obstacles back at the scenario's poses
+  Measurement(const Measurement&) = delete;
+  Measurement& operator=(const Measurement&) = delete;
 
   DistanceModel model() const { return model_; }
   /// The measured links: those that move with the group and have collision geometry.
@@ -56,10 +59,14 @@ class Measurement {
   std::vector<double> allPairDistances(const PhysicsWorld& world) const;
 
  private:
+  // The engine's obstacles to the world's current poses (no allocation once sized).
+  void moveObstacles(const PhysicsWorld& world) const;
   double pair(const PhysicsWorld& world, std::size_t slot, std::size_t obstacle) const;
   const Scenario& scenario_;
   DistanceModel model_;
-  std::unique_ptr<DistanceEngine> engine_;  // obstacles at the origin of their own frames
+  std::shared_ptr<DistanceEngine> engine_;       // the scenario's
+  std::vector<Eigen::Isometry3d> scenario_poses_;  // where the scenario has the obstacles
+  mutable std::vector<Eigen::Isometry3d> poses_;   // scratch: the world's current poses
   std::unique_ptr<DistanceWorkspace> ws_;
   std::vector<Eigen::Vector3d> slot_centre_;  // enclosing sphere of each slot, link frame
   std::vector<double> slot_radius_;
