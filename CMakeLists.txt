@@ -24,7 +24,7 @@ target_compile_options(safeplan_warnings INTERFACE -Wall -Wextra -Wpedantic
 # translation units built with and without it would break its ABI.
 # AVX-512 stays off here: GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512
 # packet code, and Eigen's alignment would change with it. The one loop that gains from it
-# (planner/src/sphere_lanes_avx512.cpp, no Eigen) is built for AVX-512 on its own and
+# (planner/collision/lanes/sphere_lanes_avx512.cpp, no Eigen) is built for AVX-512 on its own and
 # chosen at run time.
 if(SAFEPLAN_NATIVE)
   add_compile_options(-march=native -mno-avx512f)

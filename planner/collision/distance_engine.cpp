@@ -701,7 +701,7 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   std::size_t at = 0;
   while (at < n_pairs && !(pd[at] < kInf && pd[at] == best)) ++at;  // n_pairs: no finite pair
   report.min_distance = best;
-  report.closest_link_slot = at < n_pairs ? static_cast<int>(at / n_obs) : -1;
+  report.closest_link_slot = LinkSlot{at < n_pairs ? static_cast<int>(at / n_obs) : -1};
   report.closest_obstacle = at < n_pairs ? static_cast<int>(at % n_obs) : -1;
   report.in_collision = report.min_distance <= 0.0;
 }

@@ -123,9 +123,7 @@ json pathCostJson(const PathCost& c, const DistanceEngine& engine) {
   const ClearanceResult& r = limiting->clearance;
   out["clearance"] = finiteOrNull(r.clearance);
   out["weight"] = r.weight;
-  out["link"] = r.link_slot >= 0 ? json(engine.model().links()[static_cast<std::size_t>(
-                                       engine.linkSlots()[static_cast<std::size_t>(r.link_slot)])].name)
-                                 : json(nullptr);
+  out["link"] = r.link_slot.valid() ? json(engine.linkName(r.link_slot)) : json(nullptr);
   out["obstacle"] = r.obstacle >= 0 ? json(engine.obstacles()[static_cast<std::size_t>(r.obstacle)].name) : json(nullptr);
   return out;
 }

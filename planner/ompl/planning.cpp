@@ -69,10 +69,9 @@ std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q)
   DistanceReport r;
   engine.evaluate(q.data(), distance_model, *dws, r);
   if (r.in_collision) {
-    const auto slot = static_cast<std::size_t>(r.closest_link_slot);
     const auto obstacle = static_cast<std::size_t>(r.closest_obstacle);
-    const double exact = engine.pairDistance(q.data(), slot, obstacle, DistanceModel::Exact, *dws);
-    std::string what = "link '" + links[static_cast<std::size_t>(engine.linkSlots()[slot])].name + "' touches '" +
+    const double exact = engine.pairDistance(q.data(), r.closest_link_slot.index(), obstacle, DistanceModel::Exact, *dws);
+    std::string what = "link '" + engine.linkName(r.closest_link_slot) + "' touches '" +
                        engine.obstacles()[obstacle].name + "' in the planner's " + distanceModelName(distance_model) +
                        " model";
     if (distance_model == DistanceModel::Spheres) {

@@ -136,7 +136,7 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
     result.collision = true;
     result.clearance = result.weighted_clearance = 0.0;
-    result.link_slot = static_cast<int>(slot);
+    result.link_slot = LinkSlot{static_cast<int>(slot)};
     result.obstacle = static_cast<int>(obstacle);
     result.weight = engine_.obstacles()[obstacle].weight;
     return result;
@@ -189,7 +189,7 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   result.clearance = top.delta;
   result.weight = top.weight;
   result.weighted_clearance = top.delta * top.weight;
-  result.link_slot = top.slot;
+  result.link_slot = LinkSlot{top.slot};
   result.obstacle = top.obstacle;
   return result;
 }

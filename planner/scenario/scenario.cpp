@@ -113,7 +113,7 @@ std::string contactAt(const DistanceEngine& engine, const Eigen::VectorXd& q) {
   engine.evaluate(q.data(), DistanceModel::Exact, *ws, r);
   const auto& links = engine.model().links();
   if (r.in_collision) {
-    return "link '" + links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(r.closest_link_slot)])].name +
+    return "link '" + engine.linkName(r.closest_link_slot) +
            "' is in collision with '" + engine.obstacles()[static_cast<std::size_t>(r.closest_obstacle)].name + "'";
   }
   if (r.self_collision) {

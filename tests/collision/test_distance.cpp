@@ -244,7 +244,7 @@ TEST(DistanceEngine, NoObstacleMeansInfiniteClearance) {
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
   engine.evaluate(q.data(), DistanceModel::Spheres, *ws, r);
   EXPECT_TRUE(std::isinf(r.min_distance));
-  EXPECT_EQ(r.closest_link_slot, -1);
+  EXPECT_FALSE(r.closest_link_slot.valid());
   EXPECT_FALSE(r.in_collision);
 }
 

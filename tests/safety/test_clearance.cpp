@@ -228,7 +228,7 @@ TEST(SegmentClearance, NoObstacleAndEndStateCollisions) {
     const auto r = clearance.evaluate(qa.data(), qb.data(), *clearance.makeWorkspace());
     EXPECT_FALSE(r.collision);
     EXPECT_TRUE(std::isinf(r.clearance));
-    EXPECT_EQ(r.link_slot, -1);
+    EXPECT_FALSE(r.link_slot.valid());
   }
   {
     GroupKinematics fk(b.model, b.group);

@@ -47,7 +47,6 @@ Runner addClearance(CLI::App& app) {
     const Eigen::VectorXd qa = groupConfiguration(group, qa_all), qb = groupConfiguration(group, qb_all);
     const ClearanceResult r = clearance.evaluate(qa.data(), qb.data(), *ws);
     const bool self_free = clearance.selfCollisionFree(qa.data(), qb.data(), *ws);
-    const auto& links = robot.links();
     json out = {{"model", distanceModelName(model)},
                 {"epsilon", a->epsilon},
                 {"collision", r.collision || !self_free},
@@ -56,9 +55,7 @@ Runner addClearance(CLI::App& app) {
                 {"clearance", finiteOrNull(r.clearance)},
                 {"weighted_clearance", finiteOrNull(r.weighted_clearance)},
                 {"weight", r.weight},
-                {"link", r.link_slot >= 0
-                             ? json(links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(r.link_slot)])].name)
-                             : json(nullptr)},
+                {"link", r.link_slot.valid() ? json(engine.linkName(r.link_slot)) : json(nullptr)},
                 {"obstacle", r.obstacle >= 0 ? json(engine.obstacles()[static_cast<std::size_t>(r.obstacle)].name) : json(nullptr)},
                 {"evaluations", r.evaluations}};
     std::cout << out.dump(2) << "\n";

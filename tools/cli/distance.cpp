@@ -34,19 +34,18 @@ Runner addDistance(CLI::App& app) {
     engine.evaluate(q.data(), model, *ws, report);
 
     const auto& links = robot.links();
-    auto linkName = [&](int slot) { return links[static_cast<std::size_t>(engine.linkSlots()[static_cast<std::size_t>(slot)])].name; };
     json pairs = json::array();
     for (std::size_t s = 0; s < engine.linkSlots().size(); ++s) {
       for (std::size_t o = 0; o < engine.obstacles().size(); ++o) {
-        pairs.push_back({{"link", linkName(static_cast<int>(s))},
+        pairs.push_back({{"link", engine.linkName(LinkSlot{static_cast<int>(s)})},
                          {"obstacle", engine.obstacles()[o].name},
                          {"distance", report.distance(s, o)},
                          {"in_collision", report.distance(s, o) <= 0.0}});
       }
     }
     json closest = nullptr;
-    if (report.closest_link_slot >= 0) {
-      closest = {{"link", linkName(report.closest_link_slot)},
+    if (report.closest_link_slot.valid()) {
+      closest = {{"link", engine.linkName(report.closest_link_slot)},
                  {"obstacle", engine.obstacles()[static_cast<std::size_t>(report.closest_obstacle)].name}};
     }
     json out = {{"model", distanceModelName(model)}, {"min_distance", finiteOrNull(report.min_distance)},

@@ -41,13 +41,24 @@ struct DistanceEngineOptions {
   bool allow_avx512 = true;
 };
 
+/// A link slot: an index into DistanceEngine::linkSlots() (the links that move with the
+/// group and have collision geometry), which is not a URDF link index (RobotModel::links(), a
+/// plain int); DistanceEngine::linkOf() turns one into the other. A type of its own, so that
+/// neither can be read as the other.
+struct LinkSlot {
+  int value = -1;  ///< -1: no slot
+  constexpr bool valid() const { return value >= 0; }
+  constexpr std::size_t index() const { return static_cast<std::size_t>(value); }
+  constexpr bool operator==(const LinkSlot&) const = default;
+};
+
 /// Result of one query. Distances are signed: <= 0 means contact or penetration.
 struct DistanceReport {
   /// Distance of (link slot l, obstacle o) at pair_distance[l * obstacle_count + o].
   std::vector<double> pair_distance;
   std::size_t obstacle_count = 0;
   double min_distance = 0.0;   ///< +inf when there is no pair
-  int closest_link_slot = -1;  ///< -1 when there is no pair
+  LinkSlot closest_link_slot;  ///< not valid() when there is no pair
   int closest_obstacle = -1;
   bool in_collision = false;   ///< any link-obstacle pair at distance <= 0
   bool self_collision = false; ///< any checked self pair in contact (always decided exactly)
@@ -87,6 +98,10 @@ class DistanceEngine {
   void setObstaclePoses(const std::vector<Eigen::Isometry3d>& root_T_obstacle);
   /// Link slots: the links that move with the group and have collision geometry.
   const std::vector<int>& linkSlots() const { return link_slots_; }
+  /// The URDF link index of a slot (precondition: slot.valid() and within linkSlots()).
+  int linkOf(LinkSlot slot) const { return link_slots_[slot.index()]; }
+  /// The URDF name of a slot's link (same precondition).
+  const std::string& linkName(LinkSlot slot) const { return model_.links()[static_cast<std::size_t>(linkOf(slot))].name; }
   /// Checked self-collision pairs (link indices).
   const std::vector<std::pair<int, int>>& selfCollisionPairs() const { return self_pairs_; }
   /// Number of spheres of the Spheres model, over all link slots.

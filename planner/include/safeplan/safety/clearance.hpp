@@ -30,7 +30,7 @@ struct ClearanceResult {
   double clearance = 0.0;
   double weighted_clearance = 0.0;  ///< delta * wf, the value the cost uses (Eq. 4)
   double weight = 1.0;              ///< wf of the obstacle of that pair
-  int link_slot = -1;               ///< DistanceEngine::linkSlots() index, -1 without pair
+  LinkSlot link_slot;               ///< of the pair; not valid() without one
   int obstacle = -1;
   /// Pair distance evaluations (of the chosen model), end states included; the cheap
   /// enclosing-sphere bounds that rank the pairs first are not counted.
