@@ -26,6 +26,7 @@
 
 #include "safeplan/geometry/shapes.hpp"
 #include "safeplan/collision/sphere_cover.hpp"
+#include "safeplan/collision/simd.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
 
 namespace {
@@ -474,5 +475,50 @@ TEST(SphereDistance, KernelsMatchExactSignedDistance) {
     }
   }
 }
+
+// The same formulas on the vector types of the loops (simd.hpp: 4 doubles, 8 floats), lane
+// by lane against the scalar instantiation: the vector operations agree with the scalar ones.
+// Only where the build has AVX: without it GCC warns (-Wpsabi, which the tests keep as an
+// error) that 32-byte vectors would be passed with another ABI, a note the collision library
+// itself silences.
+#if defined(__AVX__)
+TEST(SphereDistance, VectorTypesAgreeWithTheScalarFormulas) {
+  namespace simd = safeplan::simd;
+  std::mt19937_64 rng(2025);
+  std::uniform_real_distribution<double> u(-0.6, 0.6), size(0.01, 0.5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double a = size(rng), b = size(rng), c = size(rng);
+    double x[8], y[8], z[8];
+    float xf[8], yf[8], zf[8];
+    for (int l = 0; l < 8; ++l) {
+      x[l] = u(rng), y[l] = u(rng), z[l] = u(rng);
+      xf[l] = static_cast<float>(x[l]), yf[l] = static_cast<float>(y[l]), zf[l] = static_cast<float>(z[l]);
+    }
+    const auto check = [&](auto depth, auto zero, const char* name) {
+      using Depth = decltype(depth);
+      using Zero = decltype(zero);
+      const simd::D4 ad = simd::splat<simd::D4>(a), bd = simd::splat<simd::D4>(b), cd = simd::splat<simd::D4>(c);
+      const simd::D4 vd = Depth::distance(Depth::key(simd::load<simd::D4>(x), simd::load<simd::D4>(y),
+                                                     simd::load<simd::D4>(z), ad, bd, cd),
+                                          ad, bd, cd);
+      const float af = static_cast<float>(a), bf = static_cast<float>(b), cf = static_cast<float>(c);
+      const simd::F8 a8 = simd::splat<simd::F8>(af), b8 = simd::splat<simd::F8>(bf), c8 = simd::splat<simd::F8>(cf);
+      const simd::F8 vf = Zero::distance(Zero::key(simd::load<simd::F8>(xf), simd::load<simd::F8>(yf),
+                                                   simd::load<simd::F8>(zf), a8, b8, c8),
+                                         a8, b8, c8);
+      for (int l = 0; l < 4; ++l) {
+        EXPECT_NEAR(vd[l], Depth::distance(Depth::key(x[l], y[l], z[l], a, b, c), a, b, c), 1e-15) << name;
+      }
+      for (int l = 0; l < 8; ++l) {
+        EXPECT_NEAR(vf[l], Zero::distance(Zero::key(xf[l], yf[l], zf[l], af, bf, cf), af, bf, cf), 1e-6) << name;
+      }
+    };
+    check(sd::Box<>{}, sd::Box<sd::Inside::Zero>{}, "box");
+    check(sd::Sphere<>{}, sd::Sphere<sd::Inside::Zero>{}, "sphere");
+    check(sd::Cylinder<>{}, sd::Cylinder<sd::Inside::Zero>{}, "cylinder");
+    check(sd::Capsule<>{}, sd::Capsule<sd::Inside::Zero>{}, "capsule");
+  }
+}
+#endif
 
 }  // namespace

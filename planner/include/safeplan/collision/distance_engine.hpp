@@ -85,6 +85,7 @@ class DistanceEngine {
   /// Precondition: not thread-safe; no query (with any workspace) may run concurrently.
   /// Throws std::invalid_argument, changing nothing, unless there is one pose per obstacle.
   void setObstaclePoses(const std::vector<Eigen::Isometry3d>& root_T_obstacle);
+
   /// Link slots: the links that move with the group and have collision geometry.
   const std::vector<int>& linkSlots() const { return link_slots_; }
   /// Checked self-collision pairs (link indices).
