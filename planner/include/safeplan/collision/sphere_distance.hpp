@@ -41,6 +41,17 @@ inline V signedRoot(V key) {
   return vselect(key >= V{}, root, -root);
 }
 
+/// The distance from a box's or a cylinder's key: with Inside::Zero the key is never
+/// negative and its root is the distance; with Inside::Depth, signedRoot().
+template <Inside I, class V>
+inline V keyRoot(V key) {
+  if constexpr (I == Inside::Zero) {
+    return simd::vsqrt(key);
+  } else {
+    return signedRoot(key);
+  }
+}
+
 /// Box with half extents (a, b, c). Key: the squared distance of the centre outside the box,
 /// minus the squared depth inside (Inside::Depth) or 0 (Inside::Zero).
 template <Inside I = Inside::Depth>
@@ -59,11 +70,7 @@ struct Box {
   }
   template <class V>
   static V distance(V key, V, V, V) {
-    if constexpr (I == Inside::Zero) {
-      return simd::vsqrt(key);
-    } else {
-      return signedRoot(key);
-    }
+    return keyRoot<I>(key);
   }
 };
 
@@ -99,11 +106,7 @@ struct Cylinder {
   }
   template <class V>
   static V distance(V key, V, V, V) {
-    if constexpr (I == Inside::Zero) {
-      return simd::vsqrt(key);
-    } else {
-      return signedRoot(key);
-    }
+    return keyRoot<I>(key);
   }
 };
 
