@@ -45,16 +45,17 @@ safeplan_test(ompl/test_planning_roots safeplan_ompl)
 
 safeplan_test(sim/test_time_parameterization safeplan_sim)
 safeplan_test(sim/test_sim_world safeplan_sim)
-safeplan_test(sim/test_sim safeplan_sim)
 
 safeplan_cli_test(cli/test_cli)
 safeplan_cli_test(cli/test_cli_plan)
 
-# Tests that render with OSMesa: LeakSanitizer is told to ignore what Mesa itself keeps
+# Tests that render with OSMesa (some of them through the simulation's frame recorder):
+# LeakSanitizer is told to ignore what Mesa itself keeps
 # allocated (support/lsan-mesa.supp says what); the suppression applies inside libOSMesa only.
 set(SAFEPLAN_TEST_PROPERTIES
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
 safeplan_cli_test(cli/test_sim_cli)
+safeplan_test(sim/test_sim safeplan_sim)  # records frames too
 safeplan_test(sim/test_render safeplan_sim PNG::PNG)
 unset(SAFEPLAN_TEST_PROPERTIES)
 
