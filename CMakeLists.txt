@@ -57,10 +57,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 find_package(PNG REQUIRED)
+# Batch results (batch/): Debian's libsqlite3.
+find_package(SQLite3 REQUIRED)
 
 add_subdirectory(planner)
 add_subdirectory(humans)
 add_subdirectory(sim)
+add_subdirectory(batch)
 add_subdirectory(tools)
 
 if(SAFEPLAN_BUILD_TESTS)

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   CLI::App app{"safeplan: safe motion planning for collaborative robots"};
   app.require_subcommand(1);
   const std::vector<Runner> runners = {addFk(app), addDistance(app), addClearance(app), addCost(app),
-                                       addAwarenessGrid(app), addPlan(app), addSimulate(app), addRender(app)};
+                                       addAwarenessGrid(app), addPlan(app), addSimulate(app), addRender(app),
+                                       addBatch(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

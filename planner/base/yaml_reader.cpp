@@ -121,4 +121,12 @@ Field loadFile(const std::string& path) {
   }
 }
 
+Field loadText(const std::string& text, const std::string& source) {
+  try {
+    return Field{YAML::Load(text), source, ""};
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
+  }
+}
+
 }  // namespace safeplan::yaml

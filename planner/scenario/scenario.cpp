@@ -211,8 +211,9 @@ const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario) {
   return scenario.engine;
 }
 
-Scenario loadScenario(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+namespace {
+
+Scenario readScenario(const yaml::Field& root, const std::string& path) {
   root.requireMap({"robot", "start", "goal", "obstacles", "floor_z", "humans", "awareness", "planner", "simulation"});
   Scenario sc;
   sc.scene.source = path;
@@ -332,6 +333,14 @@ Scenario loadScenario(const std::string& path) {
     // which also reports a pose that no valid configuration reaches.
   }
   return sc;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) { return readScenario(yaml::loadFile(path), path); }
+
+Scenario parseScenario(const std::string& text, const std::string& source) {
+  return readScenario(yaml::loadText(text, source), source);
 }
 
 World loadWorld(const std::string& path) {

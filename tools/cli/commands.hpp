@@ -16,5 +16,6 @@ Runner addAwarenessGrid(CLI::App& app);
 Runner addSimulate(CLI::App& app);
 Runner addRender(CLI::App& app);
 Runner addPlan(CLI::App& app);
+Runner addBatch(CLI::App& app);
 
 }  // namespace safeplan::cli

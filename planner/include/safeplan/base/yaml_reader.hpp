@@ -46,5 +46,7 @@ struct Field {
 
 /// Parses a YAML file; malformed YAML fails with the parser's line.
 Field loadFile(const std::string& path);
+/// Parses YAML text; `source` names it in errors (and is the Field's source).
+Field loadText(const std::string& text, const std::string& source);
 
 }  // namespace safeplan::yaml

@@ -127,6 +127,9 @@ struct Scenario {
 };
 
 Scenario loadScenario(const std::string& path);
+/// The same from the text of a scenario file (a batch's varied scenario, issue 11): errors
+/// name `source`, and relative paths in it (robot.urdf) are taken from source's folder.
+Scenario parseScenario(const std::string& text, const std::string& source);
 
 /// (Re)builds scenario.engine from its current objects, people and reference configuration.
 void rebuildEngine(Scenario& scenario);
