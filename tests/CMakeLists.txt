@@ -62,3 +62,11 @@ unset(SAFEPLAN_TEST_PROPERTIES)
 # The layering itself: no include runs up a layer, no include cycle (tools/check-layers).
 add_test(NAME Layers.IncludesRunDownwardOnly
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check-layers ${PROJECT_SOURCE_DIR})
+
+# The batch layer (issue 11): batch files and variations, and the batch command end to end
+# (results.db read with SQLite, results.log with OMPL's parser from ../shared/reference).
+safeplan_test(batch/test_batch_file safeplan_batch)
+set(SAFEPLAN_TEST_PROPERTIES
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
+safeplan_cli_test(batch/test_batch_cli SQLite::SQLite3)  # the smoke batch renders frames
+unset(SAFEPLAN_TEST_PROPERTIES)
