@@ -88,7 +88,8 @@ std::vector<YAML::Node> sequence(const YAML::Node& root, std::initializer_list<c
 }
 
 Configuration readConfiguration(const yaml::Field& f) {
-  f.requireMap({"name", "planner", "alpha", "disable", "range", "threads", "target_clearance", "target_awareness"});
+  f.requireMap({"name", "planner", "alpha", "disable", "range", "threads", "target_clearance", "target_awareness",
+                "simulate"});
   Configuration c;
   c.name = f.at("name").asString();
   if (c.name.empty() || c.name.find_first_of(" @;|\n\t") != std::string::npos) {
@@ -132,6 +133,7 @@ Configuration readConfiguration(const yaml::Field& f) {
   if (f.has("threads")) c.threads = static_cast<int>(readCount(f.at("threads"), 1, 256, "threads"));
   if (f.has("target_clearance")) c.target_clearance = f.at("target_clearance").asDouble();
   if (f.has("target_awareness")) c.target_awareness = f.at("target_awareness").asDouble();
+  if (f.has("simulate")) c.simulate = f.at("simulate").asBool();
   return c;
 }
 
@@ -251,6 +253,7 @@ nlohmann::json BatchSpec::resolved() const {
     cj["range"] = c.range ? json(*c.range) : json(nullptr);
     cj["target_clearance"] = c.target_clearance ? json(*c.target_clearance) : json(nullptr);
     cj["target_awareness"] = c.target_awareness ? json(*c.target_awareness) : json(nullptr);
+    cj["simulate"] = c.simulate.value_or(simulate);
     j["configurations"].push_back(cj);
   }
   j["vary"] = json::array();
@@ -337,6 +340,7 @@ BatchSpec batchFromResolved(const nlohmann::json& j, const std::string& source) 
       x.range = optionalFromJson<double>(c.at("range"));
       x.target_clearance = optionalFromJson<double>(c.at("target_clearance"));
       x.target_awareness = optionalFromJson<double>(c.at("target_awareness"));
+      x.simulate = c.at("simulate").get<bool>();
       b.configurations.push_back(x);
     }
     for (const auto& v : j.at("vary")) {
@@ -425,7 +429,6 @@ BatchSpec loadBatchFile(const std::string& path) {
       fr.width = w;
       fr.height = h;
     }
-    if (!b.simulate && !fr.samples.empty()) f.fail("frames need simulate: true");
     b.frames = fr;
   }
   if (root.has("reference")) {
@@ -447,6 +450,11 @@ BatchSpec loadBatchFile(const std::string& path) {
       if (other.name == c.name) configs.at(i).at("name").fail("duplicate configuration name '" + c.name + "'");
     }
     b.configurations.push_back(std::move(c));
+  }
+  if (b.frames && !b.frames->samples.empty()) {
+    bool any = false;
+    for (const Configuration& c : b.configurations) any = any || c.simulate.value_or(b.simulate);
+    if (!any) root.at("frames").fail("frames need simulate: true (for the batch or a configuration)");
   }
   if (root.has("vary")) {
     const yaml::Field v = root.at("vary");

@@ -14,6 +14,7 @@
 #include "safeplan/geometry/obstacle.hpp"
 #include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/ompl/planning.hpp"
+#include "safeplan/safety/cost.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
 #include "safeplan/sim/sim_report.hpp"
@@ -82,14 +83,27 @@ PlanRequest planRequest(const BatchSpec& batch, const Configuration& c, const Ru
   return q;
 }
 
-json progressRow(const PlanSample& s) {
+// The g-score of Eq. 2 of a cost against the batch's one fixed reference (Fig. 13's F):
+// layer 1, so it increases with the clearance and decreases with the deviation (scalarKey,
+// cost.hpp), with the run's own weights. Unset without a reference.
+std::optional<double> gScore(const Cost& c, const BatchSpec& batch, const PlanSettings& s) {
+  if (!batch.reference || c.empty()) return std::nullopt;
+  CostWeights w;
+  w.alpha_clearance = s.alpha_clearance;
+  w.alpha_awareness = s.alpha_awareness;
+  return scalarKey(c, Cost::of((*batch.reference)[0], (*batch.reference)[1]), w);
+}
+
+json optionalJson(const std::optional<double>& v) { return v ? finiteOrNull(*v) : json(nullptr); }
+
+json progressRow(const PlanSample& s, const BatchSpec& batch, const PlanSettings& settings) {
   json row = {{"time", s.time}, {"solved", s.solved}};
   if (s.solved) row["ompl cost"] = finiteOrNull(s.ompl_cost);
   if (s.birrt) {
     const omplx::ProgressSample& p = *s.birrt;
     if (p.solved) {
-      row["best cost"] = finiteOrNull(p.g_score);
-      row["g score"] = finiteOrNull(p.g_score);
+      row["best cost"] = optionalJson(gScore(p.best, batch, settings));
+      row["g score"] = row["best cost"];
       row["best weighted clearance"] = finiteOrNull(p.best.clearance.layer1);
       row["best awareness"] = finiteOrNull(p.best.awareness.layer1);
       row["best weighted clearance layer2"] = finiteOrNull(p.best.clearance.layer2);
@@ -107,7 +121,8 @@ json progressRow(const PlanSample& s) {
   return row;
 }
 
-void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const std::string& label) {
+void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const std::string& label,
+                const BatchSpec& batch) {
   json& p = r["properties"];
   const json plan = planJson(o, scenario, label);
   p["time"] = o.planning_time;
@@ -127,9 +142,10 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
     p["awareness"] = cost.at("awareness");
     p["weighted clearance layer2"] = cost.at("weighted_clearance_layer2");
     p["awareness layer2"] = cost.at("awareness_layer2");
+    p["g score"] = optionalJson(gScore(o.cost.total, batch, o.settings));
     r["path"] = plan.at("path");
   }
-  for (const PlanSample& s : o.timeline) r["progress"].push_back(progressRow(s));
+  for (const PlanSample& s : o.timeline) r["progress"].push_back(progressRow(s, batch, o.settings));
   r["plan"] = plan;
   r["outcome"]["solved"] = o.solved;
   r["outcome"]["path"] = plan.at("path");
@@ -221,13 +237,13 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
     r["properties"]["memory"] = peakMemoryMb();
     return r;
   }
-  recordPlan(r, *outcome, *scenario, label);
+  recordPlan(r, *outcome, *scenario, label, batch);
   if (replay) writePlanFile((std::filesystem::path(replay->dir) / "PLAN.json").string(), *outcome, *scenario, label, "--out");
   setStatus(r, outcome->solved ? "solved" : "unsolved", outcome->solved ? RunStatus::ExactSolution : RunStatus::Timeout,
             "");
   r["outcome"]["status"] = r["status"];
 
-  if (batch.simulate && outcome->solved) {
+  if (c.simulate.value_or(batch.simulate) && outcome->solved) {
     const auto ts = Clock::now();
     const PlanPath path{label, outcome->path};
     sim::Simulation simulation(*scenario, path);

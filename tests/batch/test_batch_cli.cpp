@@ -267,6 +267,7 @@ TEST(BatchCli, BadBatchFilesExitWith2NamingTheFileLineAndField) {
   bad("  - {human: nobody, heading: {uniform: [0, 1]}}\n", "vary[1].human", "no person named 'nobody'");
   bad("  - {obstacle: balloon_near, position: {uniform: [[0, 0, 0], [1, 1, 1]]}}\n", "position", "balloon on a rod");
   bad("frames: {runs: [4]}\nsimulate: true\n", "frames.runs[0]", "expected a sample number k from 1 to 1");
+  bad("frames: {runs: [1]}\n", "frames", "frames need simulate: true");
   {
     const std::string path = dir / "planner.yaml";
     std::ofstream(path) << "name: p\nscenarios: [" << balloonsPath() << "]\nruns: 1\nbudget: {iterations: 10}\n"

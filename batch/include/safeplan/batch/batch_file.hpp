@@ -25,6 +25,7 @@ struct Configuration {
   std::optional<double> range;                 ///< [rad]
   std::optional<int> threads;                  ///< overrides the batch's threads
   std::optional<double> target_clearance, target_awareness;
+  std::optional<bool> simulate;                ///< overrides the batch's simulate
 };
 
 /// A uniform draw over a box [lo, hi] (scalars: size 1), either the value itself or an

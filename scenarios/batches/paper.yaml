@@ -1,0 +1,36 @@
+# The paper's validation in simulation (§6.3) as a batch (issue 11): 200 planning tasks of
+# Baxter's right arm between the two balloons with two people in the workspace (Fig. 11),
+# each plan executed in the physics harness.
+#   §6.3.1, Fig. 12: BiRRTStar with alpha_1 = (0.7, 0.3) and alpha_2 = (0.3, 0.7) against
+#                    OMPL's RRT* minimising path length.
+#   §6.3.2, Figs. 13-16: alpha_1 with every feature on, all off, and each feature off in
+#                    turn, with C-Forest over the machine's threads (the paper used 4; this
+#                    machine has 2 cores), every plan 1 s.
+#   Fig. 17: the rate of valid solutions over time for a single thread, anytime on and off.
+#   Simulated: the configurations the simulation figures compare (alpha_1, alpha_2, RRT*,
+#   all off); the others serve the planning figures only (and would add 0.6 s each).
+# The g-score of every run and sample is taken against one fixed reference cost (Fig. 13's
+# F): about the all-off median on this scenario.
+name: paper-6.3
+scenarios: [../balloons.yaml]
+runs: 200
+seed: 1
+budget: {time: 1.0}
+threads: 2
+simulate: true
+frames: {runs: [1], fps: 10, size: 320x240}
+reference: [0.085, 0.58]
+configurations:
+  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
+  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}
+  - {name: rrtstar, planner: rrtstar}
+  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all}
+  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection], simulate: false}
+  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation], simulate: false}
+  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing], simulate: false}
+  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], simulate: false}
+  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2], simulate: false}
+  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest], simulate: false}
+  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning], simulate: false}
+  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1, simulate: false}
+  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1, simulate: false}
