@@ -1,0 +1,243 @@
+"""Reads a batch's results.db (batch/README.md) into plain Python and numpy structures.
+
+Only the database is read. Every problem with the input is a BadInput naming the file and
+what was expected; the command prints it as one line and exits 2.
+"""
+import json
+import math
+import os
+import re
+import sqlite3
+
+import numpy as np
+
+# The planner features of BiRRTStar (README, issue 4); `disable: all` resolves to all seven.
+FEATURES = ["rejection", "fast_estimation", "local_biasing", "anytime", "layer2", "cforest", "pruning"]
+
+# Tables and columns the report cannot do without (the rest are optional: figures that need
+# them are skipped and the report says so).
+REQUIRED = {
+    "experiments": ["id"],
+    "plannerConfigs": ["id", "name"],
+    "runs": ["id", "plannerid", "solved", "first_solution_time", "weighted_clearance", "awareness"],
+    "progress": ["runid", "time"],
+    "safeplan_batch": ["key", "value"],
+    "safeplan_runs": ["run", "configuration", "status", "reason", "sample", "scenario"],
+}
+
+
+class BadInput(Exception):
+    pass
+
+
+def column_key(name):
+    """OMPL's parser names a column after the log's property with spaces as '_'; compare
+    names case-insensitively with every other non-alphanumeric character as '_' too."""
+    return re.sub(r"[^0-9a-z]+", "_", name.strip().lower()).strip("_")
+
+
+def _finite(v):
+    if v is None:
+        return None
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return None
+    return f if math.isfinite(f) else None
+
+
+class Batch:
+    """Everything the figures and the report use, read once."""
+
+    def __init__(self, directory):
+        self.dir = directory
+        self.path = os.path.join(directory, "results.db")
+        if not os.path.isdir(directory):
+            raise BadInput(f"{directory}: no such directory (expected a batch folder holding results.db)")
+        if not os.path.isfile(self.path):
+            raise BadInput(f"{self.path}: no such file (expected the results database `safeplan batch` writes)")
+        with open(self.path, "rb") as f:
+            head = f.read(16)
+        if head != b"SQLite format 3\x00":
+            raise BadInput(f"{self.path}: not an SQLite database (expected the results database of `safeplan batch`)")
+        try:
+            con = sqlite3.connect(f"file:{os.path.abspath(self.path)}?mode=ro", uri=True)
+            try:
+                self._read(con)
+            finally:
+                con.close()
+        except sqlite3.Error as e:
+            raise BadInput(f"{self.path}: unreadable results database ({e})")
+
+    # -- reading ------------------------------------------------------------------------
+    def _columns(self, con, table):
+        return [r[1] for r in con.execute(f'PRAGMA table_info("{table}")')]
+
+    def _read(self, con):
+        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        missing = [t for t in REQUIRED if t not in tables]
+        if missing:
+            raise BadInput(f"{self.path}: not a safeplan batch results database (missing table"
+                           f"{'s' if len(missing) > 1 else ''} {', '.join(missing)}; expected the schema of batch/README.md)")
+        self.columns = {}
+        for t in list(REQUIRED) + [t for t in ("safeplan_profile", "safeplan_contacts", "safeplan_path", "enums") if t in tables]:
+            cols = self._columns(con, t)
+            self.columns[t] = {column_key(c): c for c in cols}
+            need = [c for c in REQUIRED.get(t, []) if column_key(c) not in self.columns[t]]
+            if need:
+                raise BadInput(f"{self.path}: table {t} lacks column{'s' if len(need) > 1 else ''} {', '.join(need)} "
+                               f"(expected the schema of batch/README.md)")
+        self.has_profile = "safeplan_profile" in tables and all(
+            k in self.columns["safeplan_profile"] for k in ("run", "s", "weighted_clearance", "awareness"))
+
+        self.meta = {k: v for k, v in con.execute("SELECT key, value FROM safeplan_batch")}
+        if "resolved" not in self.meta:
+            raise BadInput(f"{self.path}: safeplan_batch has no `resolved` row (expected the resolved batch as JSON)")
+        try:
+            self.resolved = json.loads(self.meta["resolved"])
+        except (TypeError, ValueError) as e:
+            raise BadInput(f"{self.path}: safeplan_batch `resolved` is not JSON ({e})")
+        if not isinstance(self.resolved, dict):
+            raise BadInput(f"{self.path}: safeplan_batch `resolved` is not a JSON object")
+        exp = con.execute("SELECT * FROM experiments ORDER BY id LIMIT 1")
+        names = [d[0] for d in exp.description]
+        row = exp.fetchone()
+        self.experiment = dict(zip(names, row)) if row else {}
+
+        self._read_configurations(con)
+        self._read_runs(con)
+        self._read_progress(con)
+        self._read_profile(con)
+
+    def _read_configurations(self, con):
+        """Configurations in batch order: the resolved batch's list, completed from
+        plannerConfigs.settings (JSON) for any the resolved batch does not describe."""
+        confs = []
+        for c in self.resolved.get("configurations") or []:
+            if isinstance(c, dict) and "name" in c:
+                confs.append(dict(c))
+        known = {c["name"] for c in confs}
+        for name, settings in con.execute(f'SELECT name, {self.columns["plannerConfigs"].get("settings", "NULL")} '
+                                          f'FROM plannerConfigs ORDER BY id'):
+            base = name.split("@")[0]
+            if base in known:
+                continue
+            c = None
+            try:
+                c = json.loads(settings) if settings else None
+            except (TypeError, ValueError):
+                c = None
+            c = dict(c) if isinstance(c, dict) else {}
+            c["name"] = base
+            confs.append(c)
+            known.add(base)
+        batch_threads = self.resolved.get("threads")
+        for c in confs:
+            c["planner"] = str(c.get("planner", "birrtstar"))
+            a = c.get("alpha")
+            c["alpha"] = [float(a[0]), float(a[1])] if isinstance(a, (list, tuple)) and len(a) == 2 else None
+            d = c.get("disable") or []
+            if d == "all":
+                d = list(FEATURES)
+            if isinstance(d, str):
+                d = [d]
+            c["disable"] = sorted(str(x) for x in d)
+            if c.get("threads") is None:
+                c["threads"] = batch_threads
+        self.configurations = confs
+
+    def _read_runs(self, con):
+        rc = self.columns["runs"]
+        # safeplan_runs' own columns keep their names; a runs column of the same name is
+        # read as runs_NAME (runs.status is OMPL's enum, safeplan_runs.status the text).
+        own = ("run", "configuration", "scenario", "sample", "status", "reason")
+        sel = ", ".join(f'r."{c}" AS "{"runs_" + k if k in own else k}"' for k, c in rc.items() if k != "id")
+        q = (f'SELECT s.run, s.configuration, s.scenario, s.sample, s.status, s.reason, {sel} '
+             f'FROM safeplan_runs s LEFT JOIN runs r ON r."{rc["id"]}" = s.run ORDER BY s.run')
+        cur = con.execute(q)
+        names = [d[0] for d in cur.description]
+        self.runs = []
+        for row in cur:
+            r = dict(zip(names, row))
+            r["configuration"] = str(r["configuration"])
+            r["solved"] = bool(r["solved"]) if r.get("solved") is not None else r["status"] == "solved"
+            self.runs.append(r)
+        self.run_columns = set(rc)
+        names_known = {c["name"] for c in self.configurations}
+        for r in self.runs:
+            if r["configuration"] not in names_known:
+                self.configurations.append({"name": r["configuration"], "planner": "?", "alpha": None,
+                                            "disable": [], "threads": self.resolved.get("threads")})
+                names_known.add(r["configuration"])
+        self.by_config = {c["name"]: [r for r in self.runs if r["configuration"] == c["name"]] for c in self.configurations}
+
+    def _read_progress(self, con):
+        pc = self.columns["progress"]
+        keys = [k for k in pc if k not in ("runid",)]
+        cur = con.execute(f'SELECT "{pc["runid"]}", ' + ", ".join(f'"{pc[k]}"' for k in keys) +
+                          f' FROM progress ORDER BY "{pc["runid"]}", "{pc["time"]}"')
+        rows = {}
+        for row in cur:
+            rows.setdefault(row[0], []).append(row[1:])
+        self.progress_columns = set(keys)
+        self.progress = {}
+        for run, rs in rows.items():
+            cols = list(zip(*rs))
+            self.progress[run] = {k: np.array([_finite(v) if _finite(v) is not None else np.nan for v in col], dtype=float)
+                                  for k, col in zip(keys, cols)}
+
+    def _read_profile(self, con):
+        self.profile = {}
+        if not self.has_profile:
+            return
+        pc = self.columns["safeplan_profile"]
+        order = f'"{pc["i"]}"' if "i" in pc else f'"{pc["s"]}"'
+        cur = con.execute(f'SELECT "{pc["run"]}", "{pc["s"]}", "{pc["weighted_clearance"]}", "{pc["awareness"]}" '
+                          f'FROM safeplan_profile ORDER BY "{pc["run"]}", {order}')
+        rows = {}
+        for run, s, w, a in cur:
+            if _finite(s) is None or _finite(w) is None or _finite(a) is None:
+                continue
+            rows.setdefault(run, []).append((float(s), float(w), float(a)))
+        for run, rs in rows.items():
+            arr = np.array(rs, dtype=float)
+            self.profile[run] = {"s": arr[:, 0], "weighted_clearance": arr[:, 1], "awareness": arr[:, 2]}
+
+    # -- helpers -------------------------------------------------------------------------
+    def config(self, name):
+        for c in self.configurations:
+            if c["name"] == name:
+                return c
+        return None
+
+    def values(self, name, column, solved_only=True):
+        """The finite values of a run column for one configuration's runs."""
+        out = []
+        for r in self.by_config.get(name, []):
+            if solved_only and not r.get("solved"):
+                continue
+            v = _finite(r.get(column))
+            if v is not None:
+                out.append(v)
+        return np.array(out, dtype=float)
+
+    def budget(self):
+        b = self.resolved.get("budget") or {}
+        t = _finite(b.get("time")) if isinstance(b, dict) else None
+        it = b.get("iterations") if isinstance(b, dict) else None
+        if t is None:
+            t = _finite(self.experiment.get("timelimit"))
+        parts = []
+        if t:
+            parts.append(f"{t:g} s")
+        if it:
+            parts.append(f"{int(it)} iterations")
+        return (t or None), (" or ".join(parts) if parts else "budget unknown")
+
+    def horizon(self):
+        """The end of the common time grid: the time budget, else the last progress sample."""
+        t, _ = self.budget()
+        last = max((float(np.nanmax(p["time"])) for p in self.progress.values() if len(p["time"])), default=0.0)
+        if t:
+            return t
+        return last if last > 0 else 1.0
