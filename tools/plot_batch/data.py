@@ -52,6 +52,8 @@ class Batch:
     def __init__(self, directory):
         self.dir = directory
         self.path = os.path.join(directory, "results.db")
+        if os.path.exists(directory) and not os.path.isdir(directory):
+            raise BadInput(f"{directory}: not a directory (expected a batch folder holding results.db)")
         if not os.path.isdir(directory):
             raise BadInput(f"{directory}: no such directory (expected a batch folder holding results.db)")
         if not os.path.isfile(self.path):
