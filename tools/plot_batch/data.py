@@ -159,14 +159,23 @@ class Batch:
         cur = con.execute(q)
         names = [d[0] for d in cur.description]
         self.runs = []
+        numeric = [k for k in names if k not in ("configuration", "status", "reason")]
         for row in cur:
             r = dict(zip(names, row))
+            for k in numeric:  # a value that is not a finite number is NULL to the figures
+                v = r[k]
+                if not isinstance(v, int) or isinstance(v, bool):
+                    r[k] = _finite(v)
             r["configuration"] = str(r["configuration"])
+            r["status"] = str(r["status"])
             r["solved"] = bool(r["solved"]) if r.get("solved") is not None else r["status"] == "solved"
             self.runs.append(r)
         self.run_columns = set(rc)
         names_known = {c["name"] for c in self.configurations}
         for r in self.runs:
+            base = r["configuration"].split("@")[0]
+            if r["configuration"] not in names_known and base in names_known:
+                r["configuration"] = base  # NAME@SCENARIO, as plannerConfigs names it
             if r["configuration"] not in names_known:
                 self.configurations.append({"name": r["configuration"], "planner": "?", "alpha": None,
                                             "disable": [], "threads": self.resolved.get("threads")})

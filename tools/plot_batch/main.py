@@ -29,6 +29,17 @@ def main(argv):
     from . import figures, report
     from .roles import Roles
 
+    try:
+        return _report(batch, out, a.dir, Roles, figures, report)
+    except Exception as e:  # a bug here, or content the schema allows but nothing foresaw
+        if os.environ.get("PLOT_BATCH_TRACEBACK"):
+            raise
+        print(f"plot-batch: {batch.path}: internal error ({type(e).__name__}: {e}; "
+              f"PLOT_BATCH_TRACEBACK=1 shows where)", file=sys.stderr)
+        return 1
+
+
+def _report(batch, out, directory, Roles, figures, report):
     roles = Roles(batch)
     ctx = figures.Context(batch, roles, out)
     done = [f(ctx) for f in figures.ALL]
@@ -36,7 +47,7 @@ def main(argv):
         stale = os.path.join(out, figures.FILES[f.key])
         if f.skipped and os.path.exists(stale):
             os.unlink(stale)
-    blocks = report.blocks(ctx, done, a.dir)
+    blocks = report.blocks(ctx, done, directory)
     report.write_atomic(os.path.join(out, "report.md"), report.markdown(blocks))
     name = batch.meta.get("name") or "batch"
     report.write_atomic(os.path.join(out, "report.html"), report.html_page(blocks, out, f"Batch report: {name}"))
