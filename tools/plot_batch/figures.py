@@ -208,7 +208,7 @@ def fig12(ctx):
                                    (axes[1], "awareness", "rad", "mean awareness deviation")):
         for i, c in enumerate(confs):
             v = ctx.batch.values(c["name"], column)
-            m, lo, hi = stats.mean_ci(v, f"fig12/{c['name']}/{column}")
+            m, lo, hi = stats.mean_ci(v, f"mean/{c['name']}/{column}")
             ax.bar(i, m, color=ctx.colour[c["name"]], alpha=0.85)
             ax.errorbar(i, m, yerr=[[m - lo], [hi - m]], color="black", capsize=5, lw=1.2)
             finals.append((c["name"], what, m, lo, hi, unit))
@@ -479,7 +479,7 @@ def fig_sim(ctx):
         pos = [i for i, d in enumerate(data) if d.size]
         if col == "sim_contacts":
             for i in pos:
-                m, lo, hi = stats.mean_ci(data[i], f"sim/{confs[i]['name']}/{col}")
+                m, lo, hi = stats.mean_ci(data[i], f"mean/{confs[i]['name']}/{col}")
                 ax.bar(i, m, color=ctx.colour[confs[i]["name"]], alpha=0.85)
                 ax.errorbar(i, m, yerr=[[m - lo], [hi - m]], color="black", capsize=4)
             ax.set_ylabel("mean contacts per run")

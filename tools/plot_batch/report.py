@@ -140,9 +140,10 @@ def blocks(ctx, figures, argv_dir):
             v = _values(ctx, c, column, "rate" if over == "rate" else ("solved" if over == "solved" else "all"))
             if over in ("sim", "simrate") and v.size == 0:
                 continue
-            m, lo, hi = stats.mean_ci(v, f"table/{c['name']}/{column}")
-            med = float(np.median(v)) if v.size else np.nan
-            rows.append([c["name"], str(v.size), stats.fmt(med), stats.fmt(m), f"[{stats.fmt(lo)}, {stats.fmt(hi)}]"])
+            # The same label as the figures' means: the same interval in the table and the figure.
+            m, lo, hi = stats.mean_ci(v, f"mean/{c['name']}/{column}")
+            med = float(np.median(v)) if v.size and over not in ("rate", "simrate") else np.nan
+            rows.append([c["name"], str(v.size), stats.fmt(med, 6), stats.fmt(m, 6), f"[{stats.fmt(lo, 6)}, {stats.fmt(hi, 6)}]"])
         if not rows:
             continue
         out.append(("h", 3, label + (f" [{unit}]" if unit else "")))
