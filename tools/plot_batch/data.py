@@ -46,6 +46,45 @@ def _finite(v):
     return f if math.isfinite(f) else None
 
 
+def _pair(a):
+    if isinstance(a, (list, tuple)) and len(a) == 2:
+        try:
+            return [float(a[0]), float(a[1])]
+        except (TypeError, ValueError):
+            return None
+    return None
+
+
+def _settings(text):
+    """plannerConfigs.settings: JSON, or OMPL's `key = value` lines (each ending in `;`)."""
+    if not text:
+        return {}
+    try:
+        c = json.loads(text)
+        if isinstance(c, dict):
+            return dict(c)
+    except (TypeError, ValueError):
+        pass
+    c = {}
+    for line in re.split(r"\n;?|;", text):
+        if "=" in line:
+            k, v = (x.strip() for x in line.split("=", 1))
+            c[column_key(k)] = v
+    out = {}
+    if "planner" in c:
+        out["planner"] = c["planner"]
+    if c.get("disable") and c["disable"] != "none":
+        out["disable"] = [x.strip() for x in c["disable"].split(",") if x.strip()]
+    if "alpha" in c:
+        out["alpha"] = [x.strip() for x in c["alpha"].split(",")]
+    if "threads" in c:
+        try:
+            out["threads"] = int(c["threads"])
+        except ValueError:
+            pass
+    return out
+
+
 class Batch:
     """Everything the figures and the report use, read once."""
 
@@ -124,20 +163,20 @@ class Batch:
             base = name.split("@")[0]
             if base in known:
                 continue
-            c = None
-            try:
-                c = json.loads(settings) if settings else None
-            except (TypeError, ValueError):
-                c = None
-            c = dict(c) if isinstance(c, dict) else {}
+            c = _settings(settings)
             c["name"] = base
             confs.append(c)
             known.add(base)
         batch_threads = self.resolved.get("threads")
+        used = self._used_settings(con)
         for c in confs:
             c["planner"] = str(c.get("planner", "birrtstar"))
-            a = c.get("alpha")
-            c["alpha"] = [float(a[0]), float(a[1])] if isinstance(a, (list, tuple)) and len(a) == 2 else None
+            c["alpha"] = _pair(c.get("alpha"))
+            c["alpha_source"] = "batch file" if c["alpha"] else None
+            if c["alpha"] is None and _pair(used.get(c["name"], {}).get("alpha")):
+                # No alpha in the batch file: the scenario's, as the runs' PLAN.json says.
+                c["alpha"] = _pair(used[c["name"]]["alpha"])
+                c["alpha_source"] = "the scenario's (PLAN.json settings of its runs)"
             d = c.get("disable") or []
             if d == "all":
                 d = list(FEATURES)
@@ -145,8 +184,29 @@ class Batch:
                 d = [d]
             c["disable"] = sorted(str(x) for x in d)
             if c.get("threads") is None:
-                c["threads"] = batch_threads
+                c["threads"] = used.get(c["name"], {}).get("threads", batch_threads)
         self.configurations = confs
+
+    def _used_settings(self, con):
+        """Per configuration, the planner settings its first planned run used (PLAN.json's
+        `settings`: alpha, threads), from safeplan_runs.plan."""
+        if "plan" not in self.columns["safeplan_runs"]:
+            return {}
+        first = ('SELECT configuration, {} FROM safeplan_runs WHERE run IN (SELECT MIN(run) FROM safeplan_runs '
+                 'WHERE plan IS NOT NULL GROUP BY configuration)')
+        out = {}
+        try:  # SQLite's JSON functions, so that no path is read into Python
+            for name, alpha, threads in con.execute(first.format(
+                    "json_extract(plan, '$.settings.alpha'), json_extract(plan, '$.settings.threads')")):
+                out[str(name).split("@")[0]] = {"alpha": json.loads(alpha) if alpha else None, "threads": threads}
+        except (sqlite3.OperationalError, ValueError):
+            for name, plan in con.execute(first.format("plan")):
+                try:
+                    st = json.loads(plan).get("settings") or {}
+                except (ValueError, AttributeError):
+                    continue
+                out[str(name).split("@")[0]] = {"alpha": st.get("alpha"), "threads": st.get("threads")}
+        return out
 
     def _read_runs(self, con):
         rc = self.columns["runs"]
@@ -236,7 +296,8 @@ class Batch:
         b = self.resolved.get("budget") or {}
         t = _finite(b.get("time")) if isinstance(b, dict) else None
         it = b.get("iterations") if isinstance(b, dict) else None
-        if t is None:
+        if t is None and not b:
+            # No budget in the resolved batch: OMPL's time limit (for batches written by another tool).
             t = _finite(self.experiment.get("timelimit"))
         parts = []
         if t:
@@ -246,9 +307,11 @@ class Batch:
         return (t or None), (" or ".join(parts) if parts else "budget unknown")
 
     def horizon(self):
-        """The end of the common time grid: the time budget, else the last progress sample."""
+        """The end of the common time grid: the time budget, else (an iteration budget) the
+        last progress sample or planning time of any run."""
         t, _ = self.budget()
         last = max((float(np.nanmax(p["time"])) for p in self.progress.values() if len(p["time"])), default=0.0)
+        last = max([last] + [float(r["time"]) for r in self.runs if r.get("time") is not None])
         if t:
             return t
         return last if last > 0 else 1.0

@@ -478,10 +478,14 @@ def fig_sim(ctx):
         data = [b.values(c["name"], col, solved_only=False) for c in confs]
         pos = [i for i, d in enumerate(data) if d.size]
         if col == "sim_contacts":
+            top = 0.0
             for i in pos:
                 m, lo, hi = stats.mean_ci(data[i], f"mean/{confs[i]['name']}/{col}")
                 ax.bar(i, m, color=ctx.colour[confs[i]["name"]], alpha=0.85)
                 ax.errorbar(i, m, yerr=[[m - lo], [hi - m]], color="black", capsize=4)
+                ax.annotate(stats.fmt(m, 3), (i, hi), textcoords="offset points", xytext=(0, 3), ha="center", fontsize=7)
+                top = max(top, hi)
+            ax.set_ylim(0, max(1.0, 1.15 * top))  # no contact at all still reads as 0 on a scale
             ax.set_ylabel("mean contacts per run")
         elif pos:
             bp = ax.boxplot([data[i] for i in pos], positions=pos, widths=0.6, patch_artist=True, showfliers=True)

@@ -173,7 +173,10 @@ def blocks(ctx, figures, argv_dir):
                      f"times, and a mean over runs with a solution is drawn only where at least "
                      f"{100 * MIN_SOLVED:g} % of the configuration's runs (all of them, failed included) have one. Counters "
                      f"(states, rewire tests) count as 0 before a run's first progress row. Runs without progress rows "
-                     f"(failed) are in no timeline; the solved rate (Fig. 17) counts them as unsolved."))
+                     f"(failed) are in no timeline; the solved rate (Fig. 17) counts them as unsolved."
+                     + ("" if ctx.budget_s else
+                        " The budget is in iterations: the grid runs to the end of the slowest run (the last progress "
+                        "sample or planning time of any run), and a run that ended earlier holds its final values.")))
 
     out.append(("h", 2, "Figures"))
     for f in figures:
