@@ -62,3 +62,14 @@ unset(SAFEPLAN_TEST_PROPERTIES)
 # The layering itself: no include runs up a layer, no include cycle (tools/check-layers).
 add_test(NAME Layers.IncludesRunDownwardOnly
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check-layers ${PROJECT_SOURCE_DIR})
+
+# tools/plot-batch on a smoke batch the test runs itself with the built safeplan (issue 11):
+# the figures smoke.yaml's configurations allow are drawn and not blank, report.html is
+# self-contained, report.md names every configuration, reruns are identical, bad input exits 2.
+add_test(NAME Batch.PlotBatchSmoke
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/test_plot_batch.py
+    --safeplan $<TARGET_FILE:safeplan>
+    --batch ${PROJECT_SOURCE_DIR}/scenarios/batches/smoke.yaml
+    --plot-batch ${PROJECT_SOURCE_DIR}/tools/plot-batch
+    --expect fig12,fig13,fig14,fig15,sim)
+set_tests_properties(Batch.PlotBatchSmoke PROPERTIES TIMEOUT 900 LABELS batch)
