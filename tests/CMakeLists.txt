@@ -70,3 +70,16 @@ set(SAFEPLAN_TEST_PROPERTIES
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
 safeplan_cli_test(batch/test_batch_cli SQLite::SQLite3)  # the smoke batch renders frames
 unset(SAFEPLAN_TEST_PROPERTIES)
+
+# tools/plot-batch on a smoke batch the test runs itself with the built safeplan (issue 11):
+# the figures smoke.yaml's configurations allow are drawn and not blank, report.html is
+# self-contained, report.md names every configuration, reruns are identical, bad input exits 2.
+add_test(NAME Batch.PlotBatchSmoke
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/test_plot_batch.py
+    --safeplan $<TARGET_FILE:safeplan>
+    --batch ${PROJECT_SOURCE_DIR}/scenarios/batches/smoke.yaml
+    --plot-batch ${PROJECT_SOURCE_DIR}/tools/plot-batch
+    --expect fig12,fig13,fig14,fig15,sim)
+# The smoke batch renders frames: the Mesa LeakSanitizer suppression applies (ASan builds).
+set_tests_properties(Batch.PlotBatchSmoke PROPERTIES TIMEOUT 900 LABELS batch
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
