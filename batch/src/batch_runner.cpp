@@ -11,6 +11,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -68,7 +69,12 @@ std::string clock(double seconds) {
 int defaultWorkers(const BatchSpec& batch) {
   int threads = batch.threads;
   for (const Configuration& c : batch.configurations) threads = std::max(threads, c.threads.value_or(batch.threads));
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The processors this process may run on (a Slurm task's or a container's share), not
+  // the machine's.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cores = sched_getaffinity(0, sizeof set, &set) == 0 ? std::max(1, CPU_COUNT(&set))
+                                                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, cores / std::max(1, threads));
 }
 

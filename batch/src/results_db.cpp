@@ -507,6 +507,17 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
     throw InputError(target, 0, "", "is not a regular file; not replacing it");
   }
   fs::rename(temporary, target);
+  // The rendered frames go with their runs (safeplan_runs.frames is relative to the folder).
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    if (fs::equivalent(dirs[i], out_dir, ec)) continue;
+    const ResultsDb db = ResultsDb::openExisting(paths[i]);
+    for (const auto& row : db.query("SELECT frames FROM safeplan_runs WHERE frames IS NOT NULL")) {
+      const fs::path from = fs::path(dirs[i]) / *row[0], to = fs::path(out_dir) / *row[0];
+      if (!fs::is_directory(from)) continue;
+      fs::create_directories(to);
+      fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
   return seen.size();
 }
 

@@ -139,7 +139,9 @@ TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninte
 
 TEST(BatchCli, SameResultsWithAnyWorkersAndShardsAndInSafeplanPlan) {
   TempDir dir("determinism");
-  const std::string batch = writeBatch(dir, "det", 3);
+  // Sample 1 simulated and rendered (one frame a second, small).
+  const std::string batch =
+      writeBatch(dir, "det", 3, "simulate: true\nframes: {runs: [1], fps: 1, size: 64x48}\n");
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "w1" + " --workers 1 --quiet").status, 0);
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "w2" + " --workers 2 --quiet").status, 0);
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "s1" + " --shard 1/2 --quiet").status, 0);
@@ -155,6 +157,8 @@ TEST(BatchCli, SameResultsWithAnyWorkersAndShardsAndInSafeplanPlan) {
   EXPECT_EQ(outcomes(dir / "merged"), one);
   EXPECT_EQ(*query(dir / "merged/results.db", "PRAGMA integrity_check")[0][0], "ok");
   EXPECT_TRUE(fs::exists(dir / "merged/results.log"));
+  // The frames of shard 2's run 2 (sample 1) came along.
+  EXPECT_TRUE(fs::exists(dir / "merged/frames/run-2-alpha2-k1/frame_00000.png"));
 
   // Run 4 (sample 2, alpha2) planned by `safeplan plan` on the scenario it used.
   const Rows row = query(dir / "w1/results.db", "SELECT scenario_yaml, plan FROM safeplan_runs WHERE run = 4");
