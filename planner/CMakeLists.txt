@@ -48,7 +48,7 @@ endif()
 
 # The paper's objectives: segment clearance (Algorithm 4), awareness (§4.3), costs (Eq. 2-7),
 # path costs, and the safety model that holds them together.
-safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp path_cost.cpp safety_model.cpp)
+safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp cost_profile.cpp path_cost.cpp safety_model.cpp)
 target_link_libraries(safeplan_safety PUBLIC safeplan_collision)
 
 # Scene and scenario files (above humans/, whose people a scenario holds).

@@ -99,4 +99,12 @@ PathCost CostEvaluator::pathCost(const std::vector<Eigen::VectorXd>& waypoints, 
   return out;
 }
 
+Cost costFromGoal(const PathCost& cost) {
+  Cost out = Cost::identity();
+  for (auto it = cost.segments.rbegin(); it != cost.segments.rend(); ++it) {
+    if (it->valid) out = extend(out, it->cost);  // Eq. 7, goal first
+  }
+  return out;
+}
+
 }  // namespace safeplan

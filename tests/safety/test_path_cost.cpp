@@ -95,5 +95,42 @@ TEST(PathCost, OneWaypointHasNoSegment) {
   EXPECT_THROW(s.evaluator.pathCost({Eigen::VectorXd::Zero(3)}, *ws), std::invalid_argument);
 }
 
+// Seen from the goal (the reversed path): the same worst values, but §5.1.5's layer 2
+// follows the order of the segments.
+TEST(PathCost, FromTheGoalLayer1IsTheSameAndLayer2FollowsTheReversedOrder) {
+  const Scene2 s;
+  const auto ws = s.evaluator.makeWorkspace();
+  const std::vector<Eigen::VectorXd> path = {q7(-0.3, -0.55, 0, 0.75, 0, 1.26, 0), q7(-0.1, -0.5, 0.1, 0.8, 0, 1.2, 0),
+                                             q7(0.1, -0.45, 0.2, 0.9, 0.1, 1.1, 0.2), q7(0.3, -0.4, 0.2, 1.0, 0.1, 1.0, 0.3)};
+  const PathCost c = s.evaluator.pathCost(path, *ws);
+  ASSERT_TRUE(c.valid);
+  const Cost back = costFromGoal(c);
+  EXPECT_EQ(back.segments, 3);
+  EXPECT_DOUBLE_EQ(back.clearance.layer1, c.total.clearance.layer1);
+  EXPECT_DOUBLE_EQ(back.awareness.layer1, c.total.awareness.layer1);
+  // The same as scoring the reversed path from its own first waypoint.
+  const PathCost reversed = s.evaluator.pathCost({path.rbegin(), path.rend()}, *ws);
+  EXPECT_DOUBLE_EQ(back.clearance.layer1, reversed.total.clearance.layer1);
+
+  // A path that starts next to an obstacle (0.05 m), gets away (0.2 m) and ends nearer
+  // again (0.1 m): from the start it escapes to 0.2 m and then holds the worst after that,
+  // 0.1 m; from the goal it escapes to 0.2 m and then meets the start's 0.05 m.
+  PathCost synthetic;
+  synthetic.valid = true;
+  for (const double clearance : {0.05, 0.2, 0.1}) {
+    SegmentCost seg;
+    seg.valid = true;
+    seg.cost = Cost::of(clearance, 0.3);
+    synthetic.segments.push_back(seg);
+    synthetic.total = extend(synthetic.total, seg.cost);
+  }
+  const Cost from_goal = costFromGoal(synthetic);
+  EXPECT_DOUBLE_EQ(synthetic.total.clearance.layer1, 0.05);
+  EXPECT_DOUBLE_EQ(from_goal.clearance.layer1, 0.05);
+  EXPECT_DOUBLE_EQ(synthetic.total.clearance.layer2, 0.1);
+  EXPECT_DOUBLE_EQ(from_goal.clearance.layer2, 0.05);
+  EXPECT_TRUE(costFromGoal(PathCost{}).empty());
+}
+
 }  // namespace
 }  // namespace safeplan

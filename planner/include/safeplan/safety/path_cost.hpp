@@ -30,6 +30,14 @@ struct PathCost {
   Cost total = Cost::identity();      ///< Eq. 7: the segments folded from the first waypoint
 };
 
+/// Eq. 7 folded from the other end: the path's segments (valid ones, as `total` folds
+/// them) from the last waypoint back to the first, i.e. the cost of the reversed path seen
+/// from the goal. A segment's cost does not depend on its direction (§4.4), so layer 1 is
+/// `total`'s (Eq. 6 is commutative); layer 2 (§5.1.5) depends on the order of the segments
+/// and can differ: it tells whether the path escapes from a poor goal as it does from a poor
+/// start. identity() for a path without segments.
+Cost costFromGoal(const PathCost& cost);
+
 class CostWorkspace;
 
 class CostEvaluator {
