@@ -154,6 +154,7 @@ BiRRTStar::Instance::StepResult BiRRTStar::Instance::steer(Tree& tree, const omp
   const double d = si_->distance(nearest->state, target);
   if (d <= 1e-12) return {Step::Reached, nearest};  // already in the tree
   ompl::base::State* q = si_->allocState();
+  counters_.add(counters_.states_generated);
   const bool reached = d <= settings_.range;
   if (reached) {
     si_->copyState(q, target);
@@ -201,6 +202,7 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
     auto evaluate = [&](std::size_t i) {
       known[i] = segmentCost(neighbours[i], q);
       have[i] = true;
+      counters_.add(counters_.rewire_candidates);
       counters_.add(counters_.rewire_tests);
       if (!known[i].valid) return;
       const Cost c = extend(neighbours[i]->cost, known[i].cost);
@@ -229,7 +231,11 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
         return key[a] != key[b] ? key[a] > key[b] : a < b;
       });
       for (const std::size_t i : order) {
-        if (parent != nullptr && preferredOnLayer1(parent_cost, estimate[i], weights_)) continue;
+        if (parent != nullptr && preferredOnLayer1(parent_cost, estimate[i], weights_)) {
+          counters_.add(counters_.rewire_candidates);
+          counters_.add(counters_.rewire_skipped);
+          continue;
+        }
         evaluate(i);
       }
     } else {
@@ -269,13 +275,20 @@ void BiRRTStar::Instance::rewire(Motion* m, const std::vector<Motion*>& neighbou
     if (settings_.features.fast_estimation) {
       // Eq. 9 again: if even the optimistic estimate cannot beat n's cost, skip the exact one.
       const Cost estimate = extend(m->cost, worstOf(m->state_cost, n->state_cost));
-      if (preferredOnLayer1(n->cost, estimate, weights_)) continue;
+      if (preferredOnLayer1(n->cost, estimate, weights_)) {
+        if (!have[i]) {  // an exact cost spared (a known one would have cost nothing)
+          counters_.add(counters_.rewire_candidates);
+          counters_.add(counters_.rewire_skipped);
+        }
+        continue;
+      }
     }
     SegmentCost segment;
     if (have[i]) {
       segment = known[i];  // the segment n -> m was evaluated for the choice of parent
     } else {
       segment = segmentCost(m, n->state);
+      counters_.add(counters_.rewire_candidates);
       counters_.add(counters_.rewire_tests);
     }
     if (!segment.valid) continue;

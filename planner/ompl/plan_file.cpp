@@ -23,13 +23,17 @@ std::string indexed(std::string name, std::size_t i) {
   return name;
 }
 
+// Every planner's sample has "cost" (the best solution's, Eq. 7, both layers; see
+// PlanSample for what "best" is for the OMPL planners) and "g_score" (Eq. 2 against the
+// reference), null before a solution; BiRRTStar's also the counters, the OMPL planners' their
+// own objective's cost of their current solution.
 json sampleJson(const PlanSample& s) {
   json j = {{"time", s.time}, {"solved", s.solved}};
+  j["cost"] = s.best ? costJson(*s.best) : json(nullptr);
+  j["g_score"] = s.g_score ? finiteOrNull(*s.g_score) : json(nullptr);
   if (s.birrt) {
     const omplx::ProgressSample& p = *s.birrt;
     j["improvement"] = p.improvement;
-    j["cost"] = s.solved ? costJson(p.best) : json(nullptr);
-    j["g_score"] = s.solved ? json(p.g_score) : json(nullptr);
     omplx::forEachCounter([&](const char* name, std::uint64_t v) { j[name] = v; }, p.counters);
   } else {
     j["ompl_cost"] = s.solved ? finiteOrNull(s.ompl_cost) : json(nullptr);
@@ -134,6 +138,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
                    {"alpha", {s.alpha_clearance, s.alpha_awareness}},            {"epsilon", s.epsilon},
                    {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
                    {"awareness_resolution", scenario.awareness.resolution}};
+  settings["reference"] = s.reference ? json({s.reference->first, s.reference->second}) : json(nullptr);
   if (s.planner == "birrtstar") {
     json features = json::object();
     for (const std::string& f : omplx::BiRRTStarFeatures::names()) features[f] = s.features.value(f);
@@ -145,6 +150,10 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
   for (const auto& q : r.path) path.push_back(std::vector<double>(q.data(), q.data() + q.size()));
   json timeline = json::array();
   for (const PlanSample& p : r.timeline) timeline.push_back(sampleJson(p));
+  json profile = json::array();
+  for (const ProfilePoint& p : r.profile) {
+    profile.push_back({{"s", p.s}, {"weighted_clearance", finiteOrNull(p.weighted_clearance)}, {"awareness", p.awareness}});
+  }
   return {{"scenario", scenario_label},
           {"planner", s.planner},
           {"settings", settings},
@@ -152,9 +161,12 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
           {"solved", r.solved},
           {"first_solution_time", r.solved ? json(r.first_solution_time) : json(nullptr)},
           {"planning_time", r.planning_time},
+          {"cpu_time", r.cpu_time},
           {"joint_names", r.joint_names},
           {"path", path},
           {"cost", r.solved ? pathCostJson(r.cost, r.model->engine()) : json(nullptr)},
+          {"cost_from_goal", r.solved && !r.cost_from_goal.empty() ? costJson(r.cost_from_goal) : json(nullptr)},
+          {"profile", profile},
           {"path_length", r.solved ? json(r.path_length) : json(nullptr)},
           {"timeline", timeline},
           {"counters", r.counters}};

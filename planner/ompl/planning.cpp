@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <map>
+#include <mutex>
+#include <random>
 #include <stdexcept>
 #include <thread>
+
+#include <time.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -13,6 +18,7 @@
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
@@ -91,7 +97,7 @@ std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const 
                                                 std::uint64_t seed) {
   if (scenario.goal.kind != GoalSpec::Kind::Pose) {
     if (const std::string why = invalidityReason(model, scenario.goal.joints); !why.empty()) {
-      scenario.goal_location.fail("the goal configuration is not free for the planner: " + why);
+      throw RootError(scenario.goal_location, RootError::Root::Goal, "the goal configuration is not free for the planner: " + why);
     }
     return {scenario.goal.joints};
   }
@@ -115,8 +121,9 @@ std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const 
     if (distinct) goals.push_back(*q);
   }
   if (goals.empty()) {
-    scenario.goal_location.fail(reachable ? "every configuration found that reaches the goal pose is invalid for the planner's model"
-                                          : "no configuration of the group reaches the goal pose within its tolerances");
+    throw RootError(scenario.goal_location, RootError::Root::Goal,
+                    reachable ? "every configuration found that reaches the goal pose is invalid for the planner's model"
+                              : "no configuration of the group reaches the goal pose within its tolerances");
   }
   return goals;
 }
@@ -168,9 +175,61 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   }
   s.target_clearance = request.target_clearance;
   s.target_awareness = request.target_awareness;
+  if (request.reference) {
+    const auto [clearance, awareness] = *request.reference;
+    // Eq. 2 divides by the reference's values (floored at CostWeights' floors): any finite
+    // clearance will do, a deviation is an angle >= 0.
+    if (!std::isfinite(clearance) || !(awareness >= 0.0 && std::isfinite(awareness))) {
+      throw SettingError("reference", "expected a finite weighted clearance [m] and a deviation >= 0 [rad]");
+    }
+  }
+  s.reference = request.reference;
   if (s.planner != "birrtstar") s.threads = 1;  // OMPL's planners here are single-threaded
   return s;
 }
+
+// A 32-bit seed for OMPL's generators from the plan's seed and a stream number: the
+// generator of stream k is the same in every plan with this seed, whatever ran before.
+std::uint32_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(stream), static_cast<std::uint32_t>(stream >> 32), 0x5afe9u};
+  std::uint32_t out = 0;
+  seq.generate(&out, &out + 1);
+  return out;
+}
+
+// The joint space's sampler with its generator seeded by the plan (StateSampler::rng_ is
+// protected for this): OMPL would seed it from its process-wide sequence, which goes on
+// from plan to plan in one process.
+class SeededStateSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededStateSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+// What the intermediate-solution callback needs from RRTstar's family: RRTstar reports its
+// solution without its start and goal states (from the goal's parent back to the start's
+// child), and with several goal states the goal it reached is known only to the planner.
+class ReachedGoal {
+ public:
+  virtual ~ReachedGoal() = default;
+  /// The goal state of the planner's current solution; null before one.
+  virtual const ob::State* reachedGoal() const = 0;
+};
+
+// RRTstar (or InformedRRTstar) with its goal-bias generator seeded by the plan, and the
+// reached goal visible to the callback (both protected members of RRTstar).
+template <class P>
+class SeededRRTstar : public P, public ReachedGoal {
+ public:
+  SeededRRTstar(const ob::SpaceInformationPtr& si, std::uint64_t seed) : P(si) {
+    this->rng_.setLocalSeed(streamSeed(seed, 1u << 20));
+  }
+  const ob::State* reachedGoal() const override {
+    return this->bestGoalMotion_ != nullptr ? this->bestGoalMotion_->state : nullptr;
+  }
+};
 
 ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr& si) {
   if (s.planner == "birrtstar") {
@@ -182,6 +241,7 @@ ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr&
     b.max_iterations = s.iterations;
     b.target_clearance = s.target_clearance;
     b.target_awareness = s.target_awareness;
+    if (s.reference) b.reference = Cost::of(s.reference->first, s.reference->second);
     return std::make_shared<omplx::BiRRTStar>(si, b);
   }
   if (s.planner == "rrtconnect") {
@@ -190,7 +250,7 @@ ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr&
     return p;
   }
   if (s.planner == "rrtstar" || s.planner == "rrtstar-clearance") {
-    auto p = std::make_shared<og::RRTstar>(si);
+    auto p = std::make_shared<SeededRRTstar<og::RRTstar>>(si, s.seed);
     p->setRange(s.range);
     return p;
   }
@@ -200,7 +260,7 @@ ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr&
     return p;
   }
   if (s.planner == "informedrrtstar") {
-    auto p = std::make_shared<og::InformedRRTstar>(si);
+    auto p = std::make_shared<SeededRRTstar<og::InformedRRTstar>>(si, s.seed);
     p->setRange(s.range);
     return p;
   }
@@ -236,24 +296,91 @@ ob::OptimizationObjectivePtr makeObjective(const PlanSettings& s, const ob::Spac
 
 }  // namespace
 
+namespace {
+
+double processCpuTime() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// A solution an OMPL planner reported during solve(): its states copied as given (in the
+// callback, which must stay cheap: the planner's clock is running), scored afterwards.
+struct Reported {
+  double time = 0.0;
+  double ompl_cost = 0.0;
+  std::vector<Eigen::VectorXd> states;
+  std::optional<Eigen::VectorXd> goal;  // RRTstar's family: the goal state it reached
+};
+
+// The reported states as a path from the start to a goal. RRTstar's family reports its path
+// from the goal's parent back to the start's child; BITstar from the goal to the start.
+std::vector<Eigen::VectorXd> normalisedPath(const Reported& r, const Eigen::VectorXd& start) {
+  std::vector<Eigen::VectorXd> path;
+  if (r.goal) {
+    path.push_back(start);
+    path.insert(path.end(), r.states.rbegin(), r.states.rend());
+    path.push_back(*r.goal);
+    return path;
+  }
+  path = r.states;
+  if (!path.empty() && path.back() == start && path.front() != start) std::reverse(path.begin(), path.end());
+  if (path.empty() || path.front() != start) path.insert(path.begin(), start);
+  return path;
+}
+
+// Eq. 7 of many paths that share most of their segments (successive solutions of one
+// planner): each distinct segment is costed once.
+class PathScorer {
+ public:
+  explicit PathScorer(const SafetyModel& model) : model_(model), ws_(model.evaluator().makeWorkspace()) {}
+  Cost cost(const std::vector<Eigen::VectorXd>& path) {
+    Cost total = Cost::identity();
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      std::vector<double> key(path[i].data(), path[i].data() + path[i].size());
+      key.insert(key.end(), path[i + 1].data(), path[i + 1].data() + path[i + 1].size());
+      auto it = cache_.find(key);
+      if (it == cache_.end()) {
+        it = cache_.emplace(std::move(key), model_.evaluator().segmentCost(path[i].data(), path[i + 1].data(), *ws_)).first;
+      }
+      if (it->second.valid) total = extend(total, it->second.cost);  // as pathCost() folds them
+    }
+    return total;
+  }
+
+ private:
+  const SafetyModel& model_;
+  std::unique_ptr<CostWorkspace> ws_;
+  std::map<std::vector<double>, SegmentCost> cache_;
+};
+
+}  // namespace
+
 PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
   PlanOutcome out;
   out.settings = resolve(scenario, request);
   const PlanSettings& s = out.settings;
-  // OMPL's planners draw from OMPL's generator; it takes a seed before its first use only.
-  if (s.planner != "birrtstar") ompl::RNG::setSeed(s.seed);
+  // OMPL's process-wide seed sequence takes a seed before its first generator only; once per
+  // process, from the first plan. What depends on it is listed at plan() (planning.hpp).
+  static std::once_flag ompl_seeded;
+  std::call_once(ompl_seeded, [&] { ompl::RNG::setSeed(static_cast<std::uint32_t>(std::max<std::uint64_t>(1, s.seed))); });
 
   const std::shared_ptr<SafetyModel> model = makeSafetyModel(scenario, s.alpha_clearance, s.alpha_awareness);
   out.model = model;
   // The roots, by the planner's own model, before anything is planned (a root it finds
   // invalid would end the run as "no solution" after 0 iterations).
   if (const std::string why = invalidityReason(*model, scenario.start); !why.empty()) {
-    scenario.start_location.fail("the start configuration is not free for the planner: " + why);
+    throw RootError(scenario.start_location, RootError::Root::Start, "the start configuration is not free for the planner: " + why);
   }
   const auto goals = goalConfigurations(scenario, *model, std::max(1, request.goal_configurations), s.seed);
   const JointGroup& group = model->group();
   out.joint_names = group.jointNames();
   auto space = omplx::makeJointSpace(group);
+  // Every state sampler OMPL's planners allocate, seeded from (seed, how many were allocated
+  // before it in this plan): the same samplers in every plan with this seed.
+  space->setStateSamplerAllocator([seed = s.seed, count = std::make_shared<std::uint64_t>(0)](const ob::StateSpace* sp) {
+    return std::make_shared<SeededStateSampler>(sp, streamSeed(seed, (*count)++));
+  });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<omplx::SafetyValidityChecker>(si, model));
   si->setMotionValidator(std::make_shared<omplx::ClearanceMotionValidator>(si, model));
@@ -291,12 +418,24 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
   std::uint64_t evaluations = 0;
   double next_sample = 0.0;
   const bool ompl_planner = s.planner != "birrtstar";
+  const std::size_t dof = group.dof();
   // The planners that report intermediate solutions (RRTstar, InformedRRTstar, BITstar) keep
-  // them to themselves until solve() returns; their callback tells when the first came.
-  std::optional<double> reported_cost;
-  pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-    if (out.first_solution_time < 0.0) out.first_solution_time = elapsed();
-    reported_cost = cost.value();
+  // them to themselves until solve() returns; their callback tells when each came, and
+  // copies its states to be scored after solve().
+  std::vector<Reported> reported;
+  pdef->setIntermediateSolutionCallback([&](const ob::Planner* p, const std::vector<const ob::State*>& states,
+                                            const ob::Cost cost) {
+    const double t = elapsed();
+    if (out.first_solution_time < 0.0) out.first_solution_time = t;
+    Reported r;
+    r.time = t;
+    r.ompl_cost = cost.value();
+    r.states.reserve(states.size());
+    for (const ob::State* st : states) r.states.push_back(omplx::toVector(st, dof));
+    if (const auto* rrt = dynamic_cast<const ReachedGoal*>(p); rrt != nullptr && rrt->reachedGoal() != nullptr) {
+      r.goal = omplx::toVector(rrt->reachedGoal(), dof);
+    }
+    reported.push_back(std::move(r));
   });
   ob::PlannerTerminationCondition ptc([&] {
     const double t = elapsed();
@@ -307,8 +446,8 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
       if (t >= next_sample) {
         PlanSample sample;
         sample.time = t;
-        sample.solved = has || reported_cost.has_value();
-        if (reported_cost) sample.ompl_cost = *reported_cost;
+        sample.solved = has || !reported.empty();
+        if (!reported.empty()) sample.ompl_cost = reported.back().ompl_cost;
         else if (has) sample.ompl_cost = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
         out.timeline.push_back(sample);
         next_sample = t + 0.01;
@@ -317,13 +456,33 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
     }
     return t >= s.time;
   });
+  const double cpu0 = processCpuTime();
   const ob::PlannerStatus status = planner->solve(ptc);
+  out.cpu_time = processCpuTime() - cpu0;
   out.planning_time = elapsed();
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
 
+  if (out.solved) {
+    const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+    for (std::size_t i = 0; i < path->getStateCount(); ++i) out.path.push_back(omplx::toVector(path->getState(i), dof));
+    for (std::size_t i = 0; i + 1 < out.path.size(); ++i) out.path_length += (out.path[i + 1] - out.path[i]).norm();
+    // Every planner's path scored the same way, start to goal (Eq. 7), and from the goal.
+    const auto ws = model->evaluator().makeWorkspace();
+    out.cost = model->evaluator().pathCost(out.path, *ws);
+    out.cost_from_goal = costFromGoal(out.cost);
+    out.profile = costProfile(*model, out.path, scenario.awareness.resolution);  // Fig. 16
+  }
+
   if (auto* birrt = dynamic_cast<omplx::BiRRTStar*>(planner.get())) {
     out.first_solution_time = birrt->firstSolutionTime();
-    for (const omplx::ProgressSample& p : birrt->timeline()) out.timeline.push_back({p.time, p.solved, p, 0.0});
+    for (const omplx::ProgressSample& p : birrt->timeline()) {
+      PlanSample sample{p.time, p.solved, p, 0.0, std::nullopt, std::nullopt};
+      if (p.solved) {
+        sample.best = p.best;
+        sample.g_score = p.g_score;  // against settings.reference, or the first solution's cost
+      }
+      out.timeline.push_back(sample);
+    }
     const omplx::BiRRTStarCounters c = birrt->counters();
     omplx::forEachCounter([&](const char* name, std::uint64_t v) { out.counters[name] = v; }, c);
   } else {
@@ -331,17 +490,61 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
     ob::PlannerData data(si);
     planner->getPlannerData(data);
     out.counters = {{"iterations", evaluations}, {"states", data.numVertices()}};
+
+    // The timeline in the bi-objective cost: a sample at each reported solution besides the
+    // periodic ones, and one at the end with the path solve() returned; each sample's best
+    // is the planner's current solution (see PlanSample).
+    PathScorer scorer(*model);
+    std::vector<Cost> reported_cost;
+    for (const Reported& r : reported) reported_cost.push_back(scorer.cost(normalisedPath(r, scenario.start)));
+    std::vector<PlanSample> merged;
+    std::size_t next = 0;  // the first report not merged yet
+    auto mergeReportsUpTo = [&](double t) {
+      for (; next < reported.size() && reported[next].time <= t; ++next) {
+        PlanSample r;
+        r.time = reported[next].time;
+        r.solved = true;
+        r.ompl_cost = reported[next].ompl_cost;
+        merged.push_back(r);
+      }
+    };
+    for (const PlanSample& p : out.timeline) {
+      mergeReportsUpTo(p.time);
+      merged.push_back(p);
+    }
+    mergeReportsUpTo(out.planning_time);
+    PlanSample last;
+    last.time = out.planning_time;
+    last.solved = out.solved;
+    if (out.solved) last.ompl_cost = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
+    merged.push_back(last);
+    // Times unique and increasing (a periodic sample and a report at the same instant: one).
+    out.timeline.clear();
+    for (PlanSample& p : merged) {
+      if (!out.timeline.empty() && p.time <= out.timeline.back().time) out.timeline.pop_back();
+      out.timeline.push_back(p);
+    }
+    const std::optional<Cost> first =
+        !reported_cost.empty() ? std::optional<Cost>(reported_cost.front())
+                               : (out.solved ? std::optional<Cost>(out.cost.total) : std::nullopt);
+    const std::optional<Cost> reference = s.reference ? std::optional<Cost>(Cost::of(s.reference->first, s.reference->second)) : first;
+    std::size_t current = 0;  // reports up to the sample's time
+    for (std::size_t i = 0; i < out.timeline.size(); ++i) {
+      PlanSample& p = out.timeline[i];
+      while (current < reported.size() && reported[current].time <= p.time) ++current;
+      if (!p.solved) continue;
+      const bool at_end = i + 1 == out.timeline.size();
+      // At the end, the path returned; before, the latest report, or (a planner that adds
+      // its solution without reporting it) the path it returned.
+      p.best = !at_end && current > 0 ? reported_cost[current - 1] : out.cost.total;
+      if (p.best->empty()) {  // no segment: nothing to compare
+        p.best.reset();
+        continue;
+      }
+      if (reference) p.g_score = g(*p.best, *reference, model->weights());
+    }
   }
-  if (!out.solved) {
-    out.first_solution_time = -1.0;
-    return out;
-  }
-  const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-  for (std::size_t i = 0; i < path->getStateCount(); ++i) out.path.push_back(omplx::toVector(path->getState(i), group.dof()));
-  for (std::size_t i = 0; i + 1 < out.path.size(); ++i) out.path_length += (out.path[i + 1] - out.path[i]).norm();
-  // Every planner's path scored the same way, start to goal (Eq. 7).
-  const auto ws = model->evaluator().makeWorkspace();
-  out.cost = model->evaluator().pathCost(out.path, *ws);
+  if (!out.solved) out.first_solution_time = -1.0;
   return out;
 }
 

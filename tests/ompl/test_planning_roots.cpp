@@ -8,6 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -137,6 +138,39 @@ TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {
   std::ofstream(path) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
                       << kStart << "goal: {pose: {position: [2.5, -0.3, 0.3], rpy: [0, 0, 0]}}\n";
   expectRefused(path, "goal.pose", 3, {"no configuration of the group reaches"});
+}
+
+// The refusals are RootErrors that say which root, for callers that record it (a batch's
+// "invalid start" / "invalid goal") without reading the message.
+TEST(PlanRoots, RefusedRootsAreRootErrorsNamingTheRoot) {
+  const Scenario base = loadScenario(writeScenario("plain", Eigen::Vector3d(-1.5, 0.0, 0.0), 0.03));
+  const auto start_ball = ballWithinTolerance(base, base.start, base.goal.joints, 0.03);
+  const auto goal_ball = ballWithinTolerance(base, base.goal.joints, base.start, 0.03);
+  ASSERT_TRUE(start_ball && goal_ball) << "no place found for the test's balls";
+  PlanRequest r;
+  r.iterations = 50;
+  r.threads = 1;
+  for (const auto& [name, centre, root] : {std::make_tuple("start_near", start_ball->centre, RootError::Root::Start),
+                                           std::make_tuple("goal_near", goal_ball->centre, RootError::Root::Goal)}) {
+    const Scenario sc = loadScenario(writeScenario(name, centre, 0.03));
+    try {
+      plan(sc, r);
+      ADD_FAILURE() << name << ": planned";
+    } catch (const RootError& e) {
+      EXPECT_EQ(e.root(), root) << name;
+    }
+  }
+  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  const std::string far = (dir / "far_pose_root.yaml").string();
+  std::ofstream(far) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
+                     << kStart << "goal: {pose: {position: [2.5, -0.3, 0.3], rpy: [0, 0, 0]}}\n";
+  try {
+    plan(loadScenario(far), r);
+    ADD_FAILURE() << "planned to an unreachable pose";
+  } catch (const RootError& e) {
+    EXPECT_EQ(e.root(), RootError::Root::Goal);
+    EXPECT_EQ(e.field(), "goal.pose");
+  }
 }
 
 TEST(PlanRoots, PlanningSharesTheScenariosDistanceEngine) {

@@ -1,9 +1,11 @@
 #pragma once
 // PLAN.json: the one reader and the one writer of the plan file that plan() results are
 // saved as and that the simulation executes.
-//   {"scenario": ..., "planner": ..., "settings": {...}, "seed": ..., "solved": ...,
-//    "first_solution_time": ..., "planning_time": ..., "joint_names": ["right_s0", ...],
-//    "path": [[q0, q1, ...], ...], "cost": {...}, "path_length": ..., "timeline": [...],
+//   {"scenario": ..., "planner": ..., "settings": {..., "reference": [c, a] | null}, "seed": ...,
+//    "solved": ..., "first_solution_time": ..., "planning_time": ..., "cpu_time": ...,
+//    "joint_names": ["right_s0", ...], "path": [[q0, q1, ...], ...], "cost": {...},
+//    "cost_from_goal": {...}, "profile": [{"s": .., "weighted_clearance": .., "awareness": ..}, ...],
+//    "path_length": ..., "timeline": [{"time", "solved", "cost", "g_score", ...}, ...],
 //    "counters": {...}}
 // Rows list the joints in the order of joint_names, radians; times in seconds, clearances
 // in metres, awareness deviations in radians. The reader needs only joint_names and path

@@ -8,11 +8,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "safeplan/base/error.hpp"
 #include "safeplan/ompl/birrt_star.hpp"
+#include "safeplan/safety/cost_profile.hpp"
 #include "safeplan/safety/path_cost.hpp"
 #include "safeplan/safety/safety_model.hpp"
 #include "safeplan/scenario/scenario.hpp"
@@ -29,6 +32,20 @@ namespace safeplan {
 ///   bitstar            OMPL BITstar, path length
 const std::vector<std::string>& plannerNames();
 
+/// A start or goal the planner's model finds invalid (plan(), goalConfigurations()): an
+/// InputError at the scenario's start_location or goal_location, typed so that a caller can
+/// record which root it was without reading the message.
+class RootError : public InputError {
+ public:
+  enum class Root { Start, Goal };
+  RootError(const InputLocation& where, Root root, const std::string& message)
+      : InputError(where.source, where.line, where.field, message), root_(root) {}
+  Root root() const { return root_; }
+
+ private:
+  Root root_;
+};
+
 struct PlanRequest {
   std::string planner = "birrtstar";
   std::optional<double> time;               ///< [s]; unset: the scenario's planner.time
@@ -44,6 +61,10 @@ struct PlanRequest {
   /// most this deviation [rad] (either may be unset; both unset: no cost target).
   std::optional<double> target_clearance, target_awareness;
   int goal_configurations = 8;              ///< pose goals: IK solutions to root goal trees at
+  /// The fixed reference cost of the timeline's g-score g(best, reference) (Eq. 2):
+  /// (weighted clearance [m], awareness deviation [rad]), both finite, the deviation >= 0.
+  /// Unset: the run's first solution's cost.
+  std::optional<std::pair<double, double>> reference;
 };
 
 /// Every setting the run used, resolved (scenario defaults applied).
@@ -59,15 +80,29 @@ struct PlanSettings {
   omplx::BiRRTStarFeatures features;  ///< birrtstar only
   std::optional<double> target_clearance, target_awareness;  ///< birrtstar only
   std::size_t goal_states = 1;
+  std::optional<std::pair<double, double>> reference;  ///< as requested; unset: the first solution's cost
 };
 
-/// One timeline sample. For birrtstar all fields; for the OMPL planners the time, whether
-/// solved and the planner's own scalar cost of its current solution.
+/// One timeline sample. For birrtstar all fields, `birrt` the planner's own sample; for the
+/// OMPL planners the time, whether solved, the planner's own scalar cost of its current
+/// solution (`ompl_cost`), and `best` / `g_score`.
+///
+/// `best` for an OMPL planner is the bi-objective cost (Eq. 7, the same safety model as
+/// BiRRTStar's) of the planner's *current* solution: the latest one it reported through the
+/// problem's intermediate-solution callback (RRTstar, InformedRRTstar, BITstar), or the path
+/// it returned (RRTConnect and BiTRRT report none; their only solution is the one they stop
+/// with, at the end of solve()). Not the best of its solutions by >_g: the baselines optimise
+/// their own objective, so the bi-objective cost of their successive solutions may get worse,
+/// and that is what the comparison should show; a best-so-far by >_g would also be a path the
+/// planner never returns, and >_g is not transitive (cost.hpp), so "best so far" would
+/// depend on the order of comparison.
 struct PlanSample {
   double time = 0.0;
   bool solved = false;
   std::optional<omplx::ProgressSample> birrt;
   double ompl_cost = 0.0;
+  std::optional<Cost> best;        ///< set whenever solved (both layers)
+  std::optional<double> g_score;   ///< g(best, reference) of Eq. 2; set whenever solved
 };
 
 struct PlanOutcome {
@@ -78,6 +113,11 @@ struct PlanOutcome {
   std::vector<std::string> joint_names;   ///< group order
   std::vector<Eigen::VectorXd> path;      ///< start to goal; empty when not solved
   PathCost cost;                          ///< the path scored with the bi-objective cost (Eq. 7)
+  Cost cost_from_goal = Cost::identity(); ///< Eq. 7 folded from the goal (costFromGoal(cost)); identity when not solved
+  /// The state costs along the path (Fig. 16), at the scenario's awareness resolution of
+  /// end-effector travel (costProfile()); empty when not solved.
+  std::vector<ProfilePoint> profile;
+  double cpu_time = 0.0;                  ///< [s] CPU time of the process, all threads, during solve()
   double path_length = 0.0;               ///< joint-space length [rad]
   std::vector<PlanSample> timeline;
   std::map<std::string, std::uint64_t> counters;
@@ -103,10 +143,27 @@ std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const 
 std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q);
 
 /// Plans the scenario. Throws SettingError for an unknown planner or feature name or a
-/// setting out of range (naming the setting), and InputError at the scenario's
-/// start_location / goal_location when the planner's model finds the start or every goal
-/// invalid (the sphere model is conservative by its tolerance: a start loadScenario()
-/// accepts by the exact model may be within it), before any planning.
+/// setting out of range (naming the setting), and RootError (an InputError) at the
+/// scenario's start_location / goal_location when the planner's model finds the start or
+/// every goal invalid (the sphere model is conservative by its tolerance: a start
+/// loadScenario() accepts by the exact model may be within it), before any planning.
+///
+/// Reproducibility within one process (a batch runs many plans in one): plan() gives the
+/// same outcome for the same scenario, request and seed, however many plans ran before it,
+/// when the run stops on an iteration budget (a time budget depends on the machine) and
+///  - birrtstar runs one thread (several instances share solutions as they find them);
+///  - rrtconnect, rrtstar, rrtstar-clearance, bitrrt-clearance: always. Their state samplers
+///    come from the joint space's sampler allocator, which seeds each from (seed, the number
+///    of samplers allocated before it in this plan), and RRTstar's goal-bias generator is
+///    re-seeded from the seed (ompl::RNG::setLocalSeed).
+///  - informedrrtstar and bitstar are NOT reproducible after the first OMPL plan of the
+///    process: they sample through OMPL's PathLengthDirectInfSampler, whose generator is a
+///    private member seeded from OMPL's process-wide seed sequence (ompl::RNG::setSeed takes
+///    effect only before the first generator exists; plan() calls it once per process, with
+///    the first OMPL plan's seed), and which OMPL 1.5's public API gives no way to re-seed.
+/// Ties in the nearest-neighbour structures (OMPL's GNAT picks pivots at random, with a
+/// generator of the same process-wide sequence) would be another source, but the searches
+/// are exact, so only states at exactly equal distances could be ordered differently.
 PlanOutcome plan(const Scenario& scenario, const PlanRequest& request);
 
 }  // namespace safeplan
