@@ -62,6 +62,49 @@ TEST(CliPlan, WritesPlanJsonWhoseCostSafeplanCostRecomputes) {
   fs::remove(out);
 }
 
+// What the batch layer reads from PLAN.json besides the path.
+TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines) {
+  const std::string balloons = sourcePath("scenarios/balloons.yaml");
+  const fs::path out = tempFile("reference.json");
+  const auto r = run("plan " + balloons + " --threads 1 --iterations 150 --time 60 --seed 5 --reference 0.05,0.6 --out " +
+                     out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  ASSERT_EQ(j["settings"]["reference"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["settings"]["reference"][0].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(j["settings"]["reference"][1].get<double>(), 0.6);
+  EXPECT_GE(j["cpu_time"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["cost_from_goal"]["weighted_clearance"].get<double>(), j["cost"]["weighted_clearance"].get<double>());
+  EXPECT_DOUBLE_EQ(j["cost_from_goal"]["awareness"].get<double>(), j["cost"]["awareness"].get<double>());
+  const auto& profile = j["profile"];
+  ASSERT_GT(profile.size(), j["path"].size());
+  EXPECT_EQ(profile[0]["s"].get<double>(), 0.0);
+  for (std::size_t i = 1; i < profile.size(); ++i) {
+    EXPECT_GE(profile[i]["s"].get<double>(), profile[i - 1]["s"].get<double>());
+    EXPECT_GE(profile[i]["weighted_clearance"].get<double>(), j["cost"]["weighted_clearance"].get<double>() - 1e-9);
+  }
+  for (const char* counter : {"states_generated", "rewire_candidates", "rewire_skipped"}) {
+    EXPECT_TRUE(j["counters"].contains(counter)) << counter;
+  }
+  const auto& last = j["timeline"].back();
+  EXPECT_DOUBLE_EQ(last["cost"]["weighted_clearance"].get<double>(), j["cost"]["weighted_clearance"].get<double>());
+  EXPECT_TRUE(last["g_score"].is_number());
+  fs::remove(out);
+
+  // A baseline's timeline is scored the same way.
+  const fs::path base = tempFile("reference-rrtstar.json");
+  const auto b = run("plan " + balloons + " --planner rrtstar --iterations 400 --time 60 --seed 7 --out " + base.string());
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto k = nlohmann::json::parse(slurp(base));
+  EXPECT_TRUE(k["settings"]["reference"].is_null());
+  for (const auto& sample : k["timeline"]) {
+    EXPECT_EQ(sample["cost"].is_object(), sample["solved"].get<bool>());
+    EXPECT_EQ(sample["g_score"].is_number(), sample["solved"].get<bool>());
+  }
+  EXPECT_DOUBLE_EQ(k["timeline"].back()["cost"]["awareness"].get<double>(), k["cost"]["awareness"].get<double>());
+  fs::remove(base);
+}
+
 TEST(CliPlan, EveryBaselineWritesAScoredPlan) {
   const std::string cluttered = sourcePath("scenarios/cluttered.yaml");
   for (const char* planner : {"rrtconnect", "bitstar"}) {
@@ -96,6 +139,9 @@ TEST(CliPlan, BadInputExitsWith2NamingTheOption) {
   expectBadInput("plan " + balloons + " --alpha 0.7,0.4 --out " + out, "--alpha", "sum to 1");
   expectBadInput("plan " + balloons + " --alpha x --out " + out, "--alpha", "expected two weights");
   expectBadInput("plan " + balloons + " --disable rejection,warp --out " + out, "--disable", "unknown feature 'warp'");
+  expectBadInput("plan " + balloons + " --reference 0.05 --out " + out, "--reference", "expected a weighted clearance");
+  expectBadInput("plan " + balloons + " --reference 0.05,x --out " + out, "--reference", "expected a weighted clearance");
+  expectBadInput("plan " + balloons + " --reference 0.05,-1 --out " + out, "--reference", "deviation >= 0");
   expectBadInput("plan " + balloons + " --time -1 --out " + out, "--time", "positive");
   expectBadInput("plan " + balloons + " --range 0 --out " + out, "--range", "positive");
   expectBadInput("plan /nonexistent.yaml --out " + out, "/nonexistent.yaml", "cannot open");

@@ -1,6 +1,7 @@
 // safeplan plan SCENARIO [--planner P] [--time S] [--iterations N] [--threads N] [--alpha A1,A2]
 //                        [--seed K] [--disable FEATURE,...] [--range R]
-//                        [--target-clearance M] [--target-awareness RAD] --out PLAN.json
+//                        [--target-clearance M] [--target-awareness RAD]
+//                        [--reference CLEARANCE,AWARENESS] --out PLAN.json
 // Plans the scenario with the named planner and writes PLAN.json (whole or not at all).
 // Exit status: 0 solved, 3 no solution found in time, 2 bad input.
 #include <iostream>
@@ -32,8 +33,8 @@ std::vector<std::string> splitCommas(const std::string& text) {
   return out;
 }
 
-// "A1,A2": two numbers (the library checks that they are weights summing to 1, §4.1).
-std::pair<double, double> parseAlpha(const std::string& text) {
+// "X,Y": two numbers, or an InputError naming `option` that says what was `expected`.
+std::pair<double, double> parsePair(const std::string& text, const std::string& option, const std::string& expected) {
   const auto parts = splitCommas(text);
   double a[2] = {0.0, 0.0};
   bool ok = parts.size() == 2;
@@ -46,15 +47,20 @@ std::pair<double, double> parseAlpha(const std::string& text) {
     }
     ok = ok && used == parts[i].size();
   }
-  if (!ok) throw InputError("command line", 0, "--alpha", "expected two weights A1,A2 (numbers), got '" + text + "'");
+  if (!ok) throw InputError("command line", 0, option, "expected " + expected + ", got '" + text + "'");
   return {a[0], a[1]};
+}
+
+// "A1,A2": two numbers (the library checks that they are weights summing to 1, §4.1).
+std::pair<double, double> parseAlpha(const std::string& text) {
+  return parsePair(text, "--alpha", "two weights A1,A2 (numbers)");
 }
 
 }  // namespace
 
 Runner addPlan(CLI::App& app) {
   struct Args {
-    std::string scenario, out, planner = "birrtstar", alpha, disable;
+    std::string scenario, out, planner = "birrtstar", alpha, disable, reference;
     double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0;
     std::uint64_t iterations = 0, seed = 0;
     int threads = -1;
@@ -82,6 +88,9 @@ Runner addPlan(CLI::App& app) {
                                    "birrtstar: stop once the weighted clearance reaches this [m]");
   auto* target_a = cmd->add_option("--target-awareness", a->target_awareness,
                                    "birrtstar: stop once the awareness deviation is at most this [rad]");
+  cmd->add_option("--reference", a->reference,
+                  "fixed reference cost CLEARANCE,AWARENESS [m],[rad] of the timeline's g-score (Eq. 2; "
+                  "default: the first solution's cost)");
   cmd->add_option("--out", a->out, "PLAN.json to write")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
@@ -97,6 +106,9 @@ Runner addPlan(CLI::App& app) {
     request.range = a->range;
     if (*target_c) request.target_clearance = a->target_clearance;
     if (*target_a) request.target_awareness = a->target_awareness;
+    if (!a->reference.empty()) {
+      request.reference = parsePair(a->reference, "--reference", "a weighted clearance and a deviation CLEARANCE,AWARENESS (numbers)");
+    }
 
     // OMPL's progress messages on stderr would mix with the tool's own output; warnings and
     // errors still show.
