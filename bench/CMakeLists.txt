@@ -16,3 +16,7 @@ target_compile_definitions(bench_sim PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOUR
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_planner PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench_batch: the batch's own overhead per run and as a share of its wall time (issue 11).
+add_executable(bench_batch bench_batch.cpp)
+target_link_libraries(bench_batch PRIVATE safeplan_batch SQLite::SQLite3 benchmark::benchmark_main safeplan_warnings)
+target_compile_definitions(bench_batch PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

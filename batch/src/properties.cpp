@@ -42,6 +42,7 @@ const std::vector<Property>& runProperties() {
         {"first solution time", "REAL"},
         {"cpu time", "REAL"},
         {"wall time", "REAL"},
+        {"plan wall time", "REAL"},
         {"sim wall time", "REAL"},
         {"clearance", "REAL"},
         {"clearance weight", "REAL"},

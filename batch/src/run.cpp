@@ -80,6 +80,7 @@ PlanRequest planRequest(const BatchSpec& batch, const Configuration& c, const Ru
   if (c.range) q.range = *c.range;
   q.target_clearance = c.target_clearance;
   q.target_awareness = c.target_awareness;
+  if (batch.reference) q.reference = std::pair<double, double>{(*batch.reference)[0], (*batch.reference)[1]};
   return q;
 }
 
@@ -99,17 +100,18 @@ json optionalJson(const std::optional<double>& v) { return v ? finiteOrNull(*v) 
 json progressRow(const PlanSample& s, const BatchSpec& batch, const PlanSettings& settings) {
   json row = {{"time", s.time}, {"solved", s.solved}};
   if (s.solved) row["ompl cost"] = finiteOrNull(s.ompl_cost);
+  // Every planner's best solution so far in the bi-objective cost (plan() scores the OMPL
+  // baselines' intermediate solutions with it too).
+  if (s.best) {
+    row["best cost"] = optionalJson(gScore(*s.best, batch, settings));
+    row["g score"] = row["best cost"];
+    row["best weighted clearance"] = finiteOrNull(s.best->clearance.layer1);
+    row["best awareness"] = finiteOrNull(s.best->awareness.layer1);
+    row["best weighted clearance layer2"] = finiteOrNull(s.best->clearance.layer2);
+    row["best awareness layer2"] = finiteOrNull(s.best->awareness.layer2);
+  }
   if (s.birrt) {
-    const omplx::ProgressSample& p = *s.birrt;
-    if (p.solved) {
-      row["best cost"] = optionalJson(gScore(p.best, batch, settings));
-      row["g score"] = row["best cost"];
-      row["best weighted clearance"] = finiteOrNull(p.best.clearance.layer1);
-      row["best awareness"] = finiteOrNull(p.best.awareness.layer1);
-      row["best weighted clearance layer2"] = finiteOrNull(p.best.clearance.layer2);
-      row["best awareness layer2"] = finiteOrNull(p.best.awareness.layer2);
-    }
-    omplx::BiRRTStarCounters counters = p.counters;
+    omplx::BiRRTStarCounters counters = s.birrt->counters;
     omplx::forEachCounter(
         [&](const char* name, std::uint64_t& v) {
           std::string n = name;
@@ -128,6 +130,7 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
   p["time"] = o.planning_time;
   p["solved"] = o.solved;
   p["first solution time"] = o.solved ? json(o.first_solution_time) : json(nullptr);
+  p["cpu time"] = o.cpu_time;
   for (const auto& [name, value] : o.counters) {
     std::string n = name;
     for (char& ch : n) ch = ch == '_' ? ' ' : ch;
@@ -143,6 +146,11 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
     p["weighted clearance layer2"] = cost.at("weighted_clearance_layer2");
     p["awareness layer2"] = cost.at("awareness_layer2");
     p["g score"] = optionalJson(gScore(o.cost.total, batch, o.settings));
+    p["goal side weighted clearance layer2"] = finiteOrNull(o.cost_from_goal.clearance.layer2);
+    p["goal side awareness layer2"] = finiteOrNull(o.cost_from_goal.awareness.layer2);
+    for (const ProfilePoint& q : o.profile) {
+      r["profile"].push_back({finiteOrNull(q.s), finiteOrNull(q.weighted_clearance), finiteOrNull(q.awareness)});
+    }
     r["path"] = plan.at("path");
   }
   for (const PlanSample& s : o.timeline) r["progress"].push_back(progressRow(s, batch, o.settings));
@@ -152,6 +160,8 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
   r["outcome"]["cost"] = plan.at("cost");
   r["outcome"]["path_length"] = plan.at("path_length");
   r["outcome"]["counters"] = o.counters;
+  r["outcome"]["cost_from_goal"] = plan.contains("cost_from_goal") ? plan.at("cost_from_goal") : json(nullptr);
+  r["outcome"]["profile"] = r["profile"];
 }
 
 void recordSimulation(json& r, const sim::Simulation& simulation) {
@@ -220,7 +230,18 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
   std::optional<PlanOutcome> outcome;
   try {
     scenario = parseScenario(scenario_yaml, label);
+    const auto tp = Clock::now();
     outcome = plan(*scenario, planRequest(batch, c, key));
+    r["properties"]["plan wall time"] = secondsSince(tp);
+  } catch (const RootError& e) {
+    // The planner's model finds the (varied) start or every goal not free.
+    const bool start = e.root() == RootError::Root::Start;
+    setStatus(r, start ? "invalid start" : "invalid goal", start ? RunStatus::InvalidStart : RunStatus::InvalidGoal,
+              e.what());
+    r["outcome"]["status"] = r["status"];
+    r["properties"]["wall time"] = secondsSince(t0);
+    r["properties"]["memory"] = peakMemoryMb();
+    return r;
   } catch (const InputError& e) {
     // A varied start or goal that is not free is a result of the draw, recorded as such
     // (never retried with another draw). Anything else in the input is the run's failure.

@@ -163,6 +163,10 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   if (!(request.range > 0.0)) throw SettingError("range", "expected a positive joint-space distance [rad]");
   s.range = request.range;
   for (const std::string& f : request.disabled) {
+    if (f == "all") {
+      for (const std::string& name : omplx::BiRRTStarFeatures::names()) *s.features.flag(name) = false;
+      continue;
+    }
     bool* flag = s.features.flag(f);
     if (flag == nullptr) throw SettingError("disable", "unknown feature '" + f + "'");
     *flag = false;

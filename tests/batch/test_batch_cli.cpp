@@ -67,6 +67,17 @@ TEST(BatchCli, SmokeBatchRecordsEveryRunAndOmplsParserReadsTheSameFromTheLog) {
     EXPECT_TRUE(fs::exists(out + "/" + *row[0] + "/frame_00000.png")) << *row[0];
   }
   EXPECT_EQ(*query(db, "SELECT count(*) FROM safeplan_runs WHERE sample > 1 AND frames IS NOT NULL")[0][0], "0");
+  // The baselines have timelines in the bi-objective cost too (OMPL's intermediate solutions).
+  EXPECT_NE(*query(db, "SELECT count(*) FROM progress p JOIN safeplan_runs r ON r.run = p.runid WHERE "
+                       "r.configuration = 'rrtstar' AND p.best_weighted_clearance IS NOT NULL")[0][0],
+            "0");
+
+  // Every solved run of BiRRTStar has its cost profile (Fig. 16) and its cost from the goal.
+  EXPECT_EQ(*query(db, "SELECT count(*) FROM runs r JOIN safeplan_runs s ON s.run = r.id WHERE r.solved = 1 AND "
+                       "s.configuration != 'rrtstar' AND (r.id NOT IN (SELECT run FROM safeplan_profile) OR "
+                       "r.goal_side_weighted_clearance_layer2 IS NULL OR r.cpu_time IS NULL)")[0][0],
+            "0");
+
   // OMPL's own parser on results.log gives the same runs and progress as results.db.
   const std::string parsed = dir / "parsed.db";
   ASSERT_EQ(std::system(("/usr/bin/python3 " + kParser + " " + parsed + " " + out + "/results.log >/dev/null").c_str()), 0);

@@ -78,7 +78,7 @@ Runner addPlan(CLI::App& app) {
   auto* threads = cmd->add_option("--threads", a->threads, "planner instances (birrtstar; 0: one per core)");
   cmd->add_option("--alpha", a->alpha, "weights A1,A2 of clearance and awareness (Eq. 2)");
   auto* seed = cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
-  cmd->add_option("--disable", a->disable, "BiRRTStar features to switch off: " + [] {
+  cmd->add_option("--disable", a->disable, "BiRRTStar features to switch off ('all' for every one): " + [] {
     std::string names;
     for (const auto& n : omplx::BiRRTStarFeatures::names()) names += (names.empty() ? "" : ",") + n;
     return names;

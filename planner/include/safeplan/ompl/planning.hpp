@@ -55,7 +55,7 @@ struct PlanRequest {
   /// alpha_2 unset: 1 - alpha_1; both unset: the scenario's. Written to PLAN.json as given.
   std::optional<double> alpha_clearance, alpha_awareness;
   std::optional<std::uint64_t> seed;        ///< unset: the scenario's
-  std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name
+  std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name ("all": every one)
   double range = 0.4;                       ///< [rad] steering step of every RRT-family planner
   /// birrtstar: stop once the best solution has at least this weighted clearance [m] and at
   /// most this deviation [rad] (either may be unset; both unset: no cost target).
