@@ -1,0 +1,27 @@
+# The paper's §6.3 configurations (paper.yaml) on a scenario with room (issue 11):
+# scenarios/detour.yaml, where one balloon stands between the start and the goal and the
+# ends do not cap the path's cost. On balloons.yaml the start's and the goal's own costs
+# bound every path's, so most feature effects cannot show there; this batch tells the
+# scenario's part from the planner's. 50 runs per configuration (paper.yaml has 200).
+name: paper-6.3-detour
+scenarios: [../detour.yaml]
+runs: 50
+seed: 1
+budget: {time: 1.0}
+threads: 2
+simulate: false
+reference: [0.2, 0.6]
+configurations:
+  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
+  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}
+  - {name: rrtstar, planner: rrtstar}
+  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all}
+  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection]}
+  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation]}
+  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing]}
+  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime]}
+  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2]}
+  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest]}
+  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning]}
+  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1}
+  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1}
