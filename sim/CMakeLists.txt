@@ -5,6 +5,7 @@ add_library(safeplan_sim STATIC
   src/measurement.cpp
   src/physics_world.cpp
   src/png_writer.cpp
+  src/render_module.cpp
   src/renderer.cpp
   src/sim_report.cpp
   src/simulation.cpp
@@ -18,5 +19,19 @@ target_link_libraries(safeplan_sim
 # Third-party headers are SYSTEM so that their warnings do not fail the project's build.
 target_include_directories(safeplan_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(safeplan_sim PRIVATE ${BULLET_LIBRARIES})
-# Off-screen rendering: OSMesa only (never libGL before it, see the Debian stack notes), GLU, libpng.
-target_link_libraries(safeplan_sim PRIVATE PkgConfig::OSMESA PkgConfig::GLU PNG::PNG)
+target_link_libraries(safeplan_sim PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+
+# Off-screen rendering: OSMesa only (never libGL before it, see the Debian stack notes) and
+# GLU, in a module of their own that the Renderer loads with dlopen() when the first one is
+# made (src/render_module.hpp): OSMesa brings libLLVM and a dozen more libraries, about 80 ms
+# at every start of a process that links it, and most processes (safeplan plan) never draw.
+# The module needs nothing of the project; the Renderer finds it next to the executable or
+# at the path baked in here (tests and benchmarks run from the build tree).
+add_library(safeplan_render_osmesa MODULE src/osmesa_module.cpp)
+target_link_libraries(safeplan_render_osmesa PRIVATE PkgConfig::OSMESA PkgConfig::GLU safeplan_warnings)
+set_target_properties(safeplan_render_osmesa PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+target_link_options(safeplan_render_osmesa PRIVATE -Wl,--no-undefined)
+target_compile_definitions(safeplan_sim PRIVATE
+  SAFEPLAN_RENDER_MODULE_PATH="$<TARGET_FILE:safeplan_render_osmesa>")
+# Whatever links safeplan_sim can render, so the module is built with it.
+add_dependencies(safeplan_sim safeplan_render_osmesa)

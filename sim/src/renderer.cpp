@@ -1,14 +1,14 @@
+// The Renderer's scene side: what to draw, as plain shapes with poses and colours. The OpenGL
+// side (OSMesa) is the module osmesa_module.cpp, loaded when the first Renderer is made
+// (render_module.hpp says why).
 #include "safeplan/sim/renderer.hpp"
-
-#include <GL/osmesa.h>
-#include <GL/gl.h>
-#include <GL/glu.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "render_module.hpp"
 #include "safeplan/model/kinematics.hpp"
 #include "safeplan/sim/physics_world.hpp"
 
@@ -31,24 +31,24 @@ ViewAxes axesOf(const Camera& c) {
   return a;
 }
 
-void setColour(const Colour& c) { glColor3f(c[0], c[1], c[2]); }
+void copy3(float out[3], const Colour& c) { std::copy(c.begin(), c.end(), out); }
+void copy3(double out[3], const Eigen::Vector3d& v) { out[0] = v.x(), out[1] = v.y(), out[2] = v.z(); }
 
-void drawBox(const Eigen::Vector3d& size) {
-  const double x = 0.5 * size.x(), y = 0.5 * size.y(), z = 0.5 * size.z();
-  glBegin(GL_QUADS);
-  glNormal3d(1, 0, 0);
-  glVertex3d(x, -y, -z), glVertex3d(x, y, -z), glVertex3d(x, y, z), glVertex3d(x, -y, z);
-  glNormal3d(-1, 0, 0);
-  glVertex3d(-x, -y, -z), glVertex3d(-x, -y, z), glVertex3d(-x, y, z), glVertex3d(-x, y, -z);
-  glNormal3d(0, 1, 0);
-  glVertex3d(-x, y, -z), glVertex3d(-x, y, z), glVertex3d(x, y, z), glVertex3d(x, y, -z);
-  glNormal3d(0, -1, 0);
-  glVertex3d(-x, -y, -z), glVertex3d(x, -y, -z), glVertex3d(x, -y, z), glVertex3d(-x, -y, z);
-  glNormal3d(0, 0, 1);
-  glVertex3d(-x, -y, z), glVertex3d(x, -y, z), glVertex3d(x, y, z), glVertex3d(-x, y, z);
-  glNormal3d(0, 0, -1);
-  glVertex3d(-x, -y, -z), glVertex3d(-x, y, -z), glVertex3d(x, y, -z), glVertex3d(x, -y, -z);
-  glEnd();
+SafeplanGlShape glShape(const Eigen::Isometry3d& root_T_shape, const Shape& shape, const Colour& colour) {
+  SafeplanGlShape g{};
+  const Eigen::Matrix4d m = root_T_shape.matrix();  // column-major, as OpenGL wants
+  std::copy(m.data(), m.data() + 16, g.root_T_shape);
+  copy3(g.colour, colour);
+  switch (shape.type) {
+    case ShapeType::Box: g.type = kSafeplanGlBox; break;
+    case ShapeType::Sphere: g.type = kSafeplanGlSphere; break;
+    case ShapeType::Cylinder: g.type = kSafeplanGlCylinder; break;
+    case ShapeType::Capsule: g.type = kSafeplanGlCapsule; break;
+  }
+  copy3(g.size, shape.size);
+  g.radius = shape.radius;
+  g.length = shape.length;
+  return g;
 }
 
 }  // namespace
@@ -105,42 +105,10 @@ std::vector<Eigen::Vector3d> plannedPath(const Scenario& sc, const std::vector<E
 }
 
 struct Renderer::Impl {
-  OSMesaContext context = nullptr;
-  GLUquadric* quadric = nullptr;
-
-  void drawShape(const Shape& s) {
-    switch (s.type) {
-      case ShapeType::Box: drawBox(s.size); break;
-      case ShapeType::Sphere: gluSphere(quadric, s.radius, 24, 16); break;
-      case ShapeType::Cylinder:
-      case ShapeType::Capsule: {
-        glPushMatrix();
-        glTranslated(0, 0, -0.5 * s.length);
-        gluCylinder(quadric, s.radius, s.radius, s.length, 24, 1);
-        if (s.type == ShapeType::Cylinder) {
-          glPushMatrix();
-          glRotated(180, 1, 0, 0);  // the bottom cap faces -z
-          gluDisk(quadric, 0, s.radius, 24, 1);
-          glPopMatrix();
-          glTranslated(0, 0, s.length);
-          gluDisk(quadric, 0, s.radius, 24, 1);
-        } else {
-          gluSphere(quadric, s.radius, 24, 12);
-          glTranslated(0, 0, s.length);
-          gluSphere(quadric, s.radius, 24, 12);
-        }
-        glPopMatrix();
-        break;
-      }
-    }
-  }
-  void drawAt(const Eigen::Isometry3d& root_T_shape, const Shape& s) {
-    glPushMatrix();
-    const Eigen::Matrix4d m = root_T_shape.matrix();  // column-major, as OpenGL wants
-    glMultMatrixd(m.data());
-    drawShape(s);
-    glPopMatrix();
-  }
+  const SafeplanRenderModule* module = nullptr;
+  void* context = nullptr;
+  std::vector<SafeplanGlShape> shapes;  // kept from frame to frame: no allocation per frame
+  std::vector<double> path;
 };
 
 Renderer::Renderer(int width, int height, std::array<std::uint8_t, 4> marker)
@@ -149,20 +117,14 @@ Renderer::Renderer(int width, int height, std::array<std::uint8_t, 4> marker)
   image_.width = width;
   image_.height = height;
   image_.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!impl_->context) throw std::runtime_error("OSMesa: cannot create an off-screen OpenGL context");
-  if (!OSMesaMakeCurrent(impl_->context, image_.rgba.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(impl_->context);
-    throw std::runtime_error("OSMesa: cannot bind the image buffer");
-  }
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as PNG stores them
-  impl_->quadric = gluNewQuadric();
-  gluQuadricNormals(impl_->quadric, GLU_SMOOTH);
+  impl_->module = &loadRenderModule();
+  char error[256] = "";
+  impl_->context = impl_->module->create(width, height, image_.rgba.data(), error, sizeof error);
+  if (!impl_->context) throw std::runtime_error(error);
 }
 
 Renderer::~Renderer() {
-  if (impl_->quadric) gluDeleteQuadric(impl_->quadric);
-  if (impl_->context) OSMesaDestroyContext(impl_->context);
+  if (impl_->context) impl_->module->destroy(impl_->context);
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Camera& camera, const Eigen::Vector3d& p) const {
@@ -179,72 +141,40 @@ std::optional<Eigen::Vector2d> Renderer::project(const Camera& camera, const Eig
 
 const Image& Renderer::render(const SceneView& view) {
   for (std::size_t i = 0; i < image_.rgba.size(); i += 4) std::copy(marker_.begin(), marker_.end(), image_.rgba.begin() + static_cast<std::ptrdiff_t>(i));
-  OSMesaMakeCurrent(impl_->context, image_.rgba.data(), GL_UNSIGNED_BYTE, width_, height_);
-  glViewport(0, 0, width_, height_);
-  glClearColor(palette::kBackground[0], palette::kBackground[1], palette::kBackground[2], 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(view.camera.fov * 180.0 / std::numbers::pi, static_cast<double>(width_) / height_, kNear, kFar);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  const ViewAxes axes = axesOf(view.camera);
-  const Eigen::Vector3d up = axes.u;
-  gluLookAt(view.camera.position.x(), view.camera.position.y(), view.camera.position.z(), view.camera.target.x(),
-            view.camera.target.y(), view.camera.target.z(), up.x(), up.y(), up.z());
-
-  // Light: white, ambient 0.4 and diffuse 0.6 from above and behind the camera; no specular,
-  // so every surface keeps its colour's hue (only its brightness changes).
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  const GLfloat ambient[] = {0.4f, 0.4f, 0.4f, 1.0f}, diffuse[] = {0.6f, 0.6f, 0.6f, 1.0f}, none[] = {0, 0, 0, 1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, none);
-  const Eigen::Vector3d light = (-axes.f + 2.0 * Eigen::Vector3d::UnitZ()).normalized();
-  const GLfloat light_dir[] = {static_cast<GLfloat>(light.x()), static_cast<GLfloat>(light.y()), static_cast<GLfloat>(light.z()), 0.0f};
-  glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
-
-  // Floor: half-metre tiles around the robot.
-  glNormal3d(0, 0, 1);
-  glBegin(GL_QUADS);
-  const double tile = 0.5;
-  for (int i = -8; i < 8; ++i) {
-    for (int j = -8; j < 8; ++j) {
-      setColour(((i + j) & 1) ? palette::kFloorDark : palette::kFloorLight);
-      const double x = i * tile, y = j * tile;
-      glVertex3d(x, y, view.floor_z), glVertex3d(x + tile, y, view.floor_z);
-      glVertex3d(x + tile, y + tile, view.floor_z), glVertex3d(x, y + tile, view.floor_z);
-    }
-  }
-  glEnd();
-
+  Impl& im = *impl_;
+  im.shapes.clear();
   if (view.robot) {
-    setColour(view.weighted_clearance ? clearanceColour(*view.weighted_clearance) : palette::kRobot);
+    const Colour robot = view.weighted_clearance ? clearanceColour(*view.weighted_clearance) : palette::kRobot;
     const auto& links = view.robot->links();
     for (std::size_t l = 0; l < links.size() && l < view.link_poses.size(); ++l) {
-      for (const CollisionPrimitive& p : links[l].collisions) impl_->drawAt(view.link_poses[l] * p.link_T_shape, p.shape);
+      for (const CollisionPrimitive& p : links[l].collisions) im.shapes.push_back(glShape(view.link_poses[l] * p.link_T_shape, p.shape, robot));
     }
   }
-  for (const DrawnObstacle& d : view.obstacles) {
-    setColour(d.colour);
-    impl_->drawAt(d.obstacle.root_T_obstacle, d.obstacle.shape);
-  }
-  if (view.path.size() >= 2) {
-    glDisable(GL_LIGHTING);
-    glLineWidth(3.0f);
-    setColour(palette::kPath);
-    glBegin(GL_LINE_STRIP);
-    for (const Eigen::Vector3d& p : view.path) glVertex3d(p.x(), p.y(), p.z());
-    glEnd();
-    glEnable(GL_LIGHTING);
-  }
-  glFinish();
+  for (const DrawnObstacle& d : view.obstacles) im.shapes.push_back(glShape(d.obstacle.root_T_obstacle, d.obstacle.shape, d.colour));
+  im.path.clear();
+  for (const Eigen::Vector3d& p : view.path) im.path.insert(im.path.end(), {p.x(), p.y(), p.z()});
+
+  SafeplanGlFrame f{};
+  f.shapes = im.shapes.data();
+  f.shape_count = im.shapes.size();
+  f.path_xyz = im.path.data();
+  f.path_points = view.path.size();
+  copy3(f.path_colour, palette::kPath);
+  copy3(f.background, palette::kBackground);
+  copy3(f.floor_light, palette::kFloorLight);
+  copy3(f.floor_dark, palette::kFloorDark);
+  f.floor_z = view.floor_z;
+  const ViewAxes axes = axesOf(view.camera);
+  copy3(f.camera_position, view.camera.position);
+  copy3(f.camera_target, view.camera.target);
+  copy3(f.camera_up, axes.u);
+  // The light comes from above and behind the camera.
+  copy3(f.light_direction, (-axes.f + 2.0 * Eigen::Vector3d::UnitZ()).normalized());
+  f.fov_degrees = view.camera.fov * 180.0 / std::numbers::pi;
+  f.near_plane = kNear;
+  f.far_plane = kFar;
+  char error[256] = "";
+  if (!im.module->render(im.context, &f, image_.rgba.data(), error, sizeof error)) throw std::runtime_error(error);
   return image_;
 }
 
