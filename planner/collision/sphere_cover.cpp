@@ -23,9 +23,12 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -302,15 +305,32 @@ class CylinderCoverer {
     return g;
   }
 
-  static bool footprint(const Ring& g, Disk2* d) {
+  // sin(pi/m) and cos(pi/m), computed once per ring size m and kept: the searches below take
+  // the footprints of rings of a few dozen sizes several hundred thousand times per cylinder,
+  // and those two calls were most of the time of building a cover (issue 11). The values are
+  // the very ones std::sin and std::cos return, so the covers are bit for bit what they were.
+  struct Trig {
+    double sin = 0.0, cos = 0.0;
+    bool known = false;
+  };
+  const Trig& trigOf(int m) const {
+    const auto i = static_cast<std::size_t>(m);
+    if (i >= trig_.size()) trig_.resize(i + 1);
+    Trig& t = trig_[i];
+    if (!t.known) t = Trig{std::sin(kPi / m), std::cos(kPi / m), true};
+    return t;
+  }
+
+  bool footprint(const Ring& g, Disk2* d) const {
     if (g.m == 1) {
       *d = Disk2{0.0, g.z, g.rho};
       return true;
     }
-    const double sn = g.a * std::sin(kPi / g.m);
+    const Trig& t = trigOf(g.m);
+    const double sn = g.a * t.sin;
     const double R2 = g.rho * g.rho - sn * sn;
     if (!(R2 > 0.0)) return false;
-    *d = Disk2{g.a * std::cos(kPi / g.m), g.z, std::sqrt(R2)};
+    *d = Disk2{g.a * t.cos, g.z, std::sqrt(R2)};
     return true;
   }
 
@@ -624,32 +644,39 @@ class CylinderCoverer {
 
   // Cheap necessary condition before the exact test: a few meridian points that any
   // covering must contain (cap centre, the points just beyond the rim ring's cap and side
-  // reach, the middle of the side and of the axis).
-  bool probesCovered(const std::vector<Ring>& rings, const RimChoice& rc) const {
-    const double pts[][2] = {{0.0, H_},
-                             {std::clamp(rc.c1, 0.0, r_), H_},
-                             {r_, std::clamp(H_ - rc.g1, 0.0, H_)},
-                             {r_, 0.0},
-                             {0.0, 0.0},
-                             {0.5 * r_, 0.0},
-                             {0.5 * r_, H_},
-                             {0.75 * r_, H_},
-                             {r_, 0.5 * H_}};
-    for (const auto& p : pts) {
-      bool in = false;
-      for (const Ring& g : rings) {
-        Disk2 d;
-        if (!footprint(g, &d)) continue;
-        const double R = d.R - mu_;
-        const double ds = p[0] - d.s, dz = std::abs(p[1]) - std::abs(d.z);
-        if (R > 0.0 && ds * ds + dz * dz <= R * R) {
-          in = true;
-          break;
-        }
+  // reach, the middle of the side and of the axis). A candidate passes when every point lies
+  // in the footprint of one of its rings; the rim rings' share (probeMask() of them) is the
+  // same for every core tried with them, so shortSearch() takes it once per rim.
+  static constexpr int kProbes = 9;
+  static constexpr unsigned kAllProbes = (1u << kProbes) - 1;
+  struct Probes {
+    double p[kProbes][2];
+  };
+  Probes probesOf(const RimChoice& rc) const {
+    return Probes{{{0.0, H_},
+                   {std::clamp(rc.c1, 0.0, r_), H_},
+                   {r_, std::clamp(H_ - rc.g1, 0.0, H_)},
+                   {r_, 0.0},
+                   {0.0, 0.0},
+                   {0.5 * r_, 0.0},
+                   {0.5 * r_, H_},
+                   {0.75 * r_, H_},
+                   {r_, 0.5 * H_}}};
+  }
+  // Bit i set: probe i lies in the footprint of one of rings[0, n).
+  unsigned probeMask(const Ring* rings, std::size_t n, const Probes& probes) const {
+    unsigned mask = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      Disk2 d;
+      if (!footprint(rings[k], &d)) continue;
+      const double R = d.R - mu_;
+      if (!(R > 0.0)) continue;
+      for (int i = 0; i < kProbes; ++i) {
+        const double ds = probes.p[i][0] - d.s, dz = std::abs(probes.p[i][1]) - std::abs(d.z);
+        if (ds * ds + dz * dz <= R * R) mask |= 1u << i;
       }
-      if (!in) return false;
     }
-    return true;
+    return mask;
   }
 
   void shortSearch(std::vector<Ring>* best, std::size_t* bestCount) const {
@@ -695,30 +722,35 @@ class CylinderCoverer {
       const auto& rimList = rims[side][cb.m1];
       const int ncore = (cb.core == Core::None || cb.core == Core::Axis1) ? 1 : kCoreGrid;
       for (const RimChoice& rc : rimList) {
+        const Ring rims[2] = {makeRing(cb.m1, r_ - rc.delta, H_ - rc.e), makeRing(cb.m1, r_ - rc.delta, -(H_ - rc.e))};
+        const std::size_t rimRings = cb.centreRim ? 1 : 2;
+        const Probes probes = probesOf(rc);
+        const unsigned rimMask = probeMask(rims, rimRings, probes);
         for (int q = 0; q < ncore && budget > 0; ++q) {
-          c.clear();
-          c.push_back(makeRing(cb.m1, r_ - rc.delta, H_ - rc.e));
-          if (!cb.centreRim) c.push_back(makeRing(cb.m1, r_ - rc.delta, -(H_ - rc.e)));
+          Ring core[2];
+          std::size_t coreRings = 0;
           const double t = (q + 0.5) / kCoreGrid;
           switch (cb.core) {
             case Core::None:
               break;
             case Core::Axis1:
-              c.push_back(makeRing(1, 0.0, 0.0));
+              core[coreRings++] = makeRing(1, 0.0, 0.0);
               break;
             case Core::Axis2:
-              c.push_back(makeRing(1, 0.0, H_ * t));
-              c.push_back(makeRing(1, 0.0, -H_ * t));
+              core[coreRings++] = makeRing(1, 0.0, H_ * t);
+              core[coreRings++] = makeRing(1, 0.0, -H_ * t);
               break;
             case Core::Mid:
-              c.push_back(makeRing(cb.m3, r_ * t, 0.0));
+              core[coreRings++] = makeRing(cb.m3, r_ * t, 0.0);
               break;
             case Core::MidAxis:
-              c.push_back(makeRing(cb.m3, r_ * t, 0.0));
-              c.push_back(makeRing(1, 0.0, 0.0));
+              core[coreRings++] = makeRing(cb.m3, r_ * t, 0.0);
+              core[coreRings++] = makeRing(1, 0.0, 0.0);
               break;
           }
-          if (!probesCovered(c, rc)) continue;
+          if ((rimMask | probeMask(core, coreRings, probes)) != kAllProbes) continue;
+          c.assign(rims, rims + rimRings);
+          c.insert(c.end(), core, core + coreRings);
           --budget;
           if (covered(c)) {
             *best = c;
@@ -769,8 +801,8 @@ class CylinderCoverer {
         const double left = a - 0.5 * step;
         const double right = k == K ? r_ : a + 0.5 * step;
         for (int m = 2;; ++m) {
-          const double s0 = a * std::cos(kPi / m);
-          const double sn = a * std::sin(kPi / m);
+          const double s0 = a * trigOf(m).cos;
+          const double sn = a * trigOf(m).sin;
           const double dx = std::max(std::abs(s0 - left), std::abs(right - s0));
           if (dx * dx + uz * uz <= (rho * rho - sn * sn) * (1.0 - 1e-9)) {
             Ring g;
@@ -789,6 +821,7 @@ class CylinderCoverer {
 
   double r_, H_, L_, tau_, mu_;
   mutable std::vector<Disk2> disks_;
+  mutable std::vector<Trig> trig_;  // trigOf()'s, by ring size
   mutable std::vector<double> crit_;
   mutable std::vector<std::pair<double, double>> iv_;
 };
@@ -811,6 +844,9 @@ std::vector<LocalSphere> coverCylinder(double r, double length, double tau) {
   return out;
 }
 
+// A shape and tolerance, compared exactly (coverWithSpheres()'s memo).
+using CoverKey = std::tuple<int, double, double, double, double, double, double>;
+
 }  // namespace
 
 std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) {
@@ -824,20 +860,34 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
                                  (shape.type == ShapeType::Sphere ||
                                   (std::isfinite(shape.length) && shape.length > 0.0));
   if (!sizesOk) throw std::invalid_argument("coverWithSpheres: shape sizes must be positive and finite");
-  switch (shape.type) {
-    case ShapeType::Sphere: {
-      LocalSphere s;
-      s.radius = shape.radius;
-      return {s};
-    }
-    case ShapeType::Capsule:
-      return coverCapsule(shape.radius, shape.length, tolerance);
-    case ShapeType::Box:
-      return coverBox(shape.size, tolerance);
-    case ShapeType::Cylinder:
-      return coverCylinder(shape.radius, shape.length, tolerance);
+  if (shape.type == ShapeType::Sphere) {
+    LocalSphere s;
+    s.radius = shape.radius;
+    return {s};
   }
-  throw std::invalid_argument("coverWithSpheres: unknown shape type");
+  // The searches take up to a millisecond per cylinder, and a process asks for the same
+  // covers again and again: a robot has several links of one size (Baxter's arms are
+  // mirror images, two of a wrist's cylinders are alike), and every distance engine of the
+  // process (the scenario's, each batch run's, each test's) covers the same links. So each
+  // cover is computed once per process and kept, by its exact shape and tolerance.
+  const CoverKey key{static_cast<int>(shape.type), shape.size.x(), shape.size.y(), shape.size.z(),
+                     shape.radius,                 shape.length,   tolerance};
+  static std::mutex mutex;
+  static std::map<CoverKey, std::vector<LocalSphere>> covers;
+  {
+    const std::lock_guard lock(mutex);
+    if (const auto it = covers.find(key); it != covers.end()) return it->second;
+  }
+  std::vector<LocalSphere> out;
+  switch (shape.type) {
+    case ShapeType::Capsule: out = coverCapsule(shape.radius, shape.length, tolerance); break;
+    case ShapeType::Box: out = coverBox(shape.size, tolerance); break;
+    case ShapeType::Cylinder: out = coverCylinder(shape.radius, shape.length, tolerance); break;
+    default: throw std::invalid_argument("coverWithSpheres: unknown shape type");
+  }
+  const std::lock_guard lock(mutex);
+  covers.emplace(key, out);
+  return out;
 }
 
 }  // namespace safeplan
