@@ -16,3 +16,10 @@ target_compile_definitions(bench_sim PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOUR
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_planner PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# bench_startup: the wall time of a whole `safeplan` process, spawned and waited for (issue
+# 11): `plan` on balloons with one iteration, and `--help`.
+add_executable(bench_startup bench_startup.cpp)
+target_link_libraries(bench_startup PRIVATE benchmark::benchmark safeplan_warnings)
+target_compile_definitions(bench_startup PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
+add_dependencies(bench_startup safeplan)
