@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "safeplan/base/error.hpp"
@@ -69,13 +70,34 @@ XmlLines indexLines(const TiXmlDocument& doc) {
   return lines;
 }
 
+// The line index is for error messages only, and building it takes a parse of the XML of
+// its own (urdfdom parses the text itself and keeps no line numbers): it is built on the
+// first error that names a line, so a good URDF is parsed once (issue 11: loading a
+// scenario is part of every `safeplan plan`'s start).
+class LazyLines {
+ public:
+  explicit LazyLines(const std::string& xml) : xml_(xml) {}
+  const XmlLines& get() {
+    if (!lines_) {
+      TiXmlDocument doc;
+      doc.Parse(xml_.c_str());
+      lines_ = indexLines(doc);
+    }
+    return *lines_;
+  }
+
+ private:
+  const std::string& xml_;
+  std::optional<XmlLines> lines_;
+};
+
 int lineOf(const std::map<std::string, int>& m, const std::string& key) {
   const auto it = m.find(key);
   return it == m.end() ? 0 : it->second;
 }
 
 Shape toShape(const urdf::Geometry& geometry, const std::string& source, const std::string& link,
-              const XmlLines& lines) {
+              LazyLines& lines) {
   const std::string field = "link '" + link + "' collision";
   switch (geometry.type) {
     case urdf::Geometry::BOX: {
@@ -90,12 +112,12 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& source, const s
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(geometry);
-      throw InputError(source, lineOf(lines.mesh_line, link), field,
+      throw InputError(source, lineOf(lines.get().mesh_line, link), field,
                        "collision mesh '" + m.filename +
                            "' is not supported; replace it with box, cylinder or sphere primitives");
     }
   }
-  throw InputError(source, lineOf(lines.link_line, link), field, "unknown geometry type");
+  throw InputError(source, lineOf(lines.get().link_line, link), field, "unknown geometry type");
 }
 
 }  // namespace
@@ -109,16 +131,6 @@ RobotModel RobotModel::fromUrdfFile(const std::string& path) {
 }
 
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    throw InputError(source, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
-  }
-  if (!doc.FirstChildElement("robot")) {
-    throw InputError(source, 0, "robot", "no <robot> root element");
-  }
-  const XmlLines lines = indexLines(doc);
-
   urdf::ModelInterfaceSharedPtr urdf_model;
   std::string urdf_error;
   {
@@ -127,8 +139,19 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     urdf_error = capture.handler.first_error;
   }
   if (!urdf_model) {
+    // urdfdom parses with the same TinyXML and fails on what it cannot parse: the XML itself
+    // is looked at only now, to say where it is malformed.
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    if (doc.Error()) {
+      throw InputError(source, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
+    }
+    if (!doc.FirstChildElement("robot")) {
+      throw InputError(source, 0, "robot", "no <robot> root element");
+    }
     throw InputError(source, 0, "", "invalid URDF: " + (urdf_error.empty() ? "urdfdom rejected it" : urdf_error));
   }
+  LazyLines lines(xml);
 
   RobotModel model;
   model.name_ = urdf_model->getName();
@@ -144,7 +167,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
         if (const auto& ujoint = ulink->parent_joint) {
           link.joint_name = ujoint->name;
           link.parent_T_joint = toIsometry(ujoint->parent_to_joint_origin_transform);
-          const int jline = lineOf(lines.joint_line, ujoint->name);
+          const auto jline = [&] { return lineOf(lines.get().joint_line, ujoint->name); };
           const std::string jfield = "joint '" + ujoint->name + "'";
           switch (ujoint->type) {
             case urdf::Joint::FIXED: link.joint_type = JointType::Fixed; break;
@@ -152,12 +175,12 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
             case urdf::Joint::CONTINUOUS: link.joint_type = JointType::Continuous; break;
             case urdf::Joint::PRISMATIC: link.joint_type = JointType::Prismatic; break;
             default:
-              throw InputError(source, jline, jfield,
+              throw InputError(source, jline(), jfield,
                                "joint type not supported (fixed, revolute, continuous, prismatic)");
           }
           if (link.joint_type != JointType::Fixed) {
             Eigen::Vector3d axis(ujoint->axis.x, ujoint->axis.y, ujoint->axis.z);
-            if (!(axis.norm() > 1e-12)) throw InputError(source, jline, jfield, "zero joint axis");
+            if (!(axis.norm() > 1e-12)) throw InputError(source, jline(), jfield, "zero joint axis");
             link.axis = axis.normalized();
             Joint joint;
             joint.name = ujoint->name;
@@ -167,11 +190,11 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
               joint.limits.lower = -std::numeric_limits<double>::infinity();
               joint.limits.upper = std::numeric_limits<double>::infinity();
             } else {
-              if (!ujoint->limits) throw InputError(source, jline, jfield, "missing <limit>");
+              if (!ujoint->limits) throw InputError(source, jline(), jfield, "missing <limit>");
               joint.limits.lower = ujoint->limits->lower;
               joint.limits.upper = ujoint->limits->upper;
               if (!(joint.limits.lower <= joint.limits.upper)) {
-                throw InputError(source, jline, jfield + " limit", "lower limit above upper limit");
+                throw InputError(source, jline(), jfield + " limit", "lower limit above upper limit");
               }
             }
             if (ujoint->limits) {
@@ -190,7 +213,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
           try {
             prim.shape = toShape(*ucol->geometry, source, link.name, lines);
           } catch (const std::invalid_argument& e) {
-            throw InputError(source, lineOf(lines.link_line, link.name),
+            throw InputError(source, lineOf(lines.get().link_line, link.name),
                              "link '" + link.name + "' collision", e.what());
           }
           prim.link_T_shape = toIsometry(ucol->origin);
