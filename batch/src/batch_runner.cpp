@@ -83,7 +83,12 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
   if (options.shards < 1 || options.shard < 1 || options.shard > options.shards) {
     throw InputError("command line", 0, "--shard", "expected I/N with 1 <= I <= N");
   }
-  fs::create_directories(options.out_dir);
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(options.out_dir, ec)) && !fs::is_directory(options.out_dir, ec)) {
+    throw InputError(options.out_dir, 0, "--out", "is not a folder");
+  }
+  fs::create_directories(options.out_dir, ec);
+  if (ec) throw InputError(options.out_dir, 0, "--out", "cannot create the folder: " + ec.message());
   FolderLock lock(options.out_dir);
   const std::string db_path = (fs::path(options.out_dir) / "results.db").string();
   ResultsDb db = ResultsDb::openForBatch(db_path, batch, options.fresh);

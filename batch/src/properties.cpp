@@ -19,11 +19,6 @@ std::vector<std::string> counterNames() {
   return names;
 }
 
-std::string spaced(std::string s) {
-  std::replace(s.begin(), s.end(), '_', ' ');
-  return s;
-}
-
 }  // namespace
 
 const std::vector<Property>& runProperties() {
@@ -54,7 +49,7 @@ const std::vector<Property>& runProperties() {
         {"goal side awareness layer2", "REAL"},
         {"g score", "REAL"},
     };
-    for (const std::string& c : counterNames()) p.push_back({spaced(c), "INTEGER"});
+    for (const std::string& c : counterNames()) p.push_back({counterProperty(c), "INTEGER"});
     const std::vector<Property> sim = {
         {"sim goal reached", "BOOLEAN"},
         {"sim execution time", "REAL"},
@@ -90,10 +85,16 @@ const std::vector<Property>& progressProperties() {
         {"best awareness layer2", "REAL"},
         {"ompl cost", "REAL"},
     };
-    for (const std::string& c : counterNames()) p.push_back({spaced(c), "INTEGER"});
+    for (const std::string& c : counterNames()) p.push_back({counterProperty(c), "INTEGER"});
     return p;
   }();
   return list;
+}
+
+std::string counterProperty(const std::string& counter) {
+  std::string s = counter;
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
 }
 
 std::string columnName(const std::string& property) {

@@ -113,11 +113,7 @@ json progressRow(const PlanSample& s, const BatchSpec& batch, const PlanSettings
   if (s.birrt) {
     omplx::BiRRTStarCounters counters = s.birrt->counters;
     omplx::forEachCounter(
-        [&](const char* name, std::uint64_t& v) {
-          std::string n = name;
-          for (char& ch : n) ch = ch == '_' ? ' ' : ch;
-          row[n] = v;
-        },
+        [&](const char* name, std::uint64_t& v) { row[counterProperty(name)] = v; },
         counters);
   }
   return row;
@@ -131,11 +127,7 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
   p["solved"] = o.solved;
   p["first solution time"] = o.solved ? json(o.first_solution_time) : json(nullptr);
   p["cpu time"] = o.cpu_time;
-  for (const auto& [name, value] : o.counters) {
-    std::string n = name;
-    for (char& ch : n) ch = ch == '_' ? ' ' : ch;
-    p[n] = value;
-  }
+  for (const auto& [name, value] : o.counters) p[counterProperty(name)] = value;
   if (o.solved) {
     p["solution length"] = o.path_length;
     const json& cost = plan.at("cost");

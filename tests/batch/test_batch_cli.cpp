@@ -227,7 +227,9 @@ TEST(BatchCli, AWorkerThatCrashesFailsItsRunOnlyAndTheBatchGoesOn) {
   }
   ASSERT_EQ(workers.size(), 1u);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ::kill(workers.front(), SIGSEGV);
+  // An abort (SIGABRT) as a failed assertion or std::terminate would raise it; the
+  // sanitizer builds turn SIGSEGV into an ordinary exit, SIGABRT they leave alone.
+  ::kill(workers.front(), SIGABRT);
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
@@ -235,7 +237,7 @@ TEST(BatchCli, AWorkerThatCrashesFailsItsRunOnlyAndTheBatchGoesOn) {
   const Rows rows = query(out + "/results.db", "SELECT run, status, reason FROM safeplan_runs ORDER BY run");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(*rows[0][1], "failed");
-  EXPECT_NE(rows[0][2]->find("signal 11"), std::string::npos) << *rows[0][2];
+  EXPECT_NE(rows[0][2]->find("signal 6"), std::string::npos) << *rows[0][2];
   EXPECT_EQ(*rows[1][1], "solved");
   EXPECT_EQ(*query(out + "/results.db", "SELECT status FROM runs WHERE id = 1")[0][0], "7");  // OMPL's "Crash"
 }
@@ -293,6 +295,9 @@ TEST(BatchCli, BadBatchFilesExitWith2NamingTheFileLineAndField) {
   const std::string good = writeBatch(dir, "good", 1);
   expectBadInput("batch " + good + " --out " + dir / "out" + " --shard 3/2", "--shard", "1 <= I <= N");
   expectBadInput("batch " + dir / "missing.yaml" + " --out " + dir / "out", "missing.yaml", "cannot open");
+  std::ofstream(dir / "a-file") << "not a folder\n";
+  expectBadInput("batch " + good + " --out " + dir / "a-file", "a-file: --out", "is not a folder");
+  EXPECT_EQ(slurp(dir / "a-file"), "not a folder\n");
 }
 
 }  // namespace

@@ -17,6 +17,8 @@ struct Property {
 const std::vector<Property>& runProperties();
 /// One row of `progress` per timeline sample; the first is "time".
 const std::vector<Property>& progressProperties();
+/// The property of a planner counter, by its PLAN.json name: '_' become spaces.
+std::string counterProperty(const std::string& counter);
 /// The database column of a property: spaces become '_'.
 std::string columnName(const std::string& property);
 
