@@ -59,6 +59,15 @@ void sendMessage(int fd, char type, const std::string& text) {
 [[noreturn]] void workerLoop(pid_t parent, int commands, int results, const std::function<std::string(std::size_t)>& work) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(0);  // the parent died before the line above
+  // Only the standard streams and this worker's two pipe ends stay open: a descriptor
+  // inherited from the parent (the results folder's lock, the database) would otherwise be
+  // held by a worker until it has died too, and a batch restarted at once would find the
+  // folder locked.
+  const int c = ::fcntl(commands, F_DUPFD, 100), r = ::fcntl(results, F_DUPFD, 101);
+  if (c < 0 || r < 0 || ::dup2(c, 3) != 3 || ::dup2(r, 4) != 4) ::_exit(4);
+  ::closefrom(5);
+  commands = 3;
+  results = 4;
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
   std::signal(SIGPIPE, SIG_DFL);

@@ -130,7 +130,8 @@ TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninte
     std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms(rng)));
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) {
-      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the batch ended badly before the kill";
+      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+          << "the batch ended before the kill with status " << status << " after " << kills << " kills";
       break;  // it finished before this kill
     }
     ::kill(-pid, SIGKILL);  // the batch and its workers
