@@ -67,8 +67,7 @@ void setStatus(json& r, const std::string& status, RunStatus code, const std::st
 PlanRequest planRequest(const BatchSpec& batch, const Configuration& c, const RunKey& key) {
   PlanRequest q;
   q.planner = c.planner;
-  // An iteration budget alone: the run's timeout bounds the time (the iterations end first).
-  q.time = batch.time.value_or(batch.timeout);
+  q.time = batch.planningTime();
   q.iterations = batch.iterations;
   q.threads = c.threads.value_or(batch.threads);
   if (c.alpha) {

@@ -148,7 +148,7 @@ VariedScenario varyScenario(const BatchSpec& batch, const RunKey& key) {
   const Configuration& c = batch.configurations.at(key.configuration);
   root["planner"]["seed"] = key.seed;
   root["planner"]["threads"] = c.threads.value_or(batch.threads);
-  if (batch.time) root["planner"]["time"] = *batch.time;
+  root["planner"]["time"] = batch.planningTime();
 
   YAML::Emitter e;
   e.SetDoublePrecision(17);

@@ -81,6 +81,9 @@ struct BatchSpec {
   std::vector<Configuration> configurations;
   std::vector<Variation> vary;
 
+  /// The planner's time limit of every run [s]: the time budget, or with an iteration
+  /// budget alone the run's timeout (the iterations end first).
+  double planningTime() const { return time.value_or(timeout); }
   std::size_t totalRuns() const { return runs * scenarios.size() * configurations.size(); }
   /// Precondition: 1 <= run <= totalRuns().
   RunKey key(std::size_t run) const;
