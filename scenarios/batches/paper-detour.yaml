@@ -2,10 +2,10 @@
 # scenarios/detour.yaml, where one balloon stands between the start and the goal and the
 # ends do not cap the path's cost. On balloons.yaml the start's and the goal's own costs
 # bound every path's, so most feature effects cannot show there; this batch tells the
-# scenario's part from the planner's. 50 runs per configuration (paper.yaml has 200).
+# scenario's part from the planner's. 30 runs per configuration (paper.yaml has 200).
 name: paper-6.3-detour
 scenarios: [../detour.yaml]
-runs: 50
+runs: 30
 seed: 1
 budget: {time: 1.0}
 threads: 2
