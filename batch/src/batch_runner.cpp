@@ -188,6 +188,7 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
   const auto failed = db.query("SELECT count(*) FROM safeplan_runs WHERE status = 'failed'");
   summary.failed_total = failed.empty() ? 0 : std::stoul(*failed[0][0]);
   if (finished) writeResultsLog(db, (fs::path(options.out_dir) / "results.log").string());
+  db.finish();
   return summary;
 }
 

@@ -144,9 +144,6 @@ void removeDatabase(const std::string& path) {
 
 ResultsDb::ResultsDb(std::string path, sqlite3* db) : path_(std::move(path)), db_(db) {
   execute("PRAGMA foreign_keys = ON");
-  // A commit is durable once it returns in the rollback journal's mode; a SIGKILL during a
-  // transaction leaves the journal, which the next open rolls back.
-  execute("PRAGMA synchronous = FULL");
 }
 
 ResultsDb::ResultsDb(ResultsDb&& o) noexcept : path_(std::move(o.path_)), db_(std::exchange(o.db_, nullptr)) {}
@@ -168,6 +165,17 @@ ResultsDb ResultsDb::openExisting(const std::string& path) {
   return ResultsDb(path, db);
 }
 
+void ResultsDb::startWriting() {
+  // While a batch writes: write-ahead logging, synchronous NORMAL. A committed run is in
+  // the log once COMMIT returns, so it survives the process being killed at any moment (a
+  // transaction cut short is not in the log and the next open ignores it); without an
+  // fsync at every commit, a commit costs a fraction of a millisecond instead of several.
+  // (A power cut may lose the last commits, never the database's consistency.)
+  // finish() turns the log back into a single-file database.
+  execute("PRAGMA journal_mode = WAL");
+  execute("PRAGMA synchronous = NORMAL");
+}
+
 ResultsDb ResultsDb::openForBatch(const std::string& path, const BatchSpec& batch, bool fresh) {
   const fs::path folder = fs::path(path).parent_path();
   std::error_code ec;
@@ -183,7 +191,10 @@ ResultsDb ResultsDb::openForBatch(const std::string& path, const BatchSpec& batc
     if (isResultsDb(db)) {
       ResultsDb r(path, db);
       const std::string hash = r.batchValue("hash");
-      if (hash == batch.hash() && !fresh) return r;
+      if (hash == batch.hash() && !fresh) {
+        r.startWriting();
+        return r;
+      }
       if (!fresh) {
         throw InputError(path, 0, "",
                          "was written for another batch file ('" + r.batchValue("name") + "', hash " + hash +
@@ -197,6 +208,7 @@ ResultsDb ResultsDb::openForBatch(const std::string& path, const BatchSpec& batc
     removeDatabase(path);
   }
   ResultsDb r(path, openFile(path, true));
+  r.startWriting();
   r.create(batch);
   return r;
 }
@@ -421,6 +433,12 @@ void ResultsDb::commit(const json& r) {
   }
 }
 
+void ResultsDb::finish() {
+  // One self-contained file again (Planner Arena, copies, read-only opens).
+  execute("PRAGMA wal_checkpoint(TRUNCATE)");
+  execute("PRAGMA journal_mode = DELETE");
+}
+
 void ResultsDb::addTotalTime(double seconds) {
   Statement s(db_, "UPDATE experiments SET totaltime = totaltime + ? WHERE id = 1", path_);
   s.bind(1, seconds);
@@ -496,6 +514,7 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
     }
     merged.addTotalTime(total);
     merged.setBatchValue("merged_from", std::to_string(paths.size()) + " folders");
+    merged.finish();
     writeResultsLog(merged, (fs::path(out_dir) / "results.log").string());
   } catch (...) {
     fs::remove(temporary, ec);

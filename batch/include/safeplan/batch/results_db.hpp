@@ -46,6 +46,9 @@ class ResultsDb {
   /// Commits a run record (run.hpp) in one transaction: its runs row, progress rows and
   /// the rows of safeplan's tables.
   void commit(const nlohmann::json& record);
+  /// Ends writing: the write-ahead log folded into the database file, which is then a
+  /// single self-contained file (no -wal, -shm).
+  void finish();
   /// Adds to experiments.totaltime [s].
   void addTotalTime(double seconds);
 
@@ -61,6 +64,7 @@ class ResultsDb {
  private:
   ResultsDb(std::string path, sqlite3* db);
   void create(const BatchSpec& batch);
+  void startWriting();
   std::string path_;
   sqlite3* db_ = nullptr;
 };
