@@ -1,6 +1,9 @@
 #include "safeplan/scenario/scene.hpp"
 
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "scene_parsing.hpp"
 #include "safeplan/base/yaml_reader.hpp"
@@ -81,6 +84,55 @@ Obstacle readObstacle(const yaml::Field& item) {
   return o;
 }
 
+namespace {
+
+// A URDF's robot model and self-collision exemptions, read once per process and again when
+// either file changes: a batch loads the same robot for every one of its runs, and parsing
+// the URDF and the exemptions file was most of a run's loading time (issue 11).
+struct RobotFiles {
+  std::shared_ptr<const RobotModel> model;
+  std::vector<SelfCollisionExemption> exemptions;
+};
+
+// What identifies a file's content well enough here: its size and modification time.
+std::tuple<std::uintmax_t, std::filesystem::file_time_type> fileStamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec);
+  return {ec ? 0 : size, ec ? std::filesystem::file_time_type{} : time};
+}
+
+RobotFiles robotFiles(const std::string& urdf_path) {
+  using Stamp = std::tuple<std::uintmax_t, std::filesystem::file_time_type>;
+  struct Entry {
+    Stamp urdf, exemptions;
+    RobotFiles files;
+  };
+  static std::mutex mutex;
+  static std::map<std::string, Entry> cache;
+  const std::string exemption_path = defaultExemptionPath(urdf_path);
+  const bool has_exemptions = std::filesystem::exists(exemption_path);
+  const Stamp urdf_stamp = fileStamp(urdf_path);
+  const Stamp exemption_stamp = has_exemptions ? fileStamp(exemption_path) : Stamp{};
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(urdf_path);
+    if (it != cache.end() && it->second.urdf == urdf_stamp && it->second.exemptions == exemption_stamp) {
+      return it->second.files;
+    }
+  }
+  // Read outside the lock; an InputError (a bad file) leaves the cache as it was.
+  RobotFiles files;
+  auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(urdf_path));
+  files.exemptions = has_exemptions ? loadSelfCollisionExemptions(exemption_path, *model) : adjacentLinkExemptions(*model);
+  files.model = std::move(model);
+  const std::lock_guard<std::mutex> lock(mutex);
+  cache[urdf_path] = Entry{urdf_stamp, exemption_stamp, files};
+  return files;
+}
+
+}  // namespace
+
 void readRobot(const yaml::Field& robot, Scene& scene) {
   robot.requireMap({"urdf", "base", "tips"});
   const yaml::Field urdf = robot.at("urdf");
@@ -89,7 +141,8 @@ void readRobot(const yaml::Field& robot, Scene& scene) {
       urdf_rel.is_absolute() ? urdf_rel : std::filesystem::path(scene.source).parent_path() / urdf_rel;
   if (!std::filesystem::exists(urdf_path)) urdf.fail("URDF file '" + urdf_path.string() + "' does not exist");
   scene.urdf_path = urdf_path.lexically_normal().string();
-  auto model = std::make_shared<RobotModel>(RobotModel::fromUrdfFile(scene.urdf_path));
+  const RobotFiles files = robotFiles(scene.urdf_path);
+  const std::shared_ptr<const RobotModel>& model = files.model;
 
   const yaml::Field base = robot.at("base");
   const yaml::Field tips = robot.at("tips");
@@ -107,11 +160,8 @@ void readRobot(const yaml::Field& robot, Scene& scene) {
   }
   if (scene.group->dof() == 0) tips.fail("no movable joint between the base and the tips");
 
-  const std::string exemption_path = defaultExemptionPath(scene.urdf_path);
-  scene.self_collision_exemptions = std::filesystem::exists(exemption_path)
-                                        ? loadSelfCollisionExemptions(exemption_path, *model)
-                                        : adjacentLinkExemptions(*model);
-  scene.robot = std::move(model);
+  scene.self_collision_exemptions = files.exemptions;
+  scene.robot = model;
 }
 
 std::vector<Obstacle> readObstacles(const yaml::Field& list, std::vector<Obstacle> known) {
