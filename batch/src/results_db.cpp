@@ -207,9 +207,20 @@ ResultsDb ResultsDb::openForBatch(const std::string& path, const BatchSpec& batc
     }
     removeDatabase(path);
   }
-  ResultsDb r(path, openFile(path, true));
+  // Made whole beside its place and renamed into it, so that a batch killed while it
+  // creates the database leaves no database behind (only a temporary, removed next time).
+  const std::string temporary = (folder / (".results.db.tmp" + std::to_string(::getpid()))).string();
+  for (const auto& entry : fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(".results.db.tmp", 0) == 0 && entry.is_regular_file(ec) && !entry.is_symlink(ec)) fs::remove(entry.path(), ec);
+  }
+  {
+    ResultsDb t(temporary, openFile(temporary, true));
+    t.create(batch);
+  }
+  fs::rename(temporary, path);
+  ResultsDb r(path, openFile(path, false));
   r.startWriting();
-  r.create(batch);
   return r;
 }
 
