@@ -360,17 +360,18 @@ BatchSpec batchFromResolved(const nlohmann::json& j, const std::string& source) 
 }
 
 BatchSpec loadBatchFile(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
-  root.requireMap({"name", "scenarios", "runs", "seed", "budget", "threads", "simulate", "frames", "reference",
-                   "timeout", "configurations", "vary"});
   BatchSpec b;
   b.source = path;
   {
     std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "", "cannot open the file");
     std::stringstream ss;
     ss << in.rdbuf();
     b.text = ss.str();
   }
+  const yaml::Field root = yaml::loadText(b.text, path);
+  root.requireMap({"name", "scenarios", "runs", "seed", "budget", "threads", "simulate", "frames", "reference",
+                   "timeout", "configurations", "vary"});
   b.name = root.at("name").asString();
   if (b.name.empty() || b.name.find_first_of(" \n\t") != std::string::npos) {
     root.at("name").fail("expected a name without spaces");
@@ -386,16 +387,17 @@ BatchSpec loadBatchFile(const std::string& path) {
     const fs::path p = rel.is_absolute() ? rel : fs::path(path).parent_path() / rel;
     const std::string resolved = fs::absolute(p).lexically_normal().string();
     if (!fs::is_regular_file(resolved)) item.fail("scenario file '" + resolved + "' does not exist");
-    // Each scenario is checked once here, so that a run never meets a broken file.
-    (void)loadScenario(resolved);
-    loaded.push_back(yaml::loadFile(resolved).node);
+    // Read once; each scenario is checked here, so that a run never meets a broken file.
+    const std::string text = readText(resolved, item);
+    (void)parseScenario(text, resolved);
+    loaded.push_back(yaml::loadText(text, resolved).node);
     std::string label = p.stem().string();
     for (const auto& other : b.scenario_labels) {
       if (other == label) item.fail("two scenarios share the file name '" + label + "'");
     }
     b.scenarios.push_back(resolved);
     b.scenario_labels.push_back(label);
-    b.scenario_texts.push_back(readText(resolved, item));
+    b.scenario_texts.push_back(text);
   }
 
   b.runs = readCount(root.at("runs"), 1, 1000000, "runs");

@@ -56,7 +56,7 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::string clock(double seconds) {
+std::string hms(double seconds) {
   if (!std::isfinite(seconds)) return "--:--";
   const long s = std::lround(seconds);
   std::ostringstream o;
@@ -139,7 +139,7 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
     if (report.finished) {
       record = json::parse(report.message);
     } else {
-      record = failedRun(batch, key, report.failure);
+      record = failedRun(key, report.failure);
       record["worker"] = report.worker;
     }
     db.commit(record);
@@ -168,8 +168,8 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
           << std::flush;
     } else if (options.output == BatchOptions::Output::Progress) {
       std::ostringstream line;
-      line << "\r" << done_now << "/" << total << " runs, " << summary.failed << " failed, " << clock(elapsed)
-           << " elapsed, ETA " << clock(eta) << " | median clearance/awareness:";
+      line << "\r" << done_now << "/" << total << " runs, " << summary.failed << " failed, " << hms(elapsed)
+           << " elapsed, ETA " << hms(eta) << " | median clearance/awareness:";
       for (const Configuration& c : batch.configurations) {
         const auto it = costs.find(c.name);
         if (it == costs.end()) continue;

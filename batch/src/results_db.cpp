@@ -146,11 +146,18 @@ ResultsDb::ResultsDb(std::string path, sqlite3* db) : path_(std::move(path)), db
   execute("PRAGMA foreign_keys = ON");
 }
 
-ResultsDb::ResultsDb(ResultsDb&& o) noexcept : path_(std::move(o.path_)), db_(std::exchange(o.db_, nullptr)) {}
+ResultsDb::ResultsDb(ResultsDb&& o) noexcept
+    : path_(std::move(o.path_)), db_(std::exchange(o.db_, nullptr)), resolved_(std::move(o.resolved_)) {}
 ResultsDb& ResultsDb::operator=(ResultsDb&& o) noexcept {
   std::swap(path_, o.path_);
   std::swap(db_, o.db_);
+  std::swap(resolved_, o.resolved_);
   return *this;
+}
+
+const json& ResultsDb::resolvedBatch() const {
+  if (!resolved_) resolved_ = json::parse(batchValue("resolved"));
+  return *resolved_;
 }
 ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 
@@ -231,6 +238,12 @@ void ResultsDb::execute(const std::string& sql) {
     sqlite3_free(err);
     throw InputError(path_, 0, "", "database error: " + why);
   }
+}
+
+void ResultsDb::execute(const std::string& sql, const std::string& parameter) {
+  Statement s(db_, sql, path_);
+  s.bind(1, parameter);
+  s.run();
 }
 
 void ResultsDb::create(const BatchSpec& batch) {
@@ -338,7 +351,7 @@ void ResultsDb::commit(const json& r) {
   const std::size_t run = r.at("run").get<std::size_t>();
   const std::size_t scenario = r.at("scenario").get<std::size_t>();
   const std::size_t configuration = r.at("configuration").get<std::size_t>();
-  const json resolved = json::parse(batchValue("resolved"));
+  const json& resolved = resolvedBatch();
   const std::size_t configs = resolved.at("configurations").size();
   const std::size_t planner_id = scenario * configs + configuration + 1;
 
@@ -506,13 +519,13 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
     // The first shard as the base (its experiment, configurations and enums are every
     // shard's: they come from the same batch file), then the other shards' runs.
     ResultsDb first = ResultsDb::openExisting(paths.front());
-    first.execute("VACUUM INTO '" + temporary + "'");
+    first.execute("VACUUM INTO ?", temporary);
   }
   try {
     ResultsDb merged = ResultsDb::openExisting(temporary);
     double total = 0.0;
     for (std::size_t i = 1; i < paths.size(); ++i) {
-      merged.execute("ATTACH DATABASE '" + paths[i] + "' AS shard");
+      merged.execute("ATTACH DATABASE ? AS shard", paths[i]);
       merged.execute("BEGIN IMMEDIATE");
       for (const char* table :
            {"runs", "progress", "safeplan_runs", "safeplan_path", "safeplan_profile", "safeplan_contacts"}) {

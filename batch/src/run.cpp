@@ -36,7 +36,7 @@ double peakMemoryMb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-json baseRecord(const BatchSpec& batch, const RunKey& key) {
+json baseRecord(const RunKey& key) {
   json r;
   r["run"] = key.run;
   r["sample"] = key.sample;
@@ -54,7 +54,6 @@ json baseRecord(const BatchSpec& batch, const RunKey& key) {
   r["contacts"] = json::array();
   r["properties"] = {{"run", key.run}, {"sample", key.sample}, {"seed", key.seed}, {"scenario", key.scenario},
                      {"approximate solution", false}, {"solved", false}};
-  (void)batch;
   return r;
 }
 
@@ -62,6 +61,7 @@ void setStatus(json& r, const std::string& status, RunStatus code, const std::st
   r["status"] = status;
   r["reason"] = reason.empty() ? json(nullptr) : json(reason);
   r["properties"]["status"] = static_cast<int>(code);
+  r["outcome"]["status"] = status;
 }
 
 PlanRequest planRequest(const BatchSpec& batch, const Configuration& c, const RunKey& key) {
@@ -195,10 +195,9 @@ std::string framesFolder(const BatchSpec& batch, const RunKey& key) {
          std::to_string(key.sample);
 }
 
-json failedRun(const BatchSpec& batch, const RunKey& key, const std::string& reason) {
-  json r = baseRecord(batch, key);
+json failedRun(const RunKey& key, const std::string& reason) {
+  json r = baseRecord(key);
   setStatus(r, "failed", RunStatus::Crash, reason);
-  r["outcome"] = {{"status", "failed"}};
   return r;
 }
 
@@ -210,7 +209,13 @@ json executeRun(const BatchSpec& batch, const RunKey& key, const std::string& re
 json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& scenario_yaml, const json& variation,
                  const std::string& results_dir, const ReplayFiles* replay) {
   const auto t0 = Clock::now();
-  json r = baseRecord(batch, key);
+  json r = baseRecord(key);
+  // Every way out of the run records its wall time and the worker's memory.
+  const auto finished = [&r, t0]() -> json {
+    r["properties"]["wall time"] = secondsSince(t0);
+    r["properties"]["memory"] = peakMemoryMb();
+    return r;
+  };
   const Configuration& c = batch.configurations.at(key.configuration);
   const std::string label = batch.scenarios.at(key.scenario) + " (run " + std::to_string(key.run) + ")";
   r["variation"] = variation;
@@ -229,10 +234,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
     const bool start = e.root() == RootError::Root::Start;
     setStatus(r, start ? "invalid start" : "invalid goal", start ? RunStatus::InvalidStart : RunStatus::InvalidGoal,
               e.what());
-    r["outcome"]["status"] = r["status"];
-    r["properties"]["wall time"] = secondsSince(t0);
-    r["properties"]["memory"] = peakMemoryMb();
-    return r;
+    return finished();
   } catch (const InputError& e) {
     // A varied start or goal that is not free is a result of the draw, recorded as such
     // (never retried with another draw). Anything else in the input is the run's failure.
@@ -244,16 +246,12 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
     } else {
       setStatus(r, "failed", RunStatus::Crash, e.what());
     }
-    r["outcome"]["status"] = r["status"];
-    r["properties"]["wall time"] = secondsSince(t0);
-    r["properties"]["memory"] = peakMemoryMb();
-    return r;
+    return finished();
   }
   recordPlan(r, *outcome, *scenario, label, batch);
   if (replay) writePlanFile((std::filesystem::path(replay->dir) / "PLAN.json").string(), *outcome, *scenario, label, "--out");
   setStatus(r, outcome->solved ? "solved" : "unsolved", outcome->solved ? RunStatus::ExactSolution : RunStatus::Timeout,
             "");
-  r["outcome"]["status"] = r["status"];
 
   if (c.simulate.value_or(batch.simulate) && outcome->solved) {
     const auto ts = Clock::now();
@@ -284,9 +282,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
     }
     r["properties"]["sim wall time"] = secondsSince(ts);
   }
-  r["properties"]["wall time"] = secondsSince(t0);
-  r["properties"]["memory"] = peakMemoryMb();
-  return r;
+  return finished();
 }
 
 }  // namespace safeplan::batch

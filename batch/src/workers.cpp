@@ -217,28 +217,8 @@ class Pool {
     return true;
   }
 
-  // The worker's pipe ended: it died, with or without a run in flight.
-  void lost(Worker& w, const std::string& why) {
-    int status = 0;
-    ::close(w.commands);
-    ::close(w.results);
-    pid_t pid = w.pid;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    w.pid = -1;
-    w.commands = w.results = -1;
-    if (w.run) report(w, false, "", why.empty() ? describeExit(status) : why + "; " + describeExit(status));
-    w.buffer.clear();
-  }
-
-  void stop(Worker& w, int sig) {
-    if (w.pid < 0) return;
-    if (sig != 0) {
-      ::kill(w.pid, sig);
-    } else {
-      const std::uint64_t quit = 0;
-      writeAll(w.commands, reinterpret_cast<const char*>(&quit), 8);
-    }
+  // Closes the worker's pipes and waits for it to end; its exit status.
+  int reap(Worker& w) {
     ::close(w.commands);
     ::close(w.results);
     int status = 0;
@@ -247,6 +227,25 @@ class Pool {
     w.pid = -1;
     w.commands = w.results = -1;
     w.buffer.clear();
+    return status;
+  }
+
+  // The worker's pipe ended: it died, with or without a run in flight.
+  void lost(Worker& w, const std::string& why) {
+    const int status = reap(w);
+    if (w.run) report(w, false, "", why.empty() ? describeExit(status) : why + "; " + describeExit(status));
+  }
+
+  // Ends a worker: by a signal, or (sig 0) by telling it to quit after its run.
+  void stop(Worker& w, int sig) {
+    if (w.pid < 0) return;
+    if (sig != 0) {
+      ::kill(w.pid, sig);
+    } else {
+      const std::uint64_t quit = 0;
+      writeAll(w.commands, reinterpret_cast<const char*>(&quit), 8);
+    }
+    reap(w);
   }
 
   void report(Worker& w, bool finished, std::string message, std::string failure) {

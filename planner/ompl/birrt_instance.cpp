@@ -202,7 +202,6 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
     auto evaluate = [&](std::size_t i) {
       known[i] = segmentCost(neighbours[i], q);
       have[i] = true;
-      counters_.add(counters_.rewire_candidates);
       counters_.add(counters_.rewire_tests);
       if (!known[i].valid) return;
       const Cost c = extend(neighbours[i]->cost, known[i].cost);
@@ -232,7 +231,6 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
       });
       for (const std::size_t i : order) {
         if (parent != nullptr && preferredOnLayer1(parent_cost, estimate[i], weights_)) {
-          counters_.add(counters_.rewire_candidates);
           counters_.add(counters_.rewire_skipped);
           continue;
         }
@@ -277,7 +275,6 @@ void BiRRTStar::Instance::rewire(Motion* m, const std::vector<Motion*>& neighbou
       const Cost estimate = extend(m->cost, worstOf(m->state_cost, n->state_cost));
       if (preferredOnLayer1(n->cost, estimate, weights_)) {
         if (!have[i]) {  // an exact cost spared (a known one would have cost nothing)
-          counters_.add(counters_.rewire_candidates);
           counters_.add(counters_.rewire_skipped);
         }
         continue;
@@ -288,7 +285,6 @@ void BiRRTStar::Instance::rewire(Motion* m, const std::vector<Motion*>& neighbou
       segment = known[i];  // the segment n -> m was evaluated for the choice of parent
     } else {
       segment = segmentCost(m, n->state);
-      counters_.add(counters_.rewire_candidates);
       counters_.add(counters_.rewire_tests);
     }
     if (!segment.valid) continue;

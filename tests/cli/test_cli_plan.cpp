@@ -83,7 +83,7 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
     EXPECT_GE(profile[i]["s"].get<double>(), profile[i - 1]["s"].get<double>());
     EXPECT_GE(profile[i]["weighted_clearance"].get<double>(), j["cost"]["weighted_clearance"].get<double>() - 1e-9);
   }
-  for (const char* counter : {"states_generated", "rewire_candidates", "rewire_skipped"}) {
+  for (const char* counter : {"states_generated", "rewire_skipped"}) {
     EXPECT_TRUE(j["counters"].contains(counter)) << counter;
   }
   const auto& last = j["timeline"].back();

@@ -31,7 +31,7 @@ const Scenario& balloons() {
   return sc;
 }
 
-TEST(PlanCounters, FastEstimationSkipsOnlyWhenOnAndEveryCandidateIsTestedOrSkipped) {
+TEST(PlanCounters, FastEstimationSkipsOnlyWhenOn) {
   for (const bool fast : {false, true}) {
     PlanRequest r = counted("birrtstar", 250);
     if (!fast) r.disabled = {"fast_estimation"};
@@ -44,7 +44,6 @@ TEST(PlanCounters, FastEstimationSkipsOnlyWhenOnAndEveryCandidateIsTestedOrSkipp
       EXPECT_EQ(c.at("rewire_skipped"), 0u);
     }
     EXPECT_GT(c.at("rewire_tests"), 0u) << fast;
-    EXPECT_EQ(c.at("rewire_candidates"), c.at("rewire_tests") + c.at("rewire_skipped")) << fast;
     // Every exact segment cost of choose-parent and rewire is a segment evaluation.
     EXPECT_GE(c.at("segment_evaluations"), c.at("rewire_tests")) << fast;
     // Each state ever inserted (in the trees now, or pruned since), other than the roots, and

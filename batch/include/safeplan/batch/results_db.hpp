@@ -60,13 +60,18 @@ class ResultsDb {
   std::vector<std::vector<std::optional<std::string>>> query(const std::string& sql) const;
   /// Runs SQL that returns nothing (ATTACH, INSERT ... SELECT, PRAGMA ...).
   void execute(const std::string& sql);
+  /// The same with one text bound to its `?` (a file name: never spliced into the SQL).
+  void execute(const std::string& sql, const std::string& parameter);
 
  private:
   ResultsDb(std::string path, sqlite3* db);
   void create(const BatchSpec& batch);
   void startWriting();
+  /// safeplan_batch.resolved, parsed once (commit() needs it for every run).
+  const nlohmann::json& resolvedBatch() const;
   std::string path_;
   sqlite3* db_ = nullptr;
+  mutable std::optional<nlohmann::json> resolved_;
 };
 
 /// Merges the results folders of shards of one batch into `out_dir` (results.db and

@@ -38,7 +38,7 @@ nlohmann::json runScenario(const BatchSpec& batch, const RunKey& key, const std:
                            const nlohmann::json& variation, const std::string& results_dir, const ReplayFiles* replay);
 
 /// The record of a run that did not finish in its worker (crashed, killed, timed out).
-nlohmann::json failedRun(const BatchSpec& batch, const RunKey& key, const std::string& reason);
+nlohmann::json failedRun(const RunKey& key, const std::string& reason);
 
 /// The folder of a run's frames, relative to the results folder.
 std::string framesFolder(const BatchSpec& batch, const RunKey& key);

@@ -86,13 +86,9 @@ struct CounterSet {
   T connections{};          ///< times the two sides met
   T shared_received{};      ///< C-Forest solutions taken from other instances
   T states_generated{};     ///< new states steered to (before rejection, the contact test or insertion)
-  /// Choose-parent and rewire candidates (Algorithm 2's two loops) whose segment needed an
-  /// exact cost: every choose-parent candidate looked at, and every rewire candidate whose
-  /// segment choose-parent had not already costed. Each is either a rewire test or skipped:
-  /// rewire_candidates == rewire_tests + rewire_skipped.
-  T rewire_candidates{};
-  /// Of those, the ones whose exact cost fast estimation (§5.1.2, Algorithm 3 with Eq. 9's
-  /// optimistic estimate) made unnecessary; 0 with fast_estimation off.
+  /// Choose-parent and rewire candidates (Algorithm 2's two loops) whose exact segment cost
+  /// fast estimation (§5.1.2, Algorithm 3 with Eq. 9's optimistic estimate) made
+  /// unnecessary; 0 with fast_estimation off. rewire_tests + rewire_skipped: the candidates.
   T rewire_skipped{};
 };
 using BiRRTStarCounters = CounterSet<std::uint64_t>;
@@ -110,7 +106,6 @@ void forEachCounter(F&& f, Sets&... sets) {
   f("connections", sets.connections...);
   f("shared_received", sets.shared_received...);
   f("states_generated", sets.states_generated...);
-  f("rewire_candidates", sets.rewire_candidates...);
   f("rewire_skipped", sets.rewire_skipped...);
 }
 
