@@ -679,15 +679,109 @@ class CylinderCoverer {
     return mask;
   }
 
+  enum class Core { None, Axis1, Axis2, Mid, MidAxis };
+  struct Combo {
+    std::size_t count;
+    int m1;
+    bool centreRim;
+    Core core;
+    int m3;
+  };
+  static constexpr int kCoreGrid = 32;
+
+  // The core rings of candidate q (of kCoreGrid for the cores with a free parameter t).
+  std::size_t coreOf(const Combo& cb, int q, Ring core[2]) const {
+    std::size_t n = 0;
+    const double t = (q + 0.5) / kCoreGrid;
+    switch (cb.core) {
+      case Core::None:
+        break;
+      case Core::Axis1:
+        core[n++] = makeRing(1, 0.0, 0.0);
+        break;
+      case Core::Axis2:
+        core[n++] = makeRing(1, 0.0, H_ * t);
+        core[n++] = makeRing(1, 0.0, -H_ * t);
+        break;
+      case Core::Mid:
+        core[n++] = makeRing(cb.m3, r_ * t, 0.0);
+        break;
+      case Core::MidAxis:
+        core[n++] = makeRing(cb.m3, r_ * t, 0.0);
+        core[n++] = makeRing(1, 0.0, 0.0);
+        break;
+    }
+    return n;
+  }
+
+  // Necessary condition for any candidate of combo `cb` to pass the exact certificate, from
+  // bounds that hold for every rim ring paretoRims() can return; checked before those rims are
+  // searched, which is most of the time of the (B) search on cylinders it cannot improve
+  // (on Baxter's arm, two thirds of building its distance engine; issue 11).
+  //
+  // A rim ring (m, a = r - delta, z = H - e) is only kept when the rim corner (r, H) is
+  // strictly inside its footprint (rim()): R^2 > e^2 + dr^2 with dr = r - a cos(pi/m) >= delta
+  // and R <= rho = tau + min(delta, e). So max(delta, e)^2 < tau^2 + 2 tau min(delta, e),
+  // i.e. delta, e < (1 + sqrt 2) tau. Then its footprint reaches the side s = r only down to
+  // g1 = e + sqrt(R^2 - dr^2) <= e + sqrt(tau^2 + 2 tau delta) < 2 (1 + sqrt 2) tau from the
+  // cap. A centre rim (e = H) needs R^2 > H^2 + delta^2, impossible once H >= (1 + sqrt 2) tau.
+  // The side points with |z| below H minus that reach must then lie in the core's footprints
+  // (the certificate covers the whole meridian rectangle, its side s = r included). And the
+  // cap centre (0, H): a rim footprint holding both it and the corner has R^2 >= s^2 + e^2 and
+  // R^2 > (r - s)^2 + e^2 (s its centre's radius), with R <= tau + e and, as above,
+  // e < (1 + sqrt 2) tau; so s, r - s < (1 + sqrt 2) tau and r < 2 (1 + sqrt 2) tau. For a
+  // thicker cylinder the core must hold the cap centres too. The core does not depend on the
+  // rim, so this is decided for each core candidate without the rims. The bounds are widened
+  // by 1e-6 relative (rounding); a combo is skipped only when no core candidate passes, and a
+  // skipped combo has no candidate the certificate would accept.
+  bool coreCanComplete(const Combo& cb) const {
+    constexpr double kWiden = 1.0 + 1e-6;
+    const double rimBound = (1.0 + std::numbers::sqrt2) * tau_ * kWiden;
+    if (cb.centreRim) return H_ < rimBound;
+    const double uncovered = H_ - 2.0 * rimBound;  // |z| < this: the core's share of the side
+    const bool capCentres = r_ >= 2.0 * rimBound;  // the core's too
+    if (uncovered <= 0.0 && !capCentres) return true;
+    const int ncore = (cb.core == Core::None || cb.core == Core::Axis1) ? 1 : kCoreGrid;
+    for (int q = 0; q < ncore; ++q) {
+      Ring core[2];
+      const std::size_t n = coreOf(cb, q, core);
+      Disk2 disks[2];
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (footprint(core[i], &disks[k])) disks[k++].R *= kWiden;
+      }
+      if (capCentres) {
+        bool top = false, bottom = false;
+        for (std::size_t i = 0; i < k; ++i) {
+          const Disk2& d = disks[i];
+          top = top || d.s * d.s + (H_ - d.z) * (H_ - d.z) <= d.R * d.R;
+          bottom = bottom || d.s * d.s + (H_ + d.z) * (H_ + d.z) <= d.R * d.R;
+        }
+        if (!top || !bottom) continue;
+      }
+      if (uncovered <= 0.0) return true;
+      // The side intervals [lo, hi] of the core's footprints; does their union contain
+      // [-uncovered, uncovered]?
+      double lo[2], hi[2];
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < k; ++i) {
+        const double gap = r_ - disks[i].s;
+        if (disks[i].R <= std::abs(gap)) continue;
+        const double w = std::sqrt(disks[i].R * disks[i].R - gap * gap);
+        lo[m] = disks[i].z - w, hi[m] = disks[i].z + w;
+        ++m;
+      }
+      if (m == 2 && lo[1] < lo[0]) std::swap(lo[0], lo[1]), std::swap(hi[0], hi[1]);
+      if (m >= 1 && lo[0] <= -uncovered) {
+        double reach = hi[0];
+        if (m == 2 && lo[1] <= reach) reach = std::max(reach, hi[1]);
+        if (reach >= uncovered) return true;
+      }
+    }
+    return false;
+  }
+
   void shortSearch(std::vector<Ring>* best, std::size_t* bestCount) const {
-    enum class Core { None, Axis1, Axis2, Mid, MidAxis };
-    struct Combo {
-      std::size_t count;
-      int m1;
-      bool centreRim;
-      Core core;
-      int m3;
-    };
     constexpr int kMaxM1 = 64;
     std::vector<Combo> combos;
     for (int m1 = 2; m1 <= kMaxM1; ++m1) {
@@ -709,11 +803,11 @@ class CylinderCoverer {
     rims[0].resize(kMaxM1 + 1), rims[1].resize(kMaxM1 + 1);
     std::vector<bool> rimsDone[2] = {std::vector<bool>(kMaxM1 + 1, false),
                                      std::vector<bool>(kMaxM1 + 1, false)};
-    constexpr int kCoreGrid = 32;
     long budget = 4000;  // bound on exact certificate evaluations (deterministic)
     std::vector<Ring> c;
     for (const Combo& cb : combos) {
       if (cb.count >= *bestCount || budget <= 0) break;
+      if (!coreCanComplete(cb)) continue;
       const int side = cb.centreRim ? 1 : 0;
       if (!rimsDone[side][cb.m1]) {
         rims[side][cb.m1] = paretoRims(cb.m1, cb.centreRim);
@@ -728,26 +822,7 @@ class CylinderCoverer {
         const unsigned rimMask = probeMask(rims, rimRings, probes);
         for (int q = 0; q < ncore && budget > 0; ++q) {
           Ring core[2];
-          std::size_t coreRings = 0;
-          const double t = (q + 0.5) / kCoreGrid;
-          switch (cb.core) {
-            case Core::None:
-              break;
-            case Core::Axis1:
-              core[coreRings++] = makeRing(1, 0.0, 0.0);
-              break;
-            case Core::Axis2:
-              core[coreRings++] = makeRing(1, 0.0, H_ * t);
-              core[coreRings++] = makeRing(1, 0.0, -H_ * t);
-              break;
-            case Core::Mid:
-              core[coreRings++] = makeRing(cb.m3, r_ * t, 0.0);
-              break;
-            case Core::MidAxis:
-              core[coreRings++] = makeRing(cb.m3, r_ * t, 0.0);
-              core[coreRings++] = makeRing(1, 0.0, 0.0);
-              break;
-          }
+          const std::size_t coreRings = coreOf(cb, q, core);
           if ((rimMask | probeMask(core, coreRings, probes)) != kAllProbes) continue;
           c.assign(rims, rims + rimRings);
           c.insert(c.end(), core, core + coreRings);

@@ -1,6 +1,7 @@
 #include "safeplan/scenario/scenario.hpp"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -106,19 +107,33 @@ ScenarioHuman readHuman(const yaml::Field& item, double floor_z, double snapshot
   }
 }
 
-// What a configuration touches, in words, or "" when it is free.
+// What a configuration touches, in words, or "" when it is free, decided exactly. Each pair
+// whose bounding-sphere distance (a lower bound of the exact one) is positive is apart; only
+// the others get an exact distance, and the pair named is the deepest contact, the first of
+// equal ones, as DistanceEngine::evaluate() would name it. (Checking the start and the goal
+// with evaluate(Exact), every pair through FCL, took 1.3 ms of the 30 in which a plan process
+// is to start planning: issue 11.)
 std::string contactAt(const DistanceEngine& engine, const Eigen::VectorXd& q) {
   const auto ws = engine.makeWorkspace();
-  DistanceReport r;
-  engine.evaluate(q.data(), DistanceModel::Exact, *ws, r);
-  const auto& links = engine.model().links();
-  if (r.in_collision) {
-    return "link '" + engine.linkName(r.closest_link_slot) +
-           "' is in collision with '" + engine.obstacles()[static_cast<std::size_t>(r.closest_obstacle)].name + "'";
+  std::vector<double> bounds;
+  engine.obstacleDistanceBounds(q.data(), *ws, bounds);
+  const std::size_t n_obs = engine.obstacles().size();
+  double deepest = std::numeric_limits<double>::infinity();
+  std::size_t at = bounds.size();
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (bounds[i] > 0.0) continue;
+    const double d = engine.pairDistance(q.data(), i / n_obs, i % n_obs, DistanceModel::Exact, *ws);
+    if (d <= 0.0 && d < deepest) deepest = d, at = i;
   }
-  if (r.self_collision) {
-    return "self-collision between '" + links[static_cast<std::size_t>(r.self_collision_pair.first)].name + "' and '" +
-           links[static_cast<std::size_t>(r.self_collision_pair.second)].name + "'";
+  if (at < bounds.size()) {
+    return "link '" + engine.linkName(LinkSlot{static_cast<int>(at / n_obs)}) + "' is in collision with '" +
+           engine.obstacles()[at % n_obs].name + "'";
+  }
+  std::pair<int, int> pair{-1, -1};
+  if (engine.selfCollision(q.data(), *ws, &pair)) {
+    const auto& links = engine.model().links();
+    return "self-collision between '" + links[static_cast<std::size_t>(pair.first)].name + "' and '" +
+           links[static_cast<std::size_t>(pair.second)].name + "'";
   }
   return "";
 }
