@@ -8,6 +8,8 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -17,9 +19,24 @@ int main(int argc, char** argv) {
   using namespace safeplan::cli;
   CLI::App app{"safeplan: safe motion planning for collaborative robots"};
   app.require_subcommand(1);
-  const std::vector<Runner> runners = {addFk(app), addDistance(app), addClearance(app), addCost(app),
-                                       addAwarenessGrid(app), addPlan(app), addSimulate(app), addRender(app),
-                                       addBatch(app)};
+  struct Subcommand {
+    const char* name;
+    Runner (*add)(CLI::App&);
+  };
+  static constexpr Subcommand kSubcommands[] = {
+      {"fk", addFk},     {"distance", addDistance}, {"clearance", addClearance}, {"cost", addCost},
+      {"awareness-grid", addAwarenessGrid},         {"plan", addPlan},           {"simulate", addSimulate},
+      {"render", addRender},                        {"batch", addBatch}};
+  // Only the subcommand named first is set up: CLI11's set-up of all of them was a twentieth
+  // of a plan process's way to planning (issue 11: within 30 ms of exec). Anything else first
+  // (--help, a misspelt name) gets them all, so that help and errors list every subcommand.
+  std::vector<Runner> runners;
+  for (const Subcommand& c : kSubcommands) {
+    if (argc > 1 && std::string_view(argv[1]) == c.name) runners.push_back(c.add(app));
+  }
+  if (runners.empty()) {
+    for (const Subcommand& c : kSubcommands) runners.push_back(c.add(app));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
