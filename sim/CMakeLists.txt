@@ -3,6 +3,7 @@
 add_library(safeplan_sim STATIC
   src/frame_recorder.cpp
   src/measurement.cpp
+  src/module_loader.cpp
   src/physics_world.cpp
   src/png_writer.cpp
   src/render_module.cpp
