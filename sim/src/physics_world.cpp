@@ -1,13 +1,5 @@
 #include "safeplan/sim/physics_world.hpp"
 
-#include <btBulletDynamicsCommon.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 #include <cmath>
 #include <limits>
 #include <map>
@@ -15,40 +7,52 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "physics_module.hpp"
 #include "safeplan/base/error.hpp"
 #include "safeplan/humans/awareness.hpp"
 #include "safeplan/humans/human_model.hpp"
 
+// The project's side of the Bullet world. Bullet itself is behind the physics module
+// (physics_module.hpp: libsafeplan_physics_bullet.so, loaded when the first world is made) so
+// that processes which never simulate, above all `safeplan plan` with its 30 ms startup target
+// (issue 11), do not load it. Everything the project knows stays here, in doubles; the module
+// gets plain structs and does the float conversions and Bullet calls the world used to make
+// itself, in the same order, so that results are bit for bit the same.
+
 namespace safeplan::sim {
 namespace {
 
-btVector3 toBt(const Eigen::Vector3d& v) {
-  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z()));
-}
-btTransform toBt(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  btMatrix3x3 m(static_cast<btScalar>(r(0, 0)), static_cast<btScalar>(r(0, 1)), static_cast<btScalar>(r(0, 2)),
-                static_cast<btScalar>(r(1, 0)), static_cast<btScalar>(r(1, 1)), static_cast<btScalar>(r(1, 2)),
-                static_cast<btScalar>(r(2, 0)), static_cast<btScalar>(r(2, 1)), static_cast<btScalar>(r(2, 2)));
-  return btTransform(m, toBt(Eigen::Vector3d(t.translation())));
-}
-btQuaternion toBtQuat(const Eigen::Matrix3d& r) {
-  Eigen::Quaterniond q(r);
-  q.normalize();
-  return btQuaternion(static_cast<btScalar>(q.x()), static_cast<btScalar>(q.y()), static_cast<btScalar>(q.z()),
-                      static_cast<btScalar>(q.w()));
-}
-Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-Eigen::Isometry3d toEigen(const btTransform& t) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& m = t.getBasis();
+SafeplanPhysicsPose toPose(const Eigen::Isometry3d& t) {
+  SafeplanPhysicsPose p{};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) out.linear()(i, j) = m[i][j];
+    for (int j = 0; j < 3; ++j) p.rotation[3 * i + j] = t.linear()(i, j);
+    p.translation[i] = t.translation()[i];
   }
-  // Float rotations drift from orthonormal by ~1e-7; re-orthonormalize so poses stay proper.
+  return p;
+}
+Eigen::Isometry3d toEigen(const SafeplanPhysicsPose& p) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.linear()(i, j) = p.rotation[3 * i + j];
+  }
+  // Bullet's float rotations drift from orthonormal by ~1e-7; re-orthonormalize so poses stay proper.
   const Eigen::Quaterniond q(out.linear());
   out.linear() = q.normalized().toRotationMatrix();
-  out.translation() = toEigen(t.getOrigin());
+  out.translation() = Eigen::Vector3d(p.translation[0], p.translation[1], p.translation[2]);
+  return out;
+}
+void copy3(double out[3], const Eigen::Vector3d& v) { out[0] = v.x(), out[1] = v.y(), out[2] = v.z(); }
+SafeplanPhysicsShape toShape(const Shape& s) {
+  SafeplanPhysicsShape out{};
+  switch (s.type) {
+    case ShapeType::Box: out.type = kSafeplanPhysicsBox; break;
+    case ShapeType::Sphere: out.type = kSafeplanPhysicsSphere; break;
+    case ShapeType::Cylinder: out.type = kSafeplanPhysicsCylinder; break;
+    case ShapeType::Capsule: out.type = kSafeplanPhysicsCapsule; break;
+  }
+  copy3(out.size, s.size);
+  out.radius = s.radius;
+  out.length = s.length;
   return out;
 }
 
@@ -59,9 +63,8 @@ constexpr int kObjectMask = kRobot | kBalloon;
 constexpr int kBalloonMask = kRobot | kObject | kBalloon | kHuman;  // not the floor: the hinge holds the rod there
 constexpr int kHumanMask = kRobot | kBalloon;
 constexpr int kFloorMask = kRobot;
-
-// What a collision object is (its user index) for naming contacts.
-enum ObjectKind { kKindObstacle = 1, kKindBalloon = 2, kKindFloor = 3 };
+// Friction coefficients (Bullet's combined friction is the product of both bodies').
+constexpr double kRobotFriction = 0.5, kObjectFriction = 0.5, kBalloonFriction = 0.5, kFloorFriction = 0.8;
 
 // Mass properties of several links merged into one body, in the body's URDF link frame.
 struct MassProperties {
@@ -91,101 +94,72 @@ struct PhysicsWorld::Impl {
   double time = 0.0;
   long long steps = 0;  // time = steps * h, without accumulating rounding
 
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  const SafeplanPhysicsModule& bullet;
+  void* world = nullptr;  // the module's
 
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btCollisionObject>> statics;
-  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btTypedConstraint>> constraints;
+  // The world as the module is given it (build()), kept for the sizes and the names.
+  std::vector<SafeplanPhysicsLink> desc_links;
+  std::vector<SafeplanPhysicsRobotPrimitive> desc_primitives;
+  std::vector<SafeplanPhysicsObject> desc_statics, desc_kinematics;
+  std::vector<SafeplanPhysicsBalloon> desc_balloons;
+  double base_mass = 1.0;
 
   // Robot.
-  std::unique_ptr<btMultiBody> robot;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per Bullet link (movable joint)
   std::vector<int> body_of_link;                  // URDF link -> body (0 = base, b = Bullet link b-1)
   std::vector<Eigen::Isometry3d> body_T_link;     // URDF link frame in its body's (COM) frame
   std::vector<int> model_joint_of_body;           // body -> RobotModel joint index (-1 for base)
   std::vector<int> body_of_model_joint;           // RobotModel joint -> body
   std::vector<double> damping_of_body;            // URDF joint damping [N m s/rad]
-  std::vector<std::pair<int, int>> primitive_owner;  // body compound child -> (URDF link, primitive)
   std::vector<std::vector<std::pair<int, int>>> compound_children;  // per body: (link, primitive)
   struct Primitive {
-    const btConvexShape* shape;
+    std::size_t index;  // the module's robot primitive
     Eigen::Isometry3d link_T_shape;
   };
   std::vector<std::vector<Primitive>> link_primitives;  // per URDF link
   std::vector<double> target_q, target_qd;              // per body (index 0 unused)
   std::vector<Eigen::Isometry3d> link_poses;
-  // Scratch of updateLinkPoses(), kept to avoid allocating every physics step.
-  btAlignedObjectArray<btQuaternion> fk_world_to_local;
-  btAlignedObjectArray<btVector3> fk_local_origin;
   std::vector<Eigen::Isometry3d> body_pose;
 
-  // Obstacles (allObstacles order) and how to find their pose.
+  // What the module reports after every reset and step (SafeplanPhysicsReadout), and the
+  // step's inputs: kept to avoid allocating every physics step.
+  std::vector<double> joint_q, joint_qd;           // per Bullet link
+  std::vector<SafeplanPhysicsPose> body_raw;       // per body
+  std::vector<SafeplanPhysicsPose> balloon_raw;    // per balloon
+  std::vector<double> balloon_w;                   // 3 per balloon
+  std::vector<SafeplanPhysicsKinematicMove> moves;
+  std::vector<double> in_q, in_qd, in_torque;      // per Bullet link
+  std::vector<double> in_balloon_torque;           // 3 per balloon
+
+  // Obstacles (allObstacles order) and how to find their shape and pose in the module.
   struct ObstacleSlot {
-    const btCollisionObject* object = nullptr;
-    const btConvexShape* shape = nullptr;
-    Eigen::Isometry3d object_T_obstacle = Eigen::Isometry3d::Identity();
+    SafeplanPhysicsShapeRef ref{kSafeplanPhysicsStatic, -1, 0};
+    Eigen::Isometry3d object_T_obstacle = Eigen::Isometry3d::Identity();  // in its balloon's body frame
   };
   std::vector<Obstacle> obstacles;
   std::vector<ObstacleSlot> slots;
+  std::vector<std::size_t> obstacle_of_static, obstacle_of_kinematic;  // module index -> obstacles index
   std::vector<humans::HumanModel> people;
   std::vector<std::size_t> first_part;       // per person: obstacles index of their first part
-  std::vector<btRigidBody*> part_bodies;     // per obstacle index of a part (nullptr otherwise)
-  std::vector<btRigidBody*> balloon_bodies;  // per balloon
   std::vector<Eigen::Vector3d> balloon_rest;
   std::vector<Contact> contacts;
 
-  Impl(const Scenario& sc, PhysicsOptions opt) : scenario(sc), options(opt) {}
-
+  // The first world of the process loads the module (physics_module.hpp).
+  Impl(const Scenario& sc, PhysicsOptions opt) : scenario(sc), options(opt), bullet(loadPhysicsModule()) {}
   ~Impl() {
-    for (auto& m : motors) world.removeMultiBodyConstraint(m.get());
-    if (robot) world.removeMultiBody(robot.get());
-    for (auto& c : colliders) world.removeCollisionObject(c.get());
-    for (auto& c : constraints) world.removeConstraint(c.get());
-    for (auto& b : bodies) world.removeRigidBody(b.get());
-    for (auto& s : statics) world.removeCollisionObject(s.get());
+    if (world) bullet.destroy(world);
   }
 
-  btConvexShape* makeShape(const Shape& s) {
-    std::unique_ptr<btConvexShape> out;
-    const auto m = static_cast<btScalar>(options.shape_margin);
-    switch (s.type) {
-      case ShapeType::Box: {
-        out = std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(0.5 * s.size)));
-        out->setMargin(m);  // btBoxShape keeps its outer extents when the margin changes
-        break;
-      }
-      case ShapeType::Cylinder: {
-        out = std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(s.radius), static_cast<btScalar>(s.radius),
-                                                           static_cast<btScalar>(0.5 * s.length)));
-        out->setMargin(m);
-        break;
-      }
-      case ShapeType::Sphere: out = std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius)); break;
-      case ShapeType::Capsule:
-        out = std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(s.radius), static_cast<btScalar>(s.length));
-        break;
-    }
-    btConvexShape* raw = out.get();
-    shapes.push_back(std::move(out));
-    return raw;
-  }
-
-  void buildRobot();
-  void buildObstacles();
+  void describeRobot();
+  void describeObstacles();
+  void build();
+  SafeplanPhysicsReadout readout();
   void updatePeople(double t);
   void updateLinkPoses();
   void collectContacts();
-  std::string otherName(const btCollisionObject* o, int child) const;
+  std::string otherName(int kind, int index, int child) const;
 };
 
-void PhysicsWorld::Impl::buildRobot() {
+void PhysicsWorld::Impl::describeRobot() {
   const RobotModel& model = *scenario.scene.robot;
   const auto& links = model.links();
   const std::size_t n = links.size();
@@ -236,17 +210,12 @@ void PhysicsWorld::Impl::buildRobot() {
   std::vector<Eigen::Vector3d> diagonal(bodies_n, Eigen::Vector3d::Ones());
   for (std::size_t b = 1; b < bodies_n; ++b) principalFrame(mass[b], link_T_body[b], diagonal[b]);
   // The fixed base: its frame is the root frame itself (a fixed base's mass does not matter).
-  robot = std::make_unique<btMultiBody>(static_cast<int>(bodies_n - 1), static_cast<btScalar>(std::max(mass[0].mass, 1.0)),
-                                        btVector3(1, 1, 1), true, false);
-  robot->setBaseWorldTransform(btTransform::getIdentity());
-  robot->setHasSelfCollision(false);  // the planner rules self-collision out; the body boxes overlap the shoulders by design
-  robot->setLinearDamping(0);
-  robot->setAngularDamping(0);
-  robot->setCanSleep(false);
+  base_mass = std::max(mass[0].mass, 1.0);
 
   model_joint_of_body.assign(bodies_n, -1);
   body_of_model_joint.assign(model.joints().size(), -1);
   damping_of_body.assign(bodies_n, 0.0);
+  desc_links.assign(bodies_n - 1, SafeplanPhysicsLink{});
   for (std::size_t b = 1; b < bodies_n; ++b) {
     const auto l = static_cast<std::size_t>(body_link[b]);
     const Link& link = links[l];
@@ -259,78 +228,45 @@ void PhysicsWorld::Impl::buildRobot() {
     const Eigen::Matrix3d this_R_parent = joint_T_body.linear().transpose() * parent_T_joint.linear().transpose();
     const Eigen::Vector3d axis = joint_T_body.linear().transpose() * link.axis;
     const Eigen::Vector3d pivot_to_com = joint_T_body.linear().transpose() * joint_T_body.translation();
-    const int parent_index = static_cast<int>(pb) - 1;
-    const int i = static_cast<int>(b) - 1;
-    if (link.joint_type == JointType::Prismatic) {
-      robot->setupPrismatic(i, static_cast<btScalar>(mass[b].mass), toBt(diagonal[b]), parent_index, toBtQuat(this_R_parent),
-                            toBt(axis), toBt(Eigen::Vector3d(parent_T_joint.translation())), toBt(pivot_to_com), true);
-    } else {
-      robot->setupRevolute(i, static_cast<btScalar>(mass[b].mass), toBt(diagonal[b]), parent_index, toBtQuat(this_R_parent),
-                           toBt(axis), toBt(Eigen::Vector3d(parent_T_joint.translation())), toBt(pivot_to_com), true);
-    }
+    SafeplanPhysicsLink& d = desc_links[b - 1];
+    d.mass = mass[b].mass;
+    copy3(d.inertia, diagonal[b]);
+    d.parent = static_cast<int>(pb) - 1;
+    d.joint_type = link.joint_type == JointType::Prismatic ? kSafeplanPhysicsPrismatic : kSafeplanPhysicsRevolute;
+    Eigen::Quaterniond q(this_R_parent);
+    q.normalize();
+    d.parent_to_this[0] = q.x(), d.parent_to_this[1] = q.y(), d.parent_to_this[2] = q.z(), d.parent_to_this[3] = q.w();
+    copy3(d.joint_axis, axis);
+    copy3(d.parent_com_to_joint, Eigen::Vector3d(parent_T_joint.translation()));
+    copy3(d.joint_to_com, pivot_to_com);
+    // The joint's motor: the impulse per step bounded by the URDF effort.
+    const double effort = model.joints()[static_cast<std::size_t>(link.joint)].limits.effort;
+    d.motor_max_impulse = (effort > 0 ? effort : 1e4) * h;
     model_joint_of_body[b] = link.joint;
     body_of_model_joint[static_cast<std::size_t>(link.joint)] = static_cast<int>(b);
     damping_of_body[b] = model.joints()[static_cast<std::size_t>(link.joint)].damping;
   }
-  robot->finalizeMultiDof();
-  world.addMultiBody(robot.get(), kRobot, kRobotMask);
 
   // Colliders: every primitive of the body's links in one compound, in the body's COM frame.
   body_of_link = owner;
   body_T_link.resize(n);
   link_primitives.assign(n, {});
   compound_children.assign(bodies_n, {});
-  std::vector<btCompoundShape*> compounds(bodies_n, nullptr);
   for (std::size_t l = 0; l < n; ++l) {
     const auto b = static_cast<std::size_t>(owner[l]);
     body_T_link[l] = link_T_body[b].inverse() * owner_T_link[l];
     for (std::size_t k = 0; k < links[l].collisions.size(); ++k) {
       const CollisionPrimitive& prim = links[l].collisions[k];
-      btConvexShape* shape = makeShape(prim.shape);
-      link_primitives[l].push_back({shape, prim.link_T_shape});
-      if (!compounds[b]) {
-        auto c = std::make_unique<btCompoundShape>();
-        compounds[b] = c.get();
-        shapes.push_back(std::move(c));
-      }
-      compounds[b]->addChildShape(toBt(body_T_link[l] * prim.link_T_shape), shape);
+      link_primitives[l].push_back({desc_primitives.size(), prim.link_T_shape});
+      desc_primitives.push_back({static_cast<int>(b), toShape(prim.shape), toPose(body_T_link[l] * prim.link_T_shape)});
       compound_children[b].push_back({static_cast<int>(l), static_cast<int>(k)});
     }
   }
-  for (std::size_t b = 0; b < bodies_n; ++b) {
-    if (!compounds[b]) continue;
-    auto col = std::make_unique<btMultiBodyLinkCollider>(robot.get(), static_cast<int>(b) - 1);
-    col->setCollisionShape(compounds[b]);
-    col->setFriction(0.5);
-    if (b == 0) {
-      robot->setBaseCollider(col.get());
-      // The fixed base only meets what moves.
-      world.addCollisionObject(col.get(), kRobot, kBalloon | kHuman);
-    } else {
-      robot->getLink(static_cast<int>(b) - 1).m_collider = col.get();
-      world.addCollisionObject(col.get(), kRobot, kRobotMask);
-    }
-    colliders.push_back(std::move(col));
-  }
-
-  // Motors: one per movable joint, the impulse per step bounded by the URDF effort.
-  target_q.assign(bodies_n, 0.0);
-  target_qd.assign(bodies_n, 0.0);
-  motors.resize(bodies_n);
-  for (std::size_t b = 1; b < bodies_n; ++b) {
-    const double effort = model.joints()[static_cast<std::size_t>(model_joint_of_body[b])].limits.effort;
-    const double max_impulse = (effort > 0 ? effort : 1e4) * h;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(robot.get(), static_cast<int>(b) - 1, btScalar(0),
-                                                         static_cast<btScalar>(max_impulse));
-    world.addMultiBodyConstraint(motor.get());
-    motors[b] = std::move(motor);
-  }
 }
 
-void PhysicsWorld::Impl::buildObstacles() {
+void PhysicsWorld::Impl::describeObstacles() {
   obstacles = scenario.allObstacles();
   slots.resize(obstacles.size());
-  part_bodies.assign(obstacles.size(), nullptr);
   const auto& objects = scenario.scene.obstacles;
   std::vector<int> balloon_of(objects.size(), -1);  // object -> balloon spec using it
   for (std::size_t i = 0; i < scenario.simulation.balloons.size(); ++i) {
@@ -340,16 +276,9 @@ void PhysicsWorld::Impl::buildObstacles() {
   // Static objects.
   for (std::size_t o = 0; o < objects.size(); ++o) {
     if (balloon_of[o] >= 0) continue;
-    auto obj = std::make_unique<btCollisionObject>();
-    btConvexShape* shape = makeShape(objects[o].shape);
-    obj->setCollisionShape(shape);
-    obj->setWorldTransform(toBt(objects[o].root_T_obstacle));
-    obj->setUserIndex(kKindObstacle);
-    obj->setUserIndex2(static_cast<int>(o));
-    obj->setFriction(0.5);
-    world.addCollisionObject(obj.get(), kObject, kObjectMask);
-    slots[o] = {obj.get(), shape, Eigen::Isometry3d::Identity()};
-    statics.push_back(std::move(obj));
+    slots[o].ref = {kSafeplanPhysicsStatic, static_cast<int>(desc_statics.size()), 0};
+    obstacle_of_static.push_back(o);
+    desc_statics.push_back({toShape(objects[o].shape), toPose(objects[o].root_T_obstacle)});
   }
   // Balloons: sphere and rod in one body whose frame is at the balloon's centre (the rod's
   // mass is neglected: all of `mass` is the balloon's, a thin shell, I = 2/3 m r^2).
@@ -359,37 +288,25 @@ void PhysicsWorld::Impl::buildObstacles() {
     const Obstacle& rod = objects[spec.rod];
     Eigen::Isometry3d root_T_body = Eigen::Isometry3d::Identity();
     root_T_body.translation() = ball.root_T_obstacle.translation();
-    auto compound = std::make_unique<btCompoundShape>();
-    btConvexShape* sphere = makeShape(ball.shape);
-    btConvexShape* stick = makeShape(rod.shape);
     const Eigen::Isometry3d body_T_ball = root_T_body.inverse() * ball.root_T_obstacle;
     const Eigen::Isometry3d body_T_rod = root_T_body.inverse() * rod.root_T_obstacle;
-    compound->addChildShape(toBt(body_T_ball), sphere);
-    compound->addChildShape(toBt(body_T_rod), stick);
-    const double inertia = 2.0 / 3.0 * spec.mass * ball.shape.radius * ball.shape.radius;
-    auto state = std::make_unique<btDefaultMotionState>(toBt(root_T_body));
-    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(spec.mass), state.get(), compound.get(),
-                                                  btVector3(1, 1, 1) * static_cast<btScalar>(inertia));
-    info.m_friction = 0.5;
-    auto body = std::make_unique<btRigidBody>(info);
-    body->setActivationState(DISABLE_DEACTIVATION);
-    body->setUserIndex(kKindBalloon);
-    body->setUserIndex2(static_cast<int>(i));
-    world.addRigidBody(body.get(), kBalloon, kBalloonMask);
+    SafeplanPhysicsBalloon d{};
+    d.root_T_body = toPose(root_T_body);
+    d.ball = toShape(ball.shape);
+    d.rod = toShape(rod.shape);
+    d.body_T_ball = toPose(body_T_ball);
+    d.body_T_rod = toPose(body_T_rod);
+    d.mass = spec.mass;
+    d.inertia = 2.0 / 3.0 * spec.mass * ball.shape.radius * ball.shape.radius;
     // The hinge: the rod's lower end stays where it is.
     const Eigen::Vector3d half = rod.root_T_obstacle.linear().col(2) * (0.5 * rod.shape.length);
     const Eigen::Vector3d c = rod.root_T_obstacle.translation();
     const Eigen::Vector3d bottom = half.z() >= 0 ? Eigen::Vector3d(c - half) : Eigen::Vector3d(c + half);
-    auto hinge = std::make_unique<btPoint2PointConstraint>(*body, toBt(Eigen::Vector3d(root_T_body.inverse() * bottom)));
-    world.addConstraint(hinge.get());
-    constraints.push_back(std::move(hinge));
-    slots[spec.balloon] = {body.get(), sphere, body_T_ball};
-    slots[spec.rod] = {body.get(), stick, body_T_rod};
-    balloon_bodies.push_back(body.get());
+    copy3(d.hinge_pivot, Eigen::Vector3d(root_T_body.inverse() * bottom));
+    desc_balloons.push_back(d);
+    slots[spec.balloon] = {{kSafeplanPhysicsBalloonBody, static_cast<int>(i), 0}, body_T_ball};  // compound child 0
+    slots[spec.rod] = {{kSafeplanPhysicsBalloonBody, static_cast<int>(i), 1}, body_T_rod};
     balloon_rest.push_back(root_T_body.translation());
-    shapes.push_back(std::move(compound));
-    motion_states.push_back(std::move(state));
-    bodies.push_back(std::move(body));
   }
   // People: one kinematic body per part.
   for (const ScenarioHuman& h : scenario.humans) people.push_back(h.model);
@@ -397,34 +314,66 @@ void PhysicsWorld::Impl::buildObstacles() {
   for (const auto& person : people) {
     first_part.push_back(index);
     for (const Obstacle& part : person.parts()) {
-      btConvexShape* shape = makeShape(part.shape);
-      auto state = std::make_unique<btDefaultMotionState>(toBt(part.root_T_obstacle));
-      btRigidBody::btRigidBodyConstructionInfo info(0, state.get(), shape);
-      auto body = std::make_unique<btRigidBody>(info);
-      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-      body->setActivationState(DISABLE_DEACTIVATION);
-      body->setUserIndex(kKindObstacle);
-      body->setUserIndex2(static_cast<int>(index));
-      world.addRigidBody(body.get(), kHuman, kHumanMask);
-      slots[index] = {body.get(), shape, Eigen::Isometry3d::Identity()};
-      part_bodies[index] = body.get();
-      motion_states.push_back(std::move(state));
-      bodies.push_back(std::move(body));
+      slots[index].ref = {kSafeplanPhysicsKinematic, static_cast<int>(desc_kinematics.size()), 0};
+      obstacle_of_kinematic.push_back(index);
+      desc_kinematics.push_back({toShape(part.shape), toPose(part.root_T_obstacle)});
       ++index;
     }
   }
-  // Floor.
-  auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), static_cast<btScalar>(scenario.floor_z));
-  auto floor = std::make_unique<btCollisionObject>();
-  floor->setCollisionShape(plane.get());
-  floor->setUserIndex(kKindFloor);
-  floor->setFriction(0.8);
-  world.addCollisionObject(floor.get(), kFloor, kFloorMask);
-  shapes.push_back(std::move(plane));
-  statics.push_back(std::move(floor));
+}
+
+void PhysicsWorld::Impl::build() {
+  describeRobot();
+  describeObstacles();
+  SafeplanPhysicsWorldDesc d{};
+  d.gravity = options.gravity;
+  d.shape_margin = options.shape_margin;
+  d.base_mass = base_mass;
+  d.links = desc_links.data();
+  d.link_count = desc_links.size();
+  d.robot_primitives = desc_primitives.data();
+  d.robot_primitive_count = desc_primitives.size();
+  d.statics = desc_statics.data();
+  d.static_count = desc_statics.size();
+  d.balloons = desc_balloons.data();
+  d.balloon_count = desc_balloons.size();
+  d.kinematics = desc_kinematics.data();
+  d.kinematic_count = desc_kinematics.size();
+  d.floor_z = scenario.floor_z;
+  d.robot_friction = kRobotFriction;
+  d.static_friction = kObjectFriction;
+  d.balloon_friction = kBalloonFriction;
+  d.floor_friction = kFloorFriction;
+  d.robot_base = {kRobot, kBalloon | kHuman};  // the fixed base only meets what moves
+  d.robot_links = {kRobot, kRobotMask};
+  d.static_filter = {kObject, kObjectMask};
+  d.balloon_filter = {kBalloon, kBalloonMask};
+  d.kinematic_filter = {kHuman, kHumanMask};
+  d.floor_filter = {kFloor, kFloorMask};
+  char error[512] = "";
+  world = bullet.create(&d, error, sizeof error);
+  if (!world) throw std::runtime_error(std::string("Bullet world: ") + error);
+
+  const std::size_t links_n = desc_links.size();
+  joint_q.assign(links_n, 0.0);
+  joint_qd.assign(links_n, 0.0);
+  body_raw.assign(links_n + 1, SafeplanPhysicsPose{});
+  balloon_raw.assign(desc_balloons.size(), SafeplanPhysicsPose{});
+  balloon_w.assign(3 * desc_balloons.size(), 0.0);
+  in_q.assign(links_n, 0.0);
+  in_qd.assign(links_n, 0.0);
+  in_torque.assign(links_n, 0.0);
+  in_balloon_torque.assign(3 * desc_balloons.size(), 0.0);
+  target_q.assign(links_n + 1, 0.0);
+  target_qd.assign(links_n + 1, 0.0);
+}
+
+SafeplanPhysicsReadout PhysicsWorld::Impl::readout() {
+  return {joint_q.data(), joint_qd.data(), body_raw.data(), balloon_raw.data(), balloon_w.data()};
 }
 
 void PhysicsWorld::Impl::updatePeople(double t) {
+  moves.clear();
   for (std::size_t i = 0; i < people.size(); ++i) {
     const std::optional<humans::Timeline>& timeline = scenario.humans[i].timeline;
     if (!timeline) continue;
@@ -433,40 +382,39 @@ void PhysicsWorld::Impl::updatePeople(double t) {
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const std::size_t o = first_part[i] + k;
       obstacles[o].root_T_obstacle = parts[k].root_T_obstacle;
-      btRigidBody* body = part_bodies[o];
-      // Kinematic bodies move through their motion state: Bullet derives their velocity from
-      // the change, so a person walking into a balloon or the arm pushes with that speed.
-      body->getMotionState()->setWorldTransform(toBt(parts[k].root_T_obstacle));
+      // The kinematic body follows during the next step (Bullet derives its velocity from the
+      // move, so a person walking into a balloon or the arm pushes with that speed).
+      moves.push_back({static_cast<std::size_t>(slots[o].ref.index), toPose(parts[k].root_T_obstacle)});
     }
   }
 }
 
+// After the module's reset or step: the link poses and the balloons' obstacles from its readout.
 void PhysicsWorld::Impl::updateLinkPoses() {
-  robot->forwardKinematics(fk_world_to_local, fk_local_origin);
-  robot->updateCollisionObjectWorldTransforms(fk_world_to_local, fk_local_origin);
   const std::size_t n = body_of_link.size();
   link_poses.resize(n);
-  body_pose.resize(static_cast<std::size_t>(robot->getNumLinks()) + 1);
-  body_pose[0] = toEigen(robot->getBaseWorldTransform());
-  for (int i = 0; i < robot->getNumLinks(); ++i) body_pose[static_cast<std::size_t>(i) + 1] = toEigen(robot->getLink(i).m_cachedWorldTransform);
+  body_pose.resize(body_raw.size());
+  for (std::size_t b = 0; b < body_raw.size(); ++b) body_pose[b] = toEigen(body_raw[b]);
   for (std::size_t l = 0; l < n; ++l) link_poses[l] = body_pose[static_cast<std::size_t>(body_of_link[l])] * body_T_link[l];
   // The balloons' obstacles follow their bodies.
   for (std::size_t o = 0; o < slots.size(); ++o) {
     const ObstacleSlot& s = slots[o];
-    if (s.object && s.object->getUserIndex() == kKindBalloon) {
-      obstacles[o].root_T_obstacle = toEigen(s.object->getWorldTransform()) * s.object_T_obstacle;
+    if (s.ref.kind == kSafeplanPhysicsBalloonBody) {
+      obstacles[o].root_T_obstacle = toEigen(balloon_raw[static_cast<std::size_t>(s.ref.index)]) * s.object_T_obstacle;
     }
   }
 }
 
-std::string PhysicsWorld::Impl::otherName(const btCollisionObject* o, int child) const {
-  switch (o->getUserIndex()) {
-    case kKindObstacle: return obstacles[static_cast<std::size_t>(o->getUserIndex2())].name;
-    case kKindBalloon: {
-      const BalloonSpec& b = scenario.simulation.balloons[static_cast<std::size_t>(o->getUserIndex2())];
+std::string PhysicsWorld::Impl::otherName(int kind, int index, int child) const {
+  const auto i = static_cast<std::size_t>(index);
+  switch (kind) {
+    case kSafeplanPhysicsStatic: return obstacles[obstacle_of_static[i]].name;
+    case kSafeplanPhysicsKinematic: return obstacles[obstacle_of_kinematic[i]].name;
+    case kSafeplanPhysicsBalloonBody: {
+      const BalloonSpec& b = scenario.simulation.balloons[i];
       return scenario.scene.obstacles[child == 1 ? b.rod : b.balloon].name;  // compound child 0: the sphere
     }
-    case kKindFloor: return "floor";
+    case kSafeplanPhysicsFloor: return "floor";
     default: return "robot";
   }
 }
@@ -475,29 +423,18 @@ void PhysicsWorld::Impl::collectContacts() {
   contacts.clear();
   std::map<std::pair<std::string, std::string>, double> sum;
   const auto& links = scenario.scene.robot->links();
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    const auto* ca = btMultiBodyLinkCollider::upcast(a);
-    const auto* cb = btMultiBodyLinkCollider::upcast(b);
-    if ((ca != nullptr) == (cb != nullptr)) continue;  // not robot vs something else
-    const bool robot_first = ca != nullptr;
-    const btMultiBodyLinkCollider* col = robot_first ? ca : cb;
-    const btCollisionObject* other = robot_first ? b : a;
-    const auto body = static_cast<std::size_t>(col->m_link + 1);
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& pt = manifold->getContactPoint(p);
-      // Speculative points (still apart) that took no impulse are not contacts.
-      if (pt.getDistance() > 0 && pt.getAppliedImpulse() <= 0) continue;
-      const int robot_child = robot_first ? pt.m_index0 : pt.m_index1;
-      const int other_child = robot_first ? pt.m_index1 : pt.m_index0;
-      const auto& children = compound_children[body];
-      const int link = (robot_child >= 0 && static_cast<std::size_t>(robot_child) < children.size())
-                           ? children[static_cast<std::size_t>(robot_child)].first
-                           : children.front().first;
-      sum[{links[static_cast<std::size_t>(link)].name, otherName(other, other_child)}] += pt.getAppliedImpulse();
-    }
+  const SafeplanPhysicsContactPoint* points = nullptr;
+  const std::size_t count = bullet.contacts(world, &points);
+  for (std::size_t p = 0; p < count; ++p) {
+    const SafeplanPhysicsContactPoint& pt = points[p];
+    // Speculative points (still apart) that took no impulse are not contacts.
+    if (pt.distance > 0 && pt.applied_impulse <= 0) continue;
+    const auto& children = compound_children[static_cast<std::size_t>(pt.body)];
+    const int link = (pt.child >= 0 && static_cast<std::size_t>(pt.child) < children.size())
+                         ? children[static_cast<std::size_t>(pt.child)].first
+                         : children.front().first;
+    sum[{links[static_cast<std::size_t>(link)].name, otherName(pt.other_kind, pt.other_index, pt.other_child)}] +=
+        pt.applied_impulse;
   }
   for (const auto& [key, impulse] : sum) contacts.push_back({key.first, key.second, impulse});
 }
@@ -509,9 +446,7 @@ PhysicsWorld::PhysicsWorld(const Scenario& scenario, PhysicsOptions options)
   }
   if (!(options.shape_margin > 0)) throw std::invalid_argument("shape margin must be positive");
   impl_->h = 1.0 / options.physics_rate;
-  impl_->world.setGravity(btVector3(0, 0, static_cast<btScalar>(-options.gravity)));
-  impl_->buildRobot();
-  impl_->buildObstacles();
+  impl_->build();
   resetRobot(scenario.start);
 }
 
@@ -531,11 +466,12 @@ void PhysicsWorld::resetRobot(const Eigen::VectorXd& q) {
   for (std::size_t g = 0; g < group.dof(); ++g) all[group.modelJointIndices()[g]] = q[static_cast<Eigen::Index>(g)];
   for (std::size_t b = 1; b < m.model_joint_of_body.size(); ++b) {
     const double v = all[m.model_joint_of_body[b]];
-    m.robot->setJointPos(static_cast<int>(b) - 1, static_cast<btScalar>(v));
-    m.robot->setJointVel(static_cast<int>(b) - 1, 0);
+    m.in_q[b - 1] = v;
     m.target_q[b] = v;
     m.target_qd[b] = 0.0;
   }
+  SafeplanPhysicsReadout out = m.readout();
+  m.bullet.reset_joints(m.world, m.in_q.data(), &out);
   m.updateLinkPoses();
 }
 
@@ -553,21 +489,33 @@ void PhysicsWorld::step() {
   Impl& m = *impl_;
   const double t_next = static_cast<double>(m.steps + 1) * m.h;
   m.updatePeople(t_next);
-  for (std::size_t b = 1; b < m.motors.size(); ++b) {
-    m.motors[b]->setPositionTarget(static_cast<btScalar>(m.target_q[b]), static_cast<btScalar>(m.options.motor_position_gain));
-    m.motors[b]->setVelocityTarget(static_cast<btScalar>(m.target_qd[b]), static_cast<btScalar>(m.options.motor_velocity_gain));
-    const int i = static_cast<int>(b) - 1;
-    m.robot->addJointTorque(i, static_cast<btScalar>(-m.damping_of_body[b] * m.robot->getJointVel(i)));
+  for (std::size_t b = 1; b < m.target_q.size(); ++b) {
+    m.in_q[b - 1] = m.target_q[b];
+    m.in_qd[b - 1] = m.target_qd[b];
+    // The URDF joint damping as a torque against the joint's velocity now.
+    m.in_torque[b - 1] = -m.damping_of_body[b] * m.joint_qd[b - 1];
   }
   // The balloons' torsional springs: back towards upright, against the swing.
-  for (btRigidBody* body : m.balloon_bodies) {
-    const BalloonSpec& spec = m.scenario.simulation.balloons[static_cast<std::size_t>(body->getUserIndex2())];
-    const Eigen::AngleAxisd tilt(toEigen(body->getWorldTransform()).linear());
+  for (std::size_t i = 0; i < m.balloon_raw.size(); ++i) {
+    const BalloonSpec& spec = m.scenario.simulation.balloons[i];
+    const Eigen::AngleAxisd tilt(toEigen(m.balloon_raw[i]).linear());
     const Eigen::Vector3d rotation = tilt.angle() * tilt.axis();
-    const Eigen::Vector3d torque = -spec.stiffness * rotation - spec.damping * toEigen(body->getAngularVelocity());
-    body->applyTorque(toBt(torque));
+    const Eigen::Vector3d omega(m.balloon_w[3 * i], m.balloon_w[3 * i + 1], m.balloon_w[3 * i + 2]);
+    const Eigen::Vector3d torque = -spec.stiffness * rotation - spec.damping * omega;
+    copy3(&m.in_balloon_torque[3 * i], torque);
   }
-  m.world.stepSimulation(static_cast<btScalar>(m.h), 0);
+  SafeplanPhysicsStepInput in{};
+  in.moves = m.moves.data();
+  in.move_count = m.moves.size();
+  in.target_positions = m.in_q.data();
+  in.target_velocities = m.in_qd.data();
+  in.position_gain = m.options.motor_position_gain;
+  in.velocity_gain = m.options.motor_velocity_gain;
+  in.joint_torques = m.in_torque.data();
+  in.balloon_torques = m.in_balloon_torque.data();
+  in.time_step = m.h;
+  SafeplanPhysicsReadout out = m.readout();
+  m.bullet.step(m.world, &in, &out);
   ++m.steps;
   m.time = t_next;
   m.updateLinkPoses();
@@ -579,7 +527,7 @@ Eigen::VectorXd PhysicsWorld::groupPositions() const {
   Eigen::VectorXd q(static_cast<Eigen::Index>(group.dof()));
   for (std::size_t g = 0; g < group.dof(); ++g) {
     const int b = impl_->body_of_model_joint[static_cast<std::size_t>(group.modelJointIndices()[g])];
-    q[static_cast<Eigen::Index>(g)] = impl_->robot->getJointPos(b - 1);
+    q[static_cast<Eigen::Index>(g)] = impl_->joint_q[static_cast<std::size_t>(b - 1)];
   }
   return q;
 }
@@ -589,7 +537,7 @@ Eigen::VectorXd PhysicsWorld::groupVelocities() const {
   Eigen::VectorXd v(static_cast<Eigen::Index>(group.dof()));
   for (std::size_t g = 0; g < group.dof(); ++g) {
     const int b = impl_->body_of_model_joint[static_cast<std::size_t>(group.modelJointIndices()[g])];
-    v[static_cast<Eigen::Index>(g)] = impl_->robot->getJointVel(b - 1);
+    v[static_cast<Eigen::Index>(g)] = impl_->joint_qd[static_cast<std::size_t>(b - 1)];
   }
   return v;
 }
@@ -598,7 +546,8 @@ const std::vector<Eigen::Isometry3d>& PhysicsWorld::linkPoses() const { return i
 const std::vector<Obstacle>& PhysicsWorld::obstacles() const { return impl_->obstacles; }
 const std::vector<humans::HumanModel>& PhysicsWorld::humans() const { return impl_->people; }
 Eigen::Vector3d PhysicsWorld::balloonCentre(std::size_t i) const {
-  return toEigen(impl_->balloon_bodies.at(i)->getWorldTransform().getOrigin());
+  const double* c = impl_->balloon_raw.at(i).translation;
+  return Eigen::Vector3d(c[0], c[1], c[2]);
 }
 Eigen::Vector3d PhysicsWorld::balloonRestCentre(std::size_t i) const { return impl_->balloon_rest.at(i); }
 const std::vector<Contact>& PhysicsWorld::contacts() const { return impl_->contacts; }
@@ -607,22 +556,13 @@ double PhysicsWorld::closestDistance(int link, std::size_t obstacle) const {
   const Impl& m = *impl_;
   const auto& prims = m.link_primitives[static_cast<std::size_t>(link)];
   const Impl::ObstacleSlot& slot = m.slots[obstacle];
-  const btTransform tb = toBt(m.obstacles[obstacle].root_T_obstacle);
+  const SafeplanPhysicsPose tb = toPose(m.obstacles[obstacle].root_T_obstacle);
   double best = std::numeric_limits<double>::infinity();
   for (const Impl::Primitive& p : prims) {
-    // btGjkEpaSolver2 runs GJK on the shapes without their margins (a sphere is its centre, a
-    // capsule its segment) to a relative accuracy of 1e-4, and EPA when those cores overlap.
-    // (btGjkPairDetector stops at a relative 1e-3: over a metre, a millimetre too long.)
-    const btTransform ta = toBt(m.link_poses[static_cast<std::size_t>(link)] * p.link_T_shape);
-    btGjkEpaSolver2::sResults r;
+    // Bullet's GJK (and EPA when the shapes overlap) in the module: physics_module.hpp.
+    const SafeplanPhysicsPose ta = toPose(m.link_poses[static_cast<std::size_t>(link)] * p.link_T_shape);
     double d;
-    if (btGjkEpaSolver2::Distance(p.shape, ta, slot.shape, tb, btVector3(1, 0, 0), r)) {
-      d = static_cast<double>(r.distance) - p.shape->getMargin() - slot.shape->getMargin();
-    } else if (btGjkEpaSolver2::Penetration(p.shape, ta, slot.shape, tb, btVector3(1, 0, 0), r)) {
-      d = static_cast<double>(r.distance);  // negative: the depth, margins included
-    } else {
-      continue;
-    }
+    if (!m.bullet.closest_distance(m.world, p.index, &ta, slot.ref, &tb, &d)) continue;
     best = std::min(best, d);
   }
   return best;

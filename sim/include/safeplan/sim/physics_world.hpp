@@ -16,7 +16,8 @@
 //    (point-to-point constraint to the world) and held upright by a torsional spring-damper.
 //  - People: every part of every person is a kinematic body; scripted people follow their
 //    timelines (played from planner.snapshot_time at simulated time 0).
-// The header keeps Bullet out of its users (pimpl).
+// The header keeps Bullet out of its users (pimpl), and Bullet itself is a module loaded when
+// the first world is made (sim/src/physics_module.hpp), so that only processes that simulate load it.
 #include <memory>
 #include <string>
 #include <vector>
