@@ -620,10 +620,15 @@ class CylinderCoverer {
     std::vector<RimChoice> pts;
     constexpr int kN = 40;
     const int nj = atCentre ? 1 : kN;
+    // rim() keeps a ring only with delta, e < (1 + sqrt 2) tau (coreCanComplete()), so the grid
+    // stops there: the same points are kept, from a seventh of the evaluations on Baxter's arm.
+    const double reach = (1.0 + std::numbers::sqrt2) * tau_ * (1.0 + 1e-6);
     for (int i = 1; i <= kN; ++i) {
+      const double delta = r_ * i / kN;
+      if (delta >= reach) break;
       for (int j = 1; j <= nj; ++j) {
-        const double delta = r_ * i / kN;
         const double e = atCentre ? H_ : std::min(H_, r_) * j / kN;
+        if (e >= reach) break;
         const RimEval ev = rim(m, delta, e);
         if (ev.ok) pts.push_back({delta, e, ev.c1, ev.g1});
       }
@@ -788,12 +793,17 @@ class CylinderCoverer {
       for (const bool centreRim : {false, true}) {
         const std::size_t rimCount = centreRim ? m1 : 2 * static_cast<std::size_t>(m1);
         if (rimCount >= *bestCount) continue;
-        combos.push_back({rimCount, m1, centreRim, Core::None, 0});
-        combos.push_back({rimCount + 1, m1, centreRim, Core::Axis1, 0});
-        combos.push_back({rimCount + 2, m1, centreRim, Core::Axis2, 0});
+        // Only combos cheaper than the best so far: the search below stops at the first
+        // that is not, so the others would only be sorted.
+        const auto add = [&](const Combo& cb) {
+          if (cb.count < *bestCount) combos.push_back(cb);
+        };
+        add({rimCount, m1, centreRim, Core::None, 0});
+        add({rimCount + 1, m1, centreRim, Core::Axis1, 0});
+        add({rimCount + 2, m1, centreRim, Core::Axis2, 0});
         for (int m3 = 2; m3 <= 8; ++m3) {
-          combos.push_back({rimCount + m3, m1, centreRim, Core::Mid, m3});
-          combos.push_back({rimCount + m3 + 1, m1, centreRim, Core::MidAxis, m3});
+          add({rimCount + m3, m1, centreRim, Core::Mid, m3});
+          add({rimCount + m3 + 1, m1, centreRim, Core::MidAxis, m3});
         }
       }
     }
