@@ -65,6 +65,12 @@ unset(SAFEPLAN_TEST_PROPERTIES)
 add_test(NAME Layers.IncludesRunDownwardOnly
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check-layers ${PROJECT_SOURCE_DIR})
 
+# A plan process loads only what planning needs (issue 11's 30 ms start): no Bullet, no
+# OSMesa in the executable, and plan runs with both modules unreachable.
+add_test(NAME Startup.PlanProcessLoadsNoPhysicsNorRendering
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plan_process_libraries.py
+    --safeplan $<TARGET_FILE:safeplan> --scenario ${PROJECT_SOURCE_DIR}/scenarios/balloons.yaml)
+
 # The batch layer (issue 11): batch files and variations, and the batch command end to end
 # (results.db read with SQLite, results.log with OMPL's parser from ../shared/reference).
 safeplan_test(batch/test_batch_file safeplan_batch)
