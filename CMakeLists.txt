@@ -50,6 +50,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
+# Convex hulls of collision meshes (issue 12): the reentrant library, linked statically (no
+# start-up cost for the plan processes that never read a mesh).
+find_package(Qhull CONFIG REQUIRED)
 # The physics harness (sim/): Bullet through CMake's FindBullet module (float build), OSMesa
 # and GLU through pkg-config, libpng. See shared notes: never link OpenGL::GL before OSMesa.
 find_package(Bullet REQUIRED)

@@ -19,14 +19,15 @@ endfunction()
 safeplan_layer(base atomic_file.cpp error.cpp yaml_reader.cpp)
 target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-# Shapes and obstacles (pose in the robot's root frame, category, weighting factor).
-safeplan_layer(geometry obstacle.cpp shapes.cpp)
-target_link_libraries(safeplan_geometry PUBLIC safeplan_base)
+# Shapes (primitives and convex polytopes, read from STL meshes) and obstacles (pose in the
+# robot's root frame, category, weighting factor).
+safeplan_layer(geometry convex_polytope.cpp obstacle.cpp shapes.cpp stl_file.cpp)
+target_link_libraries(safeplan_geometry PUBLIC safeplan_base PRIVATE Qhull::qhullstatic_r)
 
-# The robot: URDF model, joint groups, forward and inverse kinematics, configurations,
+# The robot: URDF model (collision meshes as convex shapes), joint groups, forward and inverse kinematics, configurations,
 # self-collision exemptions.
 safeplan_layer(model configuration.cpp inverse_kinematics.cpp joint_group.cpp kinematics.cpp
-  robot_model.cpp self_collision.cpp)
+  mesh_shape.cpp robot_model.cpp self_collision.cpp)
 target_link_libraries(safeplan_model PUBLIC safeplan_geometry
   PRIVATE urdfdom::urdfdom_model tinyxml console_bridge)
 

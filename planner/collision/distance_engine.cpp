@@ -45,6 +45,7 @@ ObstacleKernel makeKernel(const Obstacle& o) {
     case ShapeType::Sphere: k.a = o.shape.radius; break;
     case ShapeType::Cylinder:
     case ShapeType::Capsule: k.a = o.shape.radius; k.b = 0.5 * o.shape.length; break;
+    case ShapeType::Convex: throw std::invalid_argument("the distance engine takes no convex shapes yet ('" + o.name + "')");
   }
   return k;
 }
@@ -75,6 +76,7 @@ inline decltype(auto) withShape(ShapeType type, F&& f) {
     case ShapeType::Sphere: return f(sd::Sphere<>{});
     case ShapeType::Cylinder: return f(sd::Cylinder<>{});
     case ShapeType::Capsule: break;
+    case ShapeType::Convex: throw std::logic_error("withShape: no kernel for convex shapes");
   }
   return f(sd::Capsule<>{});
 }

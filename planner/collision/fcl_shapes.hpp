@@ -3,6 +3,7 @@
 #include <fcl/fcl.h>
 
 #include <memory>
+#include <vector>
 
 #include "safeplan/geometry/shapes.hpp"
 
@@ -16,6 +17,16 @@ inline std::shared_ptr<fcl::CollisionGeometryd> makeFclGeometry(const Shape& sha
     // length is the segment length without the caps, as ours.
     case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
     case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+    case ShapeType::Convex: {
+      // FCL's convex: the vertices and the faces as [count, indices...] runs; GJK works on its
+      // vertices (support points), i.e. on the hull the polytope is.
+      const ConvexPolytope& p = *shape.polytope;
+      auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(p.vertices().begin(), p.vertices().end());
+      auto faces = std::make_shared<std::vector<int>>();
+      faces->reserve(4 * p.triangles().size());
+      for (const auto& t : p.triangles()) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+      return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(p.triangles().size()), faces);
+    }
   }
   return nullptr;
 }

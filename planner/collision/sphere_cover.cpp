@@ -968,6 +968,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     case ShapeType::Capsule: out = coverCapsule(shape.radius, shape.length, tolerance); break;
     case ShapeType::Box: out = coverBox(shape.size, tolerance); break;
     case ShapeType::Cylinder: out = coverCylinder(shape.radius, shape.length, tolerance); break;
+    case ShapeType::Convex: throw std::invalid_argument("coverWithSpheres: convex shapes are not covered yet");
     default: throw std::invalid_argument("coverWithSpheres: unknown shape type");
   }
   const std::lock_guard lock(mutex);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace safeplan {
 namespace {
@@ -28,6 +29,8 @@ const char* shapeTypeName(ShapeType type) {
       return "cylinder";
     case ShapeType::Capsule:
       return "capsule";
+    case ShapeType::Convex:
+      return "convex";
   }
   return "unknown";
 }
@@ -68,6 +71,14 @@ Shape Shape::cylinder(double radius, double length) { return axialShape(ShapeTyp
 
 Shape Shape::capsule(double radius, double length) { return axialShape(ShapeType::Capsule, radius, length); }
 
+Shape Shape::convex(std::shared_ptr<const ConvexPolytope> polytope) {
+  if (!polytope) throw std::invalid_argument("safeplan::Shape: a convex shape needs its polytope");
+  Shape s;
+  s.type = ShapeType::Convex;
+  s.polytope = std::move(polytope);
+  return s;
+}
+
 double Shape::boundingRadius() const {
   switch (type) {
     case ShapeType::Box:
@@ -78,6 +89,8 @@ double Shape::boundingRadius() const {
       return std::hypot(radius, 0.5 * length);  // farthest points are on the cap rims
     case ShapeType::Capsule:
       return 0.5 * length + radius;  // tips of the hemispherical caps
+    case ShapeType::Convex:
+      return polytope->boundingRadius();  // its farthest vertex
   }
   return 0.0;
 }

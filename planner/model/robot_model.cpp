@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "safeplan/base/error.hpp"
+#include "mesh_shape.hpp"
 
 namespace safeplan {
 namespace {
@@ -47,7 +48,7 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
 struct XmlLines {
   std::map<std::string, int> link_line;
   std::map<std::string, int> joint_line;
-  std::map<std::string, int> mesh_line;  // first collision mesh per link
+  std::map<std::string, std::vector<int>> mesh_lines;  // every collision mesh per link, in order
 };
 
 XmlLines indexLines(const TiXmlDocument& doc) {
@@ -61,7 +62,7 @@ XmlLines indexLines(const TiXmlDocument& doc) {
     for (const TiXmlElement* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
       const TiXmlElement* g = c->FirstChildElement("geometry");
       const TiXmlElement* m = g ? g->FirstChildElement("mesh") : nullptr;
-      if (m && !lines.mesh_line.count(name)) lines.mesh_line[name] = m->Row();
+      if (m) lines.mesh_lines[name].push_back(m->Row());
     }
   }
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
@@ -96,7 +97,7 @@ int lineOf(const std::map<std::string, int>& m, const std::string& key) {
   return it == m.end() ? 0 : it->second;
 }
 
-Shape toShape(const urdf::Geometry& geometry, const std::string& source, const std::string& link,
+Shape toShape(const urdf::Geometry& geometry, const std::string& source, const std::string& link, int mesh_index,
               LazyLines& lines) {
   const std::string field = "link '" + link + "' collision";
   switch (geometry.type) {
@@ -112,9 +113,19 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& source, const s
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(geometry);
-      throw InputError(source, lineOf(lines.get().mesh_line, link), field,
-                       "collision mesh '" + m.filename +
-                           "' is not supported; replace it with box, cylinder or sphere primitives");
+      const auto line = [&] {
+        const auto it = lines.get().mesh_lines.find(link);
+        return it != lines.get().mesh_lines.end() && mesh_index < static_cast<int>(it->second.size())
+                   ? it->second[static_cast<std::size_t>(mesh_index)]
+                   : lineOf(lines.get().link_line, link);
+      };
+      try {
+        return meshShape(m.filename, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z), source);
+      } catch (const InputError& e) {  // the mesh file itself: its own name and line are in the message
+        throw InputError(source, line(), field, "mesh '" + m.filename + "': " + e.what());
+      } catch (const std::invalid_argument& e) {
+        throw InputError(source, line(), field, "mesh '" + m.filename + "': " + e.what());
+      }
     }
   }
   throw InputError(source, lineOf(lines.get().link_line, link), field, "unknown geometry type");
@@ -206,12 +217,15 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
             model.joints_.push_back(joint);
           }
         }
+        int mesh_index = 0;  // of this link's collision meshes, for the line of each
         for (const auto& ucol : ulink->collision_array) {
           if (!ucol || !ucol->geometry) continue;
           CollisionPrimitive prim;
           prim.name = ucol->name;
           try {
-            prim.shape = toShape(*ucol->geometry, source, link.name, lines);
+            const bool mesh = ucol->geometry->type == urdf::Geometry::MESH;
+            prim.shape = toShape(*ucol->geometry, source, link.name, mesh_index, lines);
+            mesh_index += mesh ? 1 : 0;
           } catch (const std::invalid_argument& e) {
             throw InputError(source, lineOf(lines.get().link_line, link.name),
                              "link '" + link.name + "' collision", e.what());

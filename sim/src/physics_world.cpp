@@ -49,6 +49,7 @@ SafeplanPhysicsShape toShape(const Shape& s) {
     case ShapeType::Sphere: out.type = kSafeplanPhysicsSphere; break;
     case ShapeType::Cylinder: out.type = kSafeplanPhysicsCylinder; break;
     case ShapeType::Capsule: out.type = kSafeplanPhysicsCapsule; break;
+    case ShapeType::Convex: throw std::invalid_argument("the physics world takes no convex shapes yet");
   }
   copy3(out.size, s.size);
   out.radius = s.radius;

@@ -44,6 +44,7 @@ SafeplanGlShape glShape(const Eigen::Isometry3d& root_T_shape, const Shape& shap
     case ShapeType::Sphere: g.type = kSafeplanGlSphere; break;
     case ShapeType::Cylinder: g.type = kSafeplanGlCylinder; break;
     case ShapeType::Capsule: g.type = kSafeplanGlCapsule; break;
+    case ShapeType::Convex: throw std::invalid_argument("the renderer draws no convex shapes yet");
   }
   copy3(g.size, shape.size);
   g.radius = shape.radius;

@@ -73,6 +73,8 @@ double signedDistance(const Shape& s, const Vector3d& p) {
       const Vector3d axisPoint(0.0, 0.0, std::clamp(p.z(), -H, H));
       return (p - axisPoint).norm() - s.radius;
     }
+    case ShapeType::Convex:
+      break;  // not covered yet
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -143,6 +145,8 @@ std::vector<Vector3d> boundarySamples(const Shape& s, std::mt19937_64& rng, int 
       pts.emplace_back(0, 0, -H - s.radius);
       break;
     }
+    case ShapeType::Convex:
+      break;  // not covered yet
   }
   return pts;
 }
@@ -464,6 +468,8 @@ TEST(SphereDistance, KernelsMatchExactSignedDistance) {
         case ShapeType::Capsule:
           std::tie(got, lane) = formulas<sd::Capsule>(c, radius, s.radius, 0.5 * s.length, 0.0);
           break;
+        case ShapeType::Convex:
+          break;  // no kernel yet
       }
       EXPECT_NEAR(got, signedDistance(s, c) - radius, 1e-12)
           << safeplan::shapeTypeName(s.type) << " centre " << c.transpose();

@@ -36,6 +36,10 @@ Eigen::Vector3d randomPointOf(const Shape& s, std::mt19937_64& rng) {
       const double a = 3.14159265358979 * u(rng);
       return Eigen::Vector3d(s.radius * std::cos(a), s.radius * std::sin(a), 0.5 * s.length * u(rng));
     }
+    case ShapeType::Convex: {  // a vertex: the points farthest out
+      const auto& v = s.polytope->vertices();
+      return v[static_cast<std::size_t>(0.5 * (u(rng) + 1.0) * static_cast<double>(v.size() - 1) + 0.5)];
+    }
   }
   return Eigen::Vector3d::Zero();
 }

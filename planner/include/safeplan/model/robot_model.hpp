@@ -55,10 +55,13 @@ struct Link {
 
 class RobotModel {
  public:
-  /// Reads a URDF file. Throws InputError naming the file (and the line or element)
-  /// for malformed XML, an invalid model, or a collision mesh (unsupported).
+  /// Reads a URDF file. Collision meshes are convex pieces in STL files (mesh_shape.hpp says
+  /// how their names are resolved). Throws InputError naming the file (and the line or
+  /// element) for malformed XML, an invalid model, or a mesh that cannot be read or is not
+  /// convex.
   static RobotModel fromUrdfFile(const std::string& path);
-  /// Same from text; `source_name` is used in error messages.
+  /// Same from text; `source_name` is used in error messages and, when it is a file's path,
+  /// to resolve relative mesh names.
   static RobotModel fromUrdfString(const std::string& xml, const std::string& source_name);
 
   const std::string& name() const { return name_; }

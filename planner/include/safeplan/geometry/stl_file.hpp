@@ -1,0 +1,23 @@
+#pragma once
+// The one reader of STL files (issue 12: URDF collision meshes), binary and ASCII.
+//
+// Written here rather than through a mesh library: assimp, Debian's, costs about 7 M
+// instructions of dynamic loading (libassimp with libdraco and libminizip) at the start of
+// every process that links it, against a 30 ms budget for a plan process to start planning
+// (issue 11), and an STL file is a list of triangles (a binary header and records, or a few
+// keywords around numbers): there is nothing else in the format to get right.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace safeplan {
+
+/// The triangles of STL file `path`, three corners each, in the file's units (URDF meshes
+/// are in metres, before the URDF's scale). Binary when the size is exactly 84 + 50 n bytes
+/// for the n triangles its header announces, else ASCII (`solid` ... `endsolid`).
+/// Throws InputError naming the file (and the line, for ASCII) when it cannot be read, is
+/// neither form, holds no triangle, or has a coordinate that is not a finite number.
+std::vector<Eigen::Vector3d> readStlFile(const std::string& path);
+
+}  // namespace safeplan
