@@ -29,6 +29,9 @@ struct ObstacleKernel {
   double r[9];
   double t[3];
   double a, b, c;  // box: half extents; sphere: radius; cylinder/capsule: radius, half length
+  // Convex: the polytope (owned by the obstacle's or the link's Shape, which outlive the
+  // kernel), read in place by the convex loops below; null for the other shapes.
+  const ConvexPolytope* polytope = nullptr;
 };
 
 ObstacleKernel makeKernel(const Obstacle& o) {
@@ -45,7 +48,7 @@ ObstacleKernel makeKernel(const Obstacle& o) {
     case ShapeType::Sphere: k.a = o.shape.radius; break;
     case ShapeType::Cylinder:
     case ShapeType::Capsule: k.a = o.shape.radius; k.b = 0.5 * o.shape.length; break;
-    case ShapeType::Convex: throw std::invalid_argument("the distance engine takes no convex shapes yet ('" + o.name + "')");
+    case ShapeType::Convex: k.polytope = o.shape.polytope.get(); break;  // no parameters: its planes and triangles
   }
   return k;
 }
@@ -68,7 +71,8 @@ using simd::D4;
 namespace sd = sphere_distance;
 
 // The shape of an obstacle kernel as a type, for the one dispatch on it outside the loops:
-// f(Box<>{}) and so on.
+// f(Box<>{}) and so on. Convex kernels have no formula of sphere_distance.hpp (their distance
+// is a loop over the polytope's faces, not a closed form): every caller handles them first.
 template <class F>
 inline decltype(auto) withShape(ShapeType type, F&& f) {
   switch (type) {
@@ -76,7 +80,7 @@ inline decltype(auto) withShape(ShapeType type, F&& f) {
     case ShapeType::Sphere: return f(sd::Sphere<>{});
     case ShapeType::Cylinder: return f(sd::Cylinder<>{});
     case ShapeType::Capsule: break;
-    case ShapeType::Convex: throw std::logic_error("withShape: no kernel for convex shapes");
+    case ShapeType::Convex: throw std::logic_error("withShape: convex kernels are handled by their callers");
   }
   return f(sd::Capsule<>{});
 }
@@ -231,10 +235,12 @@ float roundedUp(double v) {
 constexpr double kUnitRoundoff = 0x1p-24;
 constexpr double kMarginFactor = 128.0;
 
-// The lanes' layout, which the obstacle poses do not change: every obstacle of every shape
-// gets a lane (boxes first, then spheres, cylinders, capsules, each in obstacle order, each
-// shape's lanes padded to whole blocks), and the loop that serves them is chosen once.
-// placeObstacles() fills in the poses.
+// The lanes' layout, which the obstacle poses do not change: every obstacle of every closed-
+// form shape gets a lane (boxes first, then spheres, cylinders, capsules, each in obstacle
+// order, each shape's lanes padded to whole blocks), and the loop that serves them is chosen
+// once. placeObstacles() fills in the poses. Convex obstacles get none: their distance is a
+// loop over the polytope's faces, not one formula per lane, so they stay unlaned and the
+// double-precision loop serves them (convexSlotDistance()).
 void layoutLanes(const RobotModel& model, const std::vector<int>& link_slots, const std::vector<Obstacle>& obstacles,
                  const DistanceEngineOptions& options, DistanceEngine::Impl& im) {
   auto& ln = im.lanes;
@@ -574,9 +580,40 @@ double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const Obst
   return best;
 }
 
+// The distance of one slot's spheres to a convex polytope (an obstacle, or a fixed link's
+// mesh): per sphere (centre c, radius r), the polytope's signed distance of c minus r, exact
+// on both sides (ConvexPolytope::signedDistance: the nearest triangle outside, the nearest
+// face plane inside), so the guarantees of the closed forms above hold unchanged. Scalar, in
+// double precision: a convex obstacle has no single-precision lane. planeDistance(), a lower
+// bound of signedDistance() at one dot product per face, first skips every sphere that cannot
+// beat the best so far, so the search over the triangles runs for few spheres. No allocation
+// and no virtual call: the polytope's arrays are read in place.
+double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                          const DistanceWorkspace::Data& d) {
+  const ConvexPolytope& polytope = *k.polytope;
+  double best = kInf;
+  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
+    const double r = im.group_radius[g];
+    const std::size_t begin = im.group_begin[g], end = im.group_begin[g + 1];
+    for (std::size_t i = begin; i < end; ++i) {
+      // A group's padding repeats its last sphere: measured once.
+      if (i > begin && !(d.wx[i] < d.wx[i - 1] || d.wx[i] > d.wx[i - 1] || d.wy[i] < d.wy[i - 1] ||
+                         d.wy[i] > d.wy[i - 1] || d.wz[i] < d.wz[i - 1] || d.wz[i] > d.wz[i - 1])) {
+        continue;
+      }
+      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
+      const Eigen::Vector3d p(c.x, c.y, c.z);
+      if (polytope.planeDistance(p) - r >= best) continue;
+      best = std::min(best, polytope.signedDistance(p) - r);
+    }
+  }
+  return best;
+}
+
 // The same for an obstacle of any shape.
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
+  if (k.type == ShapeType::Convex) return convexSlotDistance(im, slot, k, d);
   return withShape(k.type, [&](auto shape) { return slotDistance<decltype(shape)>(im, slot, k, d); });
 }
 
@@ -671,6 +708,10 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
     }
     for (const std::size_t o : ln.unlaned) {
       const ObstacleKernel& k = im.kernels[o];
+      if (k.type == ShapeType::Convex) {  // never laned (layoutLanes()): always served here
+        for (std::size_t s = 0; s < n_slots; ++s) report.pair_distance[s * n_obs + o] = convexSlotDistance(im, s, k, d);
+        continue;
+      }
       withShape(k.type, [&](auto shape) {
         sphereDistances<decltype(shape)>(im, n_slots, k, d, &report.pair_distance[o], n_obs);
       });
@@ -831,6 +872,13 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
       const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
+      if (k.type == ShapeType::Convex) {
+        // The face planes' bound, not the exact distance: still a lower bound of the enclosing
+        // sphere's distance (hence of every pair distance), and one dot product per face where
+        // the exact one would search the triangles; these bounds are meant to be cheap.
+        out[s * n_obs + o] = k.polytope->planeDistance(Eigen::Vector3d(p.x, p.y, p.z)) - im.slot_bound_radius[s];
+        continue;
+      }
       out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
         return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, im.slot_bound_radius[s], k.a, k.b, k.c);
       });
