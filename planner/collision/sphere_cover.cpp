@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -929,6 +930,238 @@ std::vector<LocalSphere> coverCylinder(double r, double length, double tau) {
   return out;
 }
 
+// ---------------------------------------------------------------------------------------
+// Convex polytope P (issue 12: URDF collision meshes), given by its face planes n.x <= h
+// (ConvexPolytope: n unit, outward), its vertices and its triangles.
+//
+// Family: one sphere per cell of an adaptive binary partition of P's bounding box (each cell
+// a box, split in two across its longest side until its part of P is certified; cells that
+// miss P are dropped). A cell C gets the sphere B(p, rho) with rho = tau - sd(p), sd the
+// exact signed distance to P (ConvexPolytope::signedDistance), for a centre p chosen below.
+// PROTRUSION: for p inside, sd(p) = -depth and rho = tau + depth (protrusion lemma); for p
+// outside, every point of the ball is within sd(p) + rho = tau of P. So (2) holds for every
+// centre, by construction, and the construction only has to certify (1).
+// COVERAGE certificate: C n P is a convex polytope, the hull of its vertices, so the ball
+// holds it iff it holds those vertices. A vertex of C n P is the meeting of three face
+// planes of C or of P: three of P (a vertex of P inside C), three of C (a corner of C inside
+// P), or two of one and one of the other, i.e. on an edge of one solid and on the boundary
+// of the other. Each is therefore an end point of an edge of C clipped to P or of an edge of
+// P clipped to C (the vertices of either solid inside the other are end points of their own
+// edges), and every such end point lies in C n P. The set S of those end points thus has
+// C n P as its hull, and the cell is certified when max over S of |v - p| <= rho. The clipping
+// widens both solids by 1e-12 of P's diameter and the test keeps a margin of 1e-9 of it: a
+// widened clip only lengthens the clipped segments (S's hull grows, which is conservative),
+// and the margin absorbs the rounding of the clip points and of the distances.
+// Centre: f(p) = max_S |v - p| + sd(p) is convex (a maximum of norms plus a convex
+// function), and the cell is certified when f(p) <= tau (less the margin). The search
+// starts at the mean of S (in C n P up to the widening) and walks a compass pattern (the
+// axes, the direction of the farthest point of S and the inward normal of the nearest
+// face), halving its step when no direction improves. Every cell with a diameter up to
+// tau - margin is certified at its start, so the partition is finite: near P's surface cells
+// stay large where P is flat (a ball centred at depth d holds a cap of the face of radius
+// sqrt(2 d tau + tau^2)), and small only near edges and corners.
+// Finally a sphere contained in another one is dropped (the union, hence (1) and (2), stays).
+// ---------------------------------------------------------------------------------------
+class ConvexCoverer {
+ public:
+  ConvexCoverer(const ConvexPolytope& polytope, double tau)
+      : p_(polytope), tau_(tau), scale_((polytope.upper() - polytope.lower()).norm()),
+        widen_(1e-12 * scale_), margin_(1e-9 * scale_) {
+    // P's edges, once each (the triangles of one facet add their diagonals: harmless, their
+    // clipped end points lie in P too).
+    std::vector<std::pair<int, int>> edges;
+    for (const auto& t : p_.triangles()) {
+      for (int k = 0; k < 3; ++k) edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    edges_ = std::move(edges);
+  }
+
+  std::vector<LocalSphere> solve() {
+    Cell root;
+    root.lo = p_.lower().array() - widen_;
+    root.hi = p_.upper().array() + widen_;
+    for (std::size_t k = 0; k < p_.planeNormals().size(); ++k) root.planes.push_back(static_cast<int>(k));
+    for (std::size_t e = 0; e < edges_.size(); ++e) root.edges.push_back(static_cast<int>(e));
+    visit(root, 0);
+    return pruned();
+  }
+
+ private:
+  struct Cell {
+    Eigen::Vector3d lo, hi;
+    std::vector<int> planes;  // P's face planes that cut the cell (the others hold it whole)
+    std::vector<int> edges;   // P's edges that meet the (widened) cell
+  };
+
+  // Clips the segment a + t (b - a), t in [t0, t1], to the half space n.x <= h; false if
+  // nothing is left.
+  static bool clipToHalfSpace(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n, double h,
+                              double* t0, double* t1) {
+    const double fa = n.dot(a) - h, fb = n.dot(b) - h;
+    if (fa <= 0.0 && fb <= 0.0) return true;  // wholly inside
+    if (fa > 0.0 && fb > 0.0) return false;   // wholly outside
+    const double t = fa / (fa - fb);          // the crossing, fa and fb of opposite signs
+    if (fa > 0.0) {
+      *t0 = std::max(*t0, t);
+    } else {
+      *t1 = std::min(*t1, t);
+    }
+    return *t0 <= *t1;
+  }
+
+  // The signed distance and f(p) for the end points S.
+  double f(const Eigen::Vector3d& q, double* sd) const {
+    double reach = 0.0;
+    for (const Eigen::Vector3d& v : s_) reach = std::max(reach, (v - q).squaredNorm());
+    *sd = p_.signedDistance(q);
+    return std::sqrt(reach) + *sd;
+  }
+
+  void visit(Cell& cell, int level) {
+    if (level > 200) throw std::logic_error("coverWithSpheres: the convex partition does not end");
+    const Eigen::Vector3d mid = 0.5 * (cell.lo + cell.hi), half = 0.5 * (cell.hi - cell.lo);
+    const auto& normals = p_.planeNormals();
+    const auto& offsets = p_.planeOffsets();
+    // Planes: a cell wholly outside one is dropped; one that holds the cell whole cuts none of
+    // its sub-cells either.
+    std::vector<int> planes;
+    for (const int k : cell.planes) {
+      const Eigen::Vector3d& n = normals[static_cast<std::size_t>(k)];
+      const double centre = n.dot(mid) - offsets[static_cast<std::size_t>(k)];
+      const double spread = n.cwiseAbs().dot(half);
+      if (centre - spread > widen_) return;  // the whole cell is outside this face: misses P
+      if (centre + spread > 0.0) planes.push_back(k);
+    }
+    cell.planes = std::move(planes);
+    s_.clear();
+    // P's edges clipped to the cell (its six faces as half spaces, widened).
+    std::vector<int> edges;
+    const auto& vertices = p_.vertices();
+    for (const int e : cell.edges) {
+      const Eigen::Vector3d& a = vertices[static_cast<std::size_t>(edges_[static_cast<std::size_t>(e)].first)];
+      const Eigen::Vector3d& b = vertices[static_cast<std::size_t>(edges_[static_cast<std::size_t>(e)].second)];
+      double t0 = 0.0, t1 = 1.0;
+      bool kept = true;
+      for (int axis = 0; axis < 3 && kept; ++axis) {
+        const Eigen::Vector3d u = Eigen::Vector3d::Unit(axis);
+        kept = clipToHalfSpace(a, b, u, cell.hi[axis] + widen_, &t0, &t1) &&
+               clipToHalfSpace(a, b, -u, -(cell.lo[axis] - widen_), &t0, &t1);
+      }
+      if (!kept) continue;
+      edges.push_back(e);
+      s_.push_back(a + t0 * (b - a));
+      s_.push_back(a + t1 * (b - a));
+    }
+    cell.edges = std::move(edges);
+    // The cell's twelve edges clipped to P (only the planes that cut it, widened).
+    for (int axis = 0; axis < 3; ++axis) {
+      const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+      for (int corner = 0; corner < 4; ++corner) {
+        Eigen::Vector3d a = cell.lo, b;
+        a[i] = corner & 1 ? cell.hi[i] : cell.lo[i];
+        a[j] = corner & 2 ? cell.hi[j] : cell.lo[j];
+        b = a;
+        b[axis] = cell.hi[axis];
+        double t0 = 0.0, t1 = 1.0;
+        bool kept = true;
+        for (std::size_t m = 0; m < cell.planes.size() && kept; ++m) {
+          const auto k = static_cast<std::size_t>(cell.planes[m]);
+          kept = clipToHalfSpace(a, b, normals[k], offsets[k] + widen_, &t0, &t1);
+        }
+        if (!kept) continue;
+        s_.push_back(a + t0 * (b - a));
+        s_.push_back(a + t1 * (b - a));
+      }
+    }
+    if (s_.empty()) return;  // C n P has no vertex: it is empty
+    if (certify(half.norm())) return;
+    // Split across the longest side.
+    int axis = 0;
+    for (int k = 1; k < 3; ++k) {
+      if (half[k] > half[axis]) axis = k;
+    }
+    Cell lower = cell, upper = std::move(cell);
+    lower.hi[axis] = upper.lo[axis] = mid[axis];
+    visit(lower, level + 1);
+    visit(upper, level + 1);
+  }
+
+  // Searches a centre for the cell whose end points are in s_; emits its sphere if certified.
+  bool certify(double half_diagonal) {
+    const double target = tau_ - margin_;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& v : s_) q += v;
+    q /= static_cast<double>(s_.size());
+    double sd = 0.0;
+    double best = f(q, &sd);
+    // Far from certifiable (a deep cell much larger than tau): no search, split at once.
+    if (best > target + half_diagonal) return false;
+    double step = 0.25 * half_diagonal;
+    for (int iteration = 0; iteration < 40 && best > target && step > 1e-3 * tau_; ++iteration) {
+      Eigen::Vector3d dirs[8];
+      for (int k = 0; k < 3; ++k) dirs[2 * k] = Eigen::Vector3d::Unit(k), dirs[2 * k + 1] = -Eigen::Vector3d::Unit(k);
+      Eigen::Vector3d far = q;
+      for (const Eigen::Vector3d& v : s_) {
+        if ((v - q).squaredNorm() > (far - q).squaredNorm()) far = v;
+      }
+      dirs[6] = (far - q).norm() > 0.0 ? Eigen::Vector3d((far - q).normalized()) : Eigen::Vector3d::UnitX();
+      std::size_t nearest = 0;
+      double nearest_value = -kInf;
+      for (std::size_t k = 0; k < p_.planeNormals().size(); ++k) {
+        const double v = p_.planeNormals()[k].dot(q) - p_.planeOffsets()[k];
+        if (v > nearest_value) nearest_value = v, nearest = k;
+      }
+      dirs[7] = -p_.planeNormals()[nearest];
+      Eigen::Vector3d next = q;
+      double next_value = best, next_sd = sd;
+      for (const Eigen::Vector3d& d : dirs) {
+        double trial_sd = 0.0;
+        const Eigen::Vector3d trial = q + step * d;
+        const double value = f(trial, &trial_sd);
+        if (value < next_value) next = trial, next_value = value, next_sd = trial_sd;
+      }
+      if (next_value < best) {
+        q = next, best = next_value, sd = next_sd;
+      } else {
+        step *= 0.5;
+      }
+    }
+    if (!(best <= target)) return false;
+    LocalSphere s;
+    s.center = q;
+    s.radius = tau_ - sd;  // >= max_S |v - q| + margin > 0
+    out_.push_back(s);
+    return true;
+  }
+
+  // Drops every sphere that lies inside another (the first of two equal ones stays).
+  std::vector<LocalSphere> pruned() const {
+    std::vector<LocalSphere> kept;
+    for (std::size_t i = 0; i < out_.size(); ++i) {
+      bool inside = false;
+      for (std::size_t j = 0; j < out_.size() && !inside; ++j) {
+        if (j == i) continue;
+        const double gap = (out_[i].center - out_[j].center).norm() + out_[i].radius;
+        inside = gap < out_[j].radius || (gap <= out_[j].radius && j < i);
+      }
+      if (!inside) kept.push_back(out_[i]);
+    }
+    return kept;
+  }
+
+  const ConvexPolytope& p_;
+  double tau_, scale_, widen_, margin_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<Eigen::Vector3d> s_;  // the current cell's end points
+  std::vector<LocalSphere> out_;
+};
+
+std::vector<LocalSphere> coverConvex(const ConvexPolytope& polytope, double tau) {
+  return ConvexCoverer(polytope, tau).solve();
+}
+
 // A shape and tolerance, compared exactly (coverWithSpheres()'s memo).
 using CoverKey = std::tuple<int, double, double, double, double, double, double>;
 
@@ -938,6 +1171,28 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
     throw std::invalid_argument("coverWithSpheres: tolerance must be positive and finite, got " +
                                 std::to_string(tolerance));
+  }
+  if (shape.type == ShapeType::Convex) {
+    if (!shape.polytope) throw std::invalid_argument("coverWithSpheres: a convex shape needs its polytope");
+    // Memoized like the primitives below, by the polytope's identity: polytopes are immutable
+    // and shared by every Shape made from one mesh, and the memo keeps each one alive, so its
+    // address cannot be reused by another polytope while the entry exists.
+    using ConvexKey = std::pair<const ConvexPolytope*, double>;
+    struct ConvexCover {
+      std::shared_ptr<const ConvexPolytope> polytope;
+      std::vector<LocalSphere> spheres;
+    };
+    static std::mutex convex_mutex;
+    static std::map<ConvexKey, ConvexCover> convex_covers;
+    const ConvexKey key{shape.polytope.get(), tolerance};
+    {
+      const std::lock_guard lock(convex_mutex);
+      if (const auto it = convex_covers.find(key); it != convex_covers.end()) return it->second.spheres;
+    }
+    std::vector<LocalSphere> out = coverConvex(*shape.polytope, tolerance);
+    const std::lock_guard lock(convex_mutex);
+    convex_covers.emplace(key, ConvexCover{shape.polytope, out});
+    return out;
   }
   const bool sizesOk = shape.type == ShapeType::Box
                            ? (shape.size.array() > 0.0).all() && shape.size.allFinite()
@@ -968,7 +1223,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     case ShapeType::Capsule: out = coverCapsule(shape.radius, shape.length, tolerance); break;
     case ShapeType::Box: out = coverBox(shape.size, tolerance); break;
     case ShapeType::Cylinder: out = coverCylinder(shape.radius, shape.length, tolerance); break;
-    case ShapeType::Convex: throw std::invalid_argument("coverWithSpheres: convex shapes are not covered yet");
+    case ShapeType::Convex: break;  // above
     default: throw std::invalid_argument("coverWithSpheres: unknown shape type");
   }
   const std::lock_guard lock(mutex);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -23,8 +24,10 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "safeplan/geometry/shapes.hpp"
+#include "safeplan/geometry/stl_file.hpp"
 #include "safeplan/collision/sphere_cover.hpp"
 #include "safeplan/collision/simd.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
@@ -74,7 +77,9 @@ double signedDistance(const Shape& s, const Vector3d& p) {
       return (p - axisPoint).norm() - s.radius;
     }
     case ShapeType::Convex:
-      break;  // not covered yet
+      // The polytope's own (nearest triangle outside, nearest face plane inside); the
+      // ConvexCover tests below check it against brute force on the planes and the vertices.
+      return s.polytope->signedDistance(p);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -145,17 +150,42 @@ std::vector<Vector3d> boundarySamples(const Shape& s, std::mt19937_64& rng, int 
       pts.emplace_back(0, 0, -H - s.radius);
       break;
     }
-    case ShapeType::Convex:
-      break;  // not covered yet
+    case ShapeType::Convex: {
+      const auto& v = s.polytope->vertices();
+      const auto& tris = s.polytope->triangles();
+      pts.insert(pts.end(), v.begin(), v.end());  // corners
+      std::uniform_real_distribution<double> u01(0.0, 1.0);
+      std::uniform_int_distribution<std::size_t> pick(0, tris.size() - 1);
+      for (int i = 0; i < n; ++i) {
+        const auto& t = tris[pick(rng)];
+        const Vector3d& a = v[static_cast<std::size_t>(t[0])];
+        const Vector3d& b = v[static_cast<std::size_t>(t[1])];
+        const Vector3d& c = v[static_cast<std::size_t>(t[2])];
+        const double x = u01(rng), y = u01(rng);
+        pts.push_back(a + x * (b - a));  // edge point
+        const double r1 = std::sqrt(x);  // uniform in the triangle
+        pts.push_back((1.0 - r1) * a + r1 * (1.0 - y) * b + r1 * y * c);  // face point
+      }
+      break;
+    }
   }
   return pts;
 }
 
 // Uniform samples of the volume (rejection from the bounding box).
 std::vector<Vector3d> volumeSamples(const Shape& s, std::mt19937_64& rng, int n) {
+  std::vector<Vector3d> pts;
+  if (s.type == ShapeType::Convex) {  // not necessarily about its origin (a mesh piece): its bounds
+    const Vector3d lo = s.polytope->lower(), hi = s.polytope->upper();
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    while (static_cast<int>(pts.size()) < n) {
+      const Vector3d p = lo + Vector3d(u01(rng), u01(rng), u01(rng)).cwiseProduct(hi - lo);
+      if (signedDistance(s, p) <= 0.0) pts.push_back(p);
+    }
+    return pts;
+  }
   const double b = s.boundingRadius();
   std::uniform_real_distribution<double> u(-b, b);
-  std::vector<Vector3d> pts;
   while (static_cast<int>(pts.size()) < n) {
     const Vector3d p(u(rng), u(rng), u(rng));
     if (signedDistance(s, p) <= 0.0) pts.push_back(p);
@@ -374,6 +404,112 @@ TEST(SphereCover, BaxterCountRegression) {
   EXPECT_LE(total, 29u + 27 + 29 + 29 + 29 + 30 + 29 + 29 + 28 + 17);
 }
 
+// ---------------------------------------------------------------------------------------
+// Convex polytopes (issue 12: URDF collision meshes).
+// ---------------------------------------------------------------------------------------
+struct NamedPolytope {
+  std::string name;
+  std::shared_ptr<const safeplan::ConvexPolytope> polytope;
+};
+
+std::vector<NamedPolytope> testPolytopes() {
+  using safeplan::ConvexPolytope;
+  std::vector<NamedPolytope> out;
+  std::vector<Vector3d> cube;
+  for (int i = 0; i < 8; ++i) cube.emplace_back(i & 1 ? 0.06 : -0.06, i & 2 ? 0.06 : -0.06, i & 4 ? 0.06 : -0.06);
+  out.push_back({"cube 12 cm", ConvexPolytope::hullOf(cube)});
+  out.push_back({"tetrahedron", ConvexPolytope::hullOf({{0.0, 0.0, 0.0}, {0.2, 0.0, 0.0}, {0.05, 0.15, 0.0},
+                                                        {0.07, 0.05, 0.12}})});
+  // A thin slab, turned about two axes so that no face is along a cell's.
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(0.4, Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3, Vector3d::UnitX())).toRotationMatrix();
+  std::vector<Vector3d> slab;
+  for (int i = 0; i < 8; ++i) {
+    slab.push_back(Vector3d(0.1, 0.05, 0.0) + turn * Vector3d(i & 1 ? 0.15 : -0.15, i & 2 ? 0.1 : -0.1, i & 4 ? 0.003 : -0.003));
+  }
+  out.push_back({"slab 30x20x0.6 cm", ConvexPolytope::hullOf(slab)});
+  std::mt19937_64 rng(30);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  std::vector<Vector3d> cloud;
+  for (int i = 0; i < 30; ++i) cloud.emplace_back(u(rng), 1.5 * u(rng), 0.7 * u(rng));
+  out.push_back({"hull of 30 random points", ConvexPolytope::hullOf(cloud)});
+  const std::string meshes = std::string(SAFEPLAN_SOURCE_DIR) + "/../shared/reference/baxter/vamp-model/meshes/";
+  for (const char* piece : {"torso/base_link_collision_1", "torso/base_link_collision_2", "torso/base_link_collision_3",
+                            "torso/base_link_collision_6", "torso/base_link_collision_7", "base/pedestal_link_collision_1",
+                            "base/pedestal_link_collision_2"}) {
+    out.push_back({piece, ConvexPolytope::hullOf(safeplan::readStlFile(meshes + piece + ".stl"))});
+  }
+  return out;
+}
+
+// The polytope's signed distance, which the checks above rely on, against brute force: a point
+// inside is at minus the smallest plane gap; a point outside at most as far as every vertex,
+// and no nearer than any face plane.
+TEST(ConvexCover, SignedDistanceOfTheTestPolytopes) {
+  std::mt19937_64 rng(12);
+  for (const NamedPolytope& np : testPolytopes()) {
+    const auto& p = *np.polytope;
+    const Vector3d span = p.upper() - p.lower();
+    std::uniform_real_distribution<double> u(-0.3, 1.3);
+    for (int i = 0; i < 500; ++i) {
+      const Vector3d x = p.lower() + Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(span);
+      const double sd = p.signedDistance(x);
+      double plane = -std::numeric_limits<double>::infinity(), vertex = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < p.planeNormals().size(); ++k) plane = std::max(plane, p.planeNormals()[k].dot(x) - p.planeOffsets()[k]);
+      for (const Vector3d& v : p.vertices()) vertex = std::min(vertex, (v - x).norm());
+      if (plane <= 0.0) {
+        EXPECT_EQ(sd, plane) << np.name;
+      } else {
+        EXPECT_GE(sd, plane) << np.name;
+        EXPECT_LE(sd, vertex + 1e-12) << np.name;
+      }
+    }
+  }
+}
+
+TEST(ConvexCover, ContractOnTestPolytopesAndBaxtersShell) {
+  std::uint64_t seed = 2100;
+  for (const NamedPolytope& np : testPolytopes()) {
+    const Shape s = Shape::convex(np.polytope);
+    for (const double tau : kTaus) {
+      SCOPED_TRACE(np.name + " tau=" + std::to_string(tau));
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<LocalSphere> spheres = coverWithSpheres(s, tau);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("[ count    ] convex %-32s (%3zu vertices, %3zu planes) tau=%.3f: %4zu spheres (%.1f ms)\n",
+                  np.name.c_str(), np.polytope->vertices().size(), np.polytope->planeNormals().size(), tau,
+                  spheres.size(), ms);
+      ASSERT_FALSE(spheres.empty());
+      // PROTRUSION exactly: a ball's farthest point from a convex set is at sd(c) + rho (c
+      // outside: dist + rho; c inside at depth d: rho - d, the protrusion lemma).
+      for (const LocalSphere& c : spheres) {
+        EXPECT_LE(np.polytope->signedDistance(c.center) + c.radius, tau + 1e-9) << c.center.transpose();
+      }
+      // COVERAGE (and the sampled protrusion) by the common checker.
+      EXPECT_EQ(checkContract(s, tau, seed++, 3000, 3000, 16), 0);
+      // Memoized: the same spheres again.
+      const std::vector<LocalSphere> again = coverWithSpheres(Shape::convex(np.polytope), tau);
+      ASSERT_EQ(again.size(), spheres.size());
+      for (std::size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].center, spheres[i].center);
+    }
+  }
+}
+
+// The checker fails a cover of a polytope with a sphere removed (some vertex or face point
+// is then uncovered, a sphere being needed where nothing else reaches: the one holding a
+// vertex the fewest spheres hold).
+TEST(ConvexCover, CheckerDetectsAMissingSphere) {
+  const auto poly = testPolytopes()[1].polytope;  // the tetrahedron
+  std::vector<LocalSphere> spheres = coverWithSpheres(Shape::convex(poly), 0.01);
+  const Vector3d vertex = poly->vertices()[0];
+  std::vector<LocalSphere> rest;
+  for (const LocalSphere& c : spheres) {
+    if ((vertex - c.center).norm() > c.radius + kSlack) rest.push_back(c);
+  }
+  ASSERT_LT(rest.size(), spheres.size());
+  EXPECT_FALSE(insideSomeSphere(rest, vertex));
+}
+
 TEST(SphereCover, CapsuleAndBoxCounts) {
   // Capsule chain: 1 + ceil((L - 2 tau) / (2 sqrt(2 r tau + tau^2))).
   EXPECT_EQ(coverWithSpheres(Shape::capsule(0.05, 0.3), 0.01).size(), 1u + 5u);
@@ -469,7 +605,7 @@ TEST(SphereDistance, KernelsMatchExactSignedDistance) {
           std::tie(got, lane) = formulas<sd::Capsule>(c, radius, s.radius, 0.5 * s.length, 0.0);
           break;
         case ShapeType::Convex:
-          break;  // no kernel yet
+          break;  // not in shapes[]: a convex distance is ConvexPolytope::signedDistance itself
       }
       EXPECT_NEAR(got, signedDistance(s, c) - radius, 1e-12)
           << safeplan::shapeTypeName(s.type) << " centre " << c.transpose();
