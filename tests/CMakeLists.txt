@@ -27,7 +27,7 @@ target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
 safeplan_test(model/test_inverse_kinematics safeplan_model)
 
 safeplan_test(collision/test_sphere_cover safeplan_collision)
-safeplan_test(collision/test_distance safeplan_collision)
+safeplan_test(collision/test_distance safeplan_collision fcl)  # FCL: the mesh test's self-collision check
 safeplan_test(collision/test_self_collision safeplan_collision fcl)
 
 safeplan_test(safety/test_cost safeplan_safety)
