@@ -25,6 +25,7 @@ find_package(orocos_kdl REQUIRED)
 safeplan_test(model/test_fk_kdl safeplan_model ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 safeplan_test(model/test_inverse_kinematics safeplan_model)
+safeplan_test(model/test_meshes safeplan_model)  # STL files, convex hulls, URDF collision meshes (issue 12)
 
 safeplan_test(collision/test_sphere_cover safeplan_collision)
 safeplan_test(collision/test_distance safeplan_collision)

@@ -78,7 +78,7 @@ TEST(UrdfErrors, MissingFileIsNamed) {
   EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
 }
 
-TEST(UrdfErrors, CollisionMeshIsRefusedNamingLinkAndMeshFile) {
+TEST(UrdfErrors, MissingCollisionMeshIsNamedWithItsLinkAndLine) {
   TempDir dir;
   std::string urdf = kTwoLinkUrdf;
   urdf.replace(urdf.find("<cylinder radius=\"0.05\" length=\"0.2\"/>"), 38, "<mesh filename=\"meshes/arm.stl\"/>");
@@ -89,6 +89,7 @@ TEST(UrdfErrors, CollisionMeshIsRefusedNamingLinkAndMeshFile) {
   EXPECT_EQ(e.line(), 5);
   EXPECT_NE(what.find("link 'arm'"), std::string::npos) << what;
   EXPECT_NE(what.find("meshes/arm.stl"), std::string::npos) << what;
+  EXPECT_NE(what.find("no such file"), std::string::npos) << what;
 }
 
 TEST(UrdfErrors, InvalidModelIsReported) {
