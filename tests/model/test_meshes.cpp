@@ -19,6 +19,7 @@
 #include "safeplan/geometry/convex_polytope.hpp"
 #include "safeplan/geometry/stl_file.hpp"
 #include "safeplan/model/robot_model.hpp"
+#include "input_support.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
@@ -27,35 +28,8 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("safeplan-meshes-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
-
-template <class F>
-InputError expectInputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("", 0, "", "");
-}
+using test::expectInputError;
+using test::TempDir;
 
 // The 12 triangles of an axis-aligned box from lo to hi, outward.
 std::vector<Vector3d> boxTriangles(const Vector3d& lo, const Vector3d& hi) {

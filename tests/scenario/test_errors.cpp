@@ -14,6 +14,7 @@
 #include "safeplan/model/robot_model.hpp"
 #include "safeplan/scenario/scene.hpp"
 #include "safeplan/model/self_collision.hpp"
+#include "input_support.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
@@ -21,35 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("safeplan-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
-
-// Runs f, expects an InputError, returns it.
-template <class F>
-InputError expectInputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("", 0, "", "");
-}
+using test::expectInputError;
+using test::TempDir;
 
 const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
 <robot name="two">
