@@ -53,7 +53,7 @@ safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp cost_profile.cpp path
 target_link_libraries(safeplan_safety PUBLIC safeplan_collision)
 
 # Scene and scenario files (above humans/, whose people a scenario holds).
-safeplan_layer(scenario scenario.cpp scene.cpp)
+safeplan_layer(scenario moveit_import.cpp scenario.cpp scene.cpp)
 target_link_libraries(safeplan_scenario PUBLIC safeplan_humans)
 
 # Planning: the OMPL glue (joint space, validity checker, motion validator, objective), the

@@ -17,5 +17,6 @@ Runner addSimulate(CLI::App& app);
 Runner addRender(CLI::App& app);
 Runner addPlan(CLI::App& app);
 Runner addBatch(CLI::App& app);
+Runner addImport(CLI::App& app);
 
 }  // namespace safeplan::cli
