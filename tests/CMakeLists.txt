@@ -59,6 +59,7 @@ set(SAFEPLAN_TEST_PROPERTIES
 safeplan_cli_test(cli/test_sim_cli)
 safeplan_test(sim/test_sim safeplan_sim)  # records frames too
 safeplan_test(sim/test_render safeplan_sim PNG::PNG)
+safeplan_test(sim/test_sim_mesh safeplan_sim)  # convex shapes: physics and a frame
 unset(SAFEPLAN_TEST_PROPERTIES)
 
 # The layering itself: no include runs up a layer, no include cycle (tools/check-layers).

@@ -12,6 +12,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <array>
 #include <cstdio>
@@ -84,6 +85,25 @@ struct World {
     for (auto& s : statics) world.removeCollisionObject(s.get());
   }
 
+  // A convex hull whose outer surface is the polytope's: Bullet puts its margin around a
+  // btConvexHullShape's points (it would be that much larger on every side), so the hull is
+  // first shrunk by the margin, every face moved inwards by it (btConvexHullComputer), and the
+  // margin set to what it was shrunk by. The faces are then where the polytope's are and the
+  // edges and corners are rounded by the margin, as a box's are; closest_distance(), which
+  // takes the margins off the cores' distance, measures the shape itself. The clamp keeps a
+  // thin hull (a face within twice the margin of its centre) from vanishing: it is shrunk by
+  // less, and its margin is that much.
+  std::unique_ptr<btConvexShape> makeHull(const SafeplanPhysicsShape& s) const {
+    if (!s.vertices || s.vertex_count < 4) throw std::invalid_argument("a convex shape needs at least 4 vertices");
+    btConvexHullComputer hull;
+    const btScalar shrunk = hull.compute(s.vertices, static_cast<int>(3 * sizeof(double)), static_cast<int>(s.vertex_count),
+                                         margin, btScalar(0.5));
+    if (!(shrunk > 0) || hull.vertices.size() < 4) throw std::invalid_argument("a convex shape's points span no volume");
+    auto out = std::make_unique<btConvexHullShape>(&hull.vertices[0][0], hull.vertices.size(), static_cast<int>(sizeof(btVector3)));
+    out->setMargin(shrunk);
+    return out;
+  }
+
   btConvexShape* makeShape(const SafeplanPhysicsShape& s) {
     std::unique_ptr<btConvexShape> out;
     switch (s.type) {
@@ -97,6 +117,7 @@ struct World {
         break;
       case kSafeplanPhysicsSphere: out = std::make_unique<btSphereShape>(f(s.radius)); break;
       case kSafeplanPhysicsCapsule: out = std::make_unique<btCapsuleShapeZ>(f(s.radius), f(s.length)); break;
+      case kSafeplanPhysicsConvex: out = makeHull(s); break;
       default: throw std::invalid_argument("unknown shape type");
     }
     btConvexShape* raw = out.get();
@@ -367,7 +388,8 @@ bool closestDistance(const void* world, std::size_t robot_primitive, const Safep
   const btTransform ta = transform(*root_T_primitive);
   const btTransform tb = transform(*root_T_other);
   // btGjkEpaSolver2 runs GJK on the shapes without their margins (a sphere is its centre, a
-  // capsule its segment) to a relative accuracy of 1e-4, and EPA when those cores overlap.
+  // capsule its segment, a convex hull the hull shrunk by its margin: makeHull()) to a
+  // relative accuracy of 1e-4, and EPA when those cores overlap.
   // (btGjkPairDetector stops at a relative 1e-3: over a metre, a millimetre too long.)
   btGjkEpaSolver2::sResults r;
   if (btGjkEpaSolver2::Distance(a, ta, b, tb, btVector3(1, 0, 0), r)) {

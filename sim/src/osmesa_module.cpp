@@ -36,13 +36,33 @@ void drawBox(const double size[3]) {
   glEnd();
 }
 
+// Triangles [first, first + count) of `xyz` (9 numbers each), flat: a triangle's normal is
+// the cross product of its edges (outward, its corners being counter-clockwise seen from
+// outside; GL_NORMALIZE makes it unit), the same at its three corners, so that each face of a
+// convex shape is lit evenly and the edges between faces show.
+void drawTriangles(const double* xyz, std::size_t first, std::size_t count) {
+  glBegin(GL_TRIANGLES);
+  for (std::size_t t = first; t < first + count; ++t) {
+    const double* a = xyz + 9 * t;
+    const double* b = a + 3;
+    const double* c = a + 6;
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    glNormal3d(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+    glVertex3dv(a), glVertex3dv(b), glVertex3dv(c);
+  }
+  glEnd();
+}
+
 struct Context {
   OSMesaContext context = nullptr;
   GLUquadric* quadric = nullptr;
   int width = 0, height = 0;
 
-  void drawShape(const SafeplanGlShape& s) {
+  void drawShape(const SafeplanGlShape& s, const SafeplanGlFrame& f) {
     switch (s.type) {
+      case kSafeplanGlConvex:
+        if (s.first_triangle + s.triangle_count <= f.triangle_count) drawTriangles(f.triangle_xyz, s.first_triangle, s.triangle_count);
+        break;
       case kSafeplanGlBox: drawBox(s.size); break;
       case kSafeplanGlSphere: gluSphere(quadric, s.radius, 24, 16); break;
       case kSafeplanGlCylinder:
@@ -153,7 +173,7 @@ bool render(void* context, const SafeplanGlFrame* f, std::uint8_t* rgba, char* e
     setColour(s.colour);
     glPushMatrix();
     glMultMatrixd(s.root_T_shape);
-    c->drawShape(s);
+    c->drawShape(s, *f);
     glPopMatrix();
   }
   if (f->path_points >= 2) {

@@ -20,7 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 
-inline constexpr std::uint32_t kPhysicsModuleVersion = 1;
+inline constexpr std::uint32_t kPhysicsModuleVersion = 2;  // 2: convex hulls (issue 12)
 /// The one symbol the module exports: `const SafeplanPhysicsModule* safeplan_physics_module()`.
 inline constexpr const char* kPhysicsModuleEntry = "safeplan_physics_module";
 
@@ -31,15 +31,22 @@ enum SafeplanPhysicsShapeType : std::int32_t {
   kSafeplanPhysicsSphere = 1,    ///< radius
   kSafeplanPhysicsCylinder = 2,  ///< radius, length along z, centred
   kSafeplanPhysicsCapsule = 3,   ///< radius, length along z without the caps, centred
+  kSafeplanPhysicsConvex = 4,    ///< the convex hull of `vertices` (issue 12: URDF collision meshes)
 };
 
 /// A convex primitive. Boxes and cylinders get the world's shape_margin (Bullet rounds their
-/// edges by it); spheres and capsules are exact.
+/// edges by it); spheres and capsules are exact. A convex hull is shrunk by the margin (each
+/// face moved inwards by it) before Bullet's margin is put around it, so that its faces stay
+/// where the polytope's are and only its edges and corners are rounded, as a box's: Bullet's
+/// margin would otherwise inflate the hull by that much on every side. (A hull thinner than
+/// the margin is shrunk by less, and its margin is what it was shrunk by.)
 struct SafeplanPhysicsShape {
   std::int32_t type;
   double size[3];
   double radius;
   double length;
+  const double* vertices;    ///< convex only: x, y, z of each point, local frame; read during create() only
+  std::size_t vertex_count;  ///< convex only: points in `vertices`, at least 4 spanning a volume
 };
 
 /// A rigid transform: rotation (row-major 3x3) and translation. Going in, any proper
@@ -193,6 +200,8 @@ struct SafeplanPhysicsModule {
   /// Signed distance between robot primitive `robot_primitive` at `root_T_primitive` and
   /// `other` at `root_T_other`, by btGjkEpaSolver2: GJK on the shapes' cores, less both
   /// margins; EPA's (negative) depth when the cores overlap. False when neither converged.
+  /// A convex hull's core is the hull shrunk by its margin, so for it too this is the
+  /// distance to the shape itself (its edges and corners rounded by the margin).
   bool (*closest_distance)(const void* world, std::size_t robot_primitive, const SafeplanPhysicsPose* root_T_primitive,
                            SafeplanPhysicsShapeRef other, const SafeplanPhysicsPose* root_T_other, double* distance);
 };

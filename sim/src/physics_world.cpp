@@ -1,6 +1,7 @@
 #include "safeplan/sim/physics_world.hpp"
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -42,14 +43,24 @@ Eigen::Isometry3d toEigen(const SafeplanPhysicsPose& p) {
   return out;
 }
 void copy3(double out[3], const Eigen::Vector3d& v) { out[0] = v.x(), out[1] = v.y(), out[2] = v.z(); }
-SafeplanPhysicsShape toShape(const Shape& s) {
+// A shape for the module. A convex polytope's vertices go as x, y, z triples into `store`,
+// which must outlive the module's create() (it reads them there only); a deque, so that
+// earlier shapes' pointers stay valid as it grows.
+SafeplanPhysicsShape toShape(const Shape& s, std::deque<std::vector<double>>& store) {
   SafeplanPhysicsShape out{};
   switch (s.type) {
     case ShapeType::Box: out.type = kSafeplanPhysicsBox; break;
     case ShapeType::Sphere: out.type = kSafeplanPhysicsSphere; break;
     case ShapeType::Cylinder: out.type = kSafeplanPhysicsCylinder; break;
     case ShapeType::Capsule: out.type = kSafeplanPhysicsCapsule; break;
-    case ShapeType::Convex: throw std::invalid_argument("the physics world takes no convex shapes yet");
+    case ShapeType::Convex: {
+      out.type = kSafeplanPhysicsConvex;
+      std::vector<double>& xyz = store.emplace_back();
+      for (const Eigen::Vector3d& v : s.polytope->vertices()) xyz.insert(xyz.end(), {v.x(), v.y(), v.z()});
+      out.vertices = xyz.data();
+      out.vertex_count = s.polytope->vertices().size();
+      break;
+    }
   }
   copy3(out.size, s.size);
   out.radius = s.radius;
@@ -103,6 +114,7 @@ struct PhysicsWorld::Impl {
   std::vector<SafeplanPhysicsRobotPrimitive> desc_primitives;
   std::vector<SafeplanPhysicsObject> desc_statics, desc_kinematics;
   std::vector<SafeplanPhysicsBalloon> desc_balloons;
+  std::deque<std::vector<double>> desc_vertices;  // convex shapes' points (toShape())
   double base_mass = 1.0;
 
   // Robot.
@@ -259,7 +271,7 @@ void PhysicsWorld::Impl::describeRobot() {
     for (std::size_t k = 0; k < links[l].collisions.size(); ++k) {
       const CollisionPrimitive& prim = links[l].collisions[k];
       link_primitives[l].push_back({desc_primitives.size(), prim.link_T_shape});
-      desc_primitives.push_back({static_cast<int>(b), toShape(prim.shape), toPose(body_T_link[l] * prim.link_T_shape)});
+      desc_primitives.push_back({static_cast<int>(b), toShape(prim.shape, desc_vertices), toPose(body_T_link[l] * prim.link_T_shape)});
       compound_children[b].push_back({static_cast<int>(l), static_cast<int>(k)});
     }
   }
@@ -279,7 +291,7 @@ void PhysicsWorld::Impl::describeObstacles() {
     if (balloon_of[o] >= 0) continue;
     slots[o].ref = {kSafeplanPhysicsStatic, static_cast<int>(desc_statics.size()), 0};
     obstacle_of_static.push_back(o);
-    desc_statics.push_back({toShape(objects[o].shape), toPose(objects[o].root_T_obstacle)});
+    desc_statics.push_back({toShape(objects[o].shape, desc_vertices), toPose(objects[o].root_T_obstacle)});
   }
   // Balloons: sphere and rod in one body whose frame is at the balloon's centre (the rod's
   // mass is neglected: all of `mass` is the balloon's, a thin shell, I = 2/3 m r^2).
@@ -293,8 +305,8 @@ void PhysicsWorld::Impl::describeObstacles() {
     const Eigen::Isometry3d body_T_rod = root_T_body.inverse() * rod.root_T_obstacle;
     SafeplanPhysicsBalloon d{};
     d.root_T_body = toPose(root_T_body);
-    d.ball = toShape(ball.shape);
-    d.rod = toShape(rod.shape);
+    d.ball = toShape(ball.shape, desc_vertices);
+    d.rod = toShape(rod.shape, desc_vertices);
     d.body_T_ball = toPose(body_T_ball);
     d.body_T_rod = toPose(body_T_rod);
     d.mass = spec.mass;
@@ -317,7 +329,7 @@ void PhysicsWorld::Impl::describeObstacles() {
     for (const Obstacle& part : person.parts()) {
       slots[index].ref = {kSafeplanPhysicsKinematic, static_cast<int>(desc_kinematics.size()), 0};
       obstacle_of_kinematic.push_back(index);
-      desc_kinematics.push_back({toShape(part.shape), toPose(part.root_T_obstacle)});
+      desc_kinematics.push_back({toShape(part.shape, desc_vertices), toPose(part.root_T_obstacle)});
       ++index;
     }
   }

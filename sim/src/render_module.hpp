@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 
-inline constexpr std::uint32_t kRenderModuleVersion = 1;
+inline constexpr std::uint32_t kRenderModuleVersion = 2;  // 2: convex shapes' triangles (issue 12)
 /// The one symbol the module exports: `const SafeplanRenderModule* safeplan_render_module()`.
 inline constexpr const char* kRenderModuleEntry = "safeplan_render_module";
 
@@ -26,6 +26,7 @@ enum SafeplanGlShapeType : std::int32_t {
   kSafeplanGlSphere = 1,    ///< radius
   kSafeplanGlCylinder = 2,  ///< radius, length along z, centred
   kSafeplanGlCapsule = 3,   ///< radius, length along z without the caps, centred
+  kSafeplanGlConvex = 4,    ///< triangles [first_triangle, first_triangle + triangle_count) of the frame
 };
 
 /// One shape to draw: its pose in the root frame (4x4, column-major, as OpenGL wants it) and
@@ -37,12 +38,19 @@ struct SafeplanGlShape {
   double size[3];
   double radius;
   double length;
+  std::size_t first_triangle;  ///< convex only: into SafeplanGlFrame::triangle_xyz
+  std::size_t triangle_count;  ///< convex only
 };
 
 /// One frame: everything in the robot's root frame, the camera as gluLookAt takes it.
 struct SafeplanGlFrame {
   const SafeplanGlShape* shapes;
   std::size_t shape_count;
+  /// Every convex shape's triangles, one after the other: 9 numbers each (x, y, z of its three
+  /// corners, counter-clockwise seen from outside), in its shape's frame. Drawn flat: one
+  /// normal per triangle, from its corners.
+  const double* triangle_xyz;
+  std::size_t triangle_count;
   const double* path_xyz;  ///< x, y, z of each point of the end-effector path (a line strip)
   std::size_t path_points;
   float path_colour[3];

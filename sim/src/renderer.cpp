@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "render_module.hpp"
+#include "safeplan/geometry/convex_polytope.hpp"
 #include "safeplan/model/kinematics.hpp"
 #include "safeplan/sim/physics_world.hpp"
 
@@ -34,7 +35,10 @@ ViewAxes axesOf(const Camera& c) {
 void copy3(float out[3], const Colour& c) { std::copy(c.begin(), c.end(), out); }
 void copy3(double out[3], const Eigen::Vector3d& v) { out[0] = v.x(), out[1] = v.y(), out[2] = v.z(); }
 
-SafeplanGlShape glShape(const Eigen::Isometry3d& root_T_shape, const Shape& shape, const Colour& colour) {
+// A shape for the module. A convex polytope's triangles are appended to `triangles` (the
+// frame's pool, SafeplanGlFrame::triangle_xyz) as their corners, in the shape's frame.
+SafeplanGlShape glShape(const Eigen::Isometry3d& root_T_shape, const Shape& shape, const Colour& colour,
+                        std::vector<double>& triangles) {
   SafeplanGlShape g{};
   const Eigen::Matrix4d m = root_T_shape.matrix();  // column-major, as OpenGL wants
   std::copy(m.data(), m.data() + 16, g.root_T_shape);
@@ -44,7 +48,19 @@ SafeplanGlShape glShape(const Eigen::Isometry3d& root_T_shape, const Shape& shap
     case ShapeType::Sphere: g.type = kSafeplanGlSphere; break;
     case ShapeType::Cylinder: g.type = kSafeplanGlCylinder; break;
     case ShapeType::Capsule: g.type = kSafeplanGlCapsule; break;
-    case ShapeType::Convex: throw std::invalid_argument("the renderer draws no convex shapes yet");
+    case ShapeType::Convex: {
+      g.type = kSafeplanGlConvex;
+      g.first_triangle = triangles.size() / 9;
+      const auto& v = shape.polytope->vertices();
+      for (const std::array<int, 3>& t : shape.polytope->triangles()) {
+        for (const int i : t) {
+          const Eigen::Vector3d& p = v[static_cast<std::size_t>(i)];
+          triangles.insert(triangles.end(), {p.x(), p.y(), p.z()});
+        }
+      }
+      g.triangle_count = shape.polytope->triangles().size();
+      break;
+    }
   }
   copy3(g.size, shape.size);
   g.radius = shape.radius;
@@ -109,6 +125,7 @@ struct Renderer::Impl {
   const SafeplanRenderModule* module = nullptr;
   void* context = nullptr;
   std::vector<SafeplanGlShape> shapes;  // kept from frame to frame: no allocation per frame
+  std::vector<double> triangles;        // the convex shapes' (SafeplanGlFrame::triangle_xyz)
   std::vector<double> path;
 };
 
@@ -144,20 +161,23 @@ const Image& Renderer::render(const SceneView& view) {
   for (std::size_t i = 0; i < image_.rgba.size(); i += 4) std::copy(marker_.begin(), marker_.end(), image_.rgba.begin() + static_cast<std::ptrdiff_t>(i));
   Impl& im = *impl_;
   im.shapes.clear();
+  im.triangles.clear();
   if (view.robot) {
     const Colour robot = view.weighted_clearance ? clearanceColour(*view.weighted_clearance) : palette::kRobot;
     const auto& links = view.robot->links();
     for (std::size_t l = 0; l < links.size() && l < view.link_poses.size(); ++l) {
-      for (const CollisionPrimitive& p : links[l].collisions) im.shapes.push_back(glShape(view.link_poses[l] * p.link_T_shape, p.shape, robot));
+      for (const CollisionPrimitive& p : links[l].collisions) im.shapes.push_back(glShape(view.link_poses[l] * p.link_T_shape, p.shape, robot, im.triangles));
     }
   }
-  for (const DrawnObstacle& d : view.obstacles) im.shapes.push_back(glShape(d.obstacle.root_T_obstacle, d.obstacle.shape, d.colour));
+  for (const DrawnObstacle& d : view.obstacles) im.shapes.push_back(glShape(d.obstacle.root_T_obstacle, d.obstacle.shape, d.colour, im.triangles));
   im.path.clear();
   for (const Eigen::Vector3d& p : view.path) im.path.insert(im.path.end(), {p.x(), p.y(), p.z()});
 
   SafeplanGlFrame f{};
   f.shapes = im.shapes.data();
   f.shape_count = im.shapes.size();
+  f.triangle_xyz = im.triangles.data();
+  f.triangle_count = im.triangles.size() / 9;
   f.path_xyz = im.path.data();
   f.path_points = view.path.size();
   copy3(f.path_colour, palette::kPath);

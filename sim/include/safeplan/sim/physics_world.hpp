@@ -37,7 +37,8 @@ struct PhysicsOptions {
   /// position error corrected per physics step (Bullet's velocity-level motor).
   double motor_position_gain = 0.1;
   double motor_velocity_gain = 1.0;
-  /// [m] Bullet collision margin of boxes and cylinders (spheres and capsules are exact). The
+  /// [m] Bullet collision margin of boxes, cylinders and convex hulls (spheres and capsules
+  /// are exact; a hull is first shrunk by it, so that the margin does not inflate it). The
   /// margin rounds edges and corners, so it bounds the distance error there; the thinnest rod
   /// (5 mm radius) must stay larger than it.
   double shape_margin = 0.0005;
