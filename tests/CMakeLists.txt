@@ -25,6 +25,7 @@ find_package(orocos_kdl REQUIRED)
 safeplan_test(model/test_fk_kdl safeplan_model ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 safeplan_test(model/test_inverse_kinematics safeplan_model)
+safeplan_test(model/test_meshes safeplan_model)  # STL files, convex hulls, URDF collision meshes (issue 12)
 
 safeplan_test(collision/test_sphere_cover safeplan_collision)
 safeplan_test(collision/test_distance safeplan_collision fcl)  # FCL: the mesh test's self-collision check
@@ -50,6 +51,7 @@ safeplan_test(sim/test_sim_world safeplan_sim)
 
 safeplan_cli_test(cli/test_cli)
 safeplan_cli_test(cli/test_cli_plan)
+safeplan_cli_test(cli/test_cli_import)  # MoveIt scenes and requests as scenarios (issue 12)
 
 # Tests that render with OSMesa (some of them through the simulation's frame recorder):
 # LeakSanitizer is told to ignore what Mesa itself keeps
@@ -59,6 +61,7 @@ set(SAFEPLAN_TEST_PROPERTIES
 safeplan_cli_test(cli/test_sim_cli)
 safeplan_test(sim/test_sim safeplan_sim)  # records frames too
 safeplan_test(sim/test_render safeplan_sim PNG::PNG)
+safeplan_test(sim/test_sim_mesh safeplan_sim)  # convex shapes: physics and a frame
 unset(SAFEPLAN_TEST_PROPERTIES)
 
 # The layering itself: no include runs up a layer, no include cycle (tools/check-layers).

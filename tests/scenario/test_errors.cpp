@@ -14,6 +14,7 @@
 #include "safeplan/model/robot_model.hpp"
 #include "safeplan/scenario/scene.hpp"
 #include "safeplan/model/self_collision.hpp"
+#include "input_support.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
@@ -21,35 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("safeplan-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
-
-// Runs f, expects an InputError, returns it.
-template <class F>
-InputError expectInputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError("", 0, "", "");
-}
+using test::expectInputError;
+using test::TempDir;
 
 const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
 <robot name="two">
@@ -78,7 +52,7 @@ TEST(UrdfErrors, MissingFileIsNamed) {
   EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
 }
 
-TEST(UrdfErrors, CollisionMeshIsRefusedNamingLinkAndMeshFile) {
+TEST(UrdfErrors, MissingCollisionMeshIsNamedWithItsLinkAndLine) {
   TempDir dir;
   std::string urdf = kTwoLinkUrdf;
   urdf.replace(urdf.find("<cylinder radius=\"0.05\" length=\"0.2\"/>"), 38, "<mesh filename=\"meshes/arm.stl\"/>");
@@ -89,6 +63,7 @@ TEST(UrdfErrors, CollisionMeshIsRefusedNamingLinkAndMeshFile) {
   EXPECT_EQ(e.line(), 5);
   EXPECT_NE(what.find("link 'arm'"), std::string::npos) << what;
   EXPECT_NE(what.find("meshes/arm.stl"), std::string::npos) << what;
+  EXPECT_NE(what.find("no such file"), std::string::npos) << what;
 }
 
 TEST(UrdfErrors, InvalidModelIsReported) {
