@@ -35,7 +35,13 @@ inline std::shared_ptr<fcl::CollisionGeometryd> makeFclGeometry(const Shape& sha
 /// penetration depth when they overlap.
 inline double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   fcl::DistanceRequestd request;
-  request.gjk_solver_type = fcl::GST_INDEP;  // closed forms for sphere pairs, fast GJK otherwise
+  // Closed forms for sphere pairs and fast GJK otherwise; but on a convex polytope FCL's own
+  // GJK (GST_INDEP) stops early: against an exact triangle-by-triangle reference it was up to
+  // 1.66 mm too long for Baxter's torso piece 1 and a box (543 separated poses), where libccd's
+  // agreed to 1e-6 (issue 12). Too long is the unsafe direction, so convex pairs use libccd.
+  const bool convex = a.collisionGeometry()->getNodeType() == fcl::GEOM_CONVEX ||
+                      b.collisionGeometry()->getNodeType() == fcl::GEOM_CONVEX;
+  request.gjk_solver_type = convex ? fcl::GST_LIBCCD : fcl::GST_INDEP;
   request.distance_tolerance = 1e-10;
   fcl::DistanceResultd result;
   fcl::distance(&a, &b, request, result);

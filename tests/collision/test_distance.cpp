@@ -345,8 +345,6 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
   std::size_t pairs = 0, colliding = 0, near = 0, convex_pairs = 0, self_contacts = 0, self_pairs_seen = 0;
   double worst_gap = 0.0, worst_excess = -1.0;
   const auto& links = model.links();
-  int upper_link = -1;
-  for (std::size_t l = 0; l < links.size(); ++l) upper_link = links[l].name == "upper" ? static_cast<int>(l) : upper_link;
   for (int scene = 0; scene < kScenes; ++scene) {
     std::vector<Obstacle> obstacles;
     std::uniform_real_distribution<double> size(0.03, 0.25);
@@ -398,15 +396,9 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
         worst_excess = std::max(worst_excess, f - e);
         worst_gap = std::max(worst_gap, e - f);
         ASSERT_LE(f, e + slack) << "fast distance exceeds exact: scene " << scene << " pair " << i;
-        // The lower side (exact - tolerance <= spheres) only where no polytope takes part:
-        // against FCL's GJK it fails for some convex pairs, by 0.5 to 7 mm on these scenes. For
-        // one of them FCL is wrong (FCL 0.12694 m, sampled points of the link's surface 0.12512 m
-        // from the box, spheres 0.11647 m); the others are NOT yet explained. The covers'
-        // protrusion is checked exactly in test_sphere_cover; this needs an exact reference.
-        const bool mesh_link = engine.linkSlots()[i / obstacles.size()] == upper_link;
-        if (!convex && !mesh_link) {
-          ASSERT_LE(e - f, tolerance + slack) << "fast distance too small: scene " << scene << " pair " << i;
-        }
+        // The lower side: exact - tolerance <= spheres (FCL's convex distance by libccd,
+        // fcl_shapes.hpp says why).
+        ASSERT_LE(e - f, tolerance + slack) << "fast distance too small: scene " << scene << " pair " << i;
       }
       // Self-collision against FCL on the test's own objects; the bounds never above FCL's
       // distance.
