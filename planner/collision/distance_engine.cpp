@@ -597,10 +597,7 @@ double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, cons
     const std::size_t begin = im.group_begin[g], end = im.group_begin[g + 1];
     for (std::size_t i = begin; i < end; ++i) {
       // A group's padding repeats its last sphere: measured once.
-      if (i > begin && !(d.wx[i] < d.wx[i - 1] || d.wx[i] > d.wx[i - 1] || d.wy[i] < d.wy[i - 1] ||
-                         d.wy[i] > d.wy[i - 1] || d.wz[i] < d.wz[i - 1] || d.wz[i] > d.wz[i - 1])) {
-        continue;
-      }
+      if (i > begin && d.wx[i] == d.wx[i - 1] && d.wy[i] == d.wy[i - 1] && d.wz[i] == d.wz[i - 1]) continue;
       const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
       const Eigen::Vector3d p(c.x, c.y, c.z);
       if (polytope.planeDistance(p) - r >= best) continue;

@@ -37,8 +37,10 @@ inline double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::Colli
   fcl::DistanceRequestd request;
   // Closed forms for sphere pairs and fast GJK otherwise; but on a convex polytope FCL's own
   // GJK (GST_INDEP) stops early: against an exact triangle-by-triangle reference it was up to
-  // 1.66 mm too long for Baxter's torso piece 1 and a box (543 separated poses), where libccd's
-  // agreed to 1e-6 (issue 12). Too long is the unsafe direction, so convex pairs use libccd.
+  // 0.96 mm too long for Baxter's torso piece 1 as a link and a box obstacle, where libccd
+  // agrees to 2e-16 (DistanceEngine.ExactDistancesToAConvexPolytopeMatchATriangleByTriangle-
+  // Reference, 554 separated poses; 1.66 mm with the piece and the box swapped, issue 12). Too
+  // long is the unsafe direction, so convex pairs use libccd.
   const bool convex = a.collisionGeometry()->getNodeType() == fcl::GEOM_CONVEX ||
                       b.collisionGeometry()->getNodeType() == fcl::GEOM_CONVEX;
   request.gjk_solver_type = convex ? fcl::GST_LIBCCD : fcl::GST_INDEP;

@@ -170,7 +170,7 @@ void readYamlScene(const std::string& path, const RobotModel& model, MoveItProbl
 }
 
 // MoveIt's text format, line by line.
-void readTextScene(const std::string& path, const RobotModel& model, MoveItProblem& out) {
+void readTextScene(const std::string& path, MoveItProblem& out) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot open the scene file");
   std::vector<std::string> lines;
@@ -179,7 +179,8 @@ void readTextScene(const std::string& path, const RobotModel& model, MoveItProbl
     lines.push_back(line);
   }
   std::size_t at = 0;
-  auto fail = [&](const std::string& what) -> void { throw InputError(path, static_cast<int>(std::min(at, lines.size())) + 0, "", what); };
+  // `at` is the index of the next line, so the 1-based number of the line just read.
+  auto fail = [&](const std::string& what) { throw InputError(path, static_cast<int>(std::min(at, lines.size())), "", what); };
   auto numbers = [&](std::size_t n, const char* what) {
     if (at >= lines.size()) fail(std::string("the file ends where ") + what + " was expected");
     std::istringstream s(lines[at]);
@@ -242,7 +243,6 @@ void readTextScene(const std::string& path, const RobotModel& model, MoveItProbl
   }
   at = lines.size();
   fail("the file ends without '.'");
-  (void)model;
 }
 
 std::string number(double x) {
@@ -265,7 +265,7 @@ std::string quoted(const std::string& s) {
 MoveItProblem readMoveItScene(const std::string& path, const RobotModel& model) {
   MoveItProblem out;
   if (path.size() > 6 && path.compare(path.size() - 6, 6, ".scene") == 0) {
-    readTextScene(path, model, out);
+    readTextScene(path, out);  // no frames in the text format: every pose is the scene's
   } else {
     readYamlScene(path, model, out);
   }

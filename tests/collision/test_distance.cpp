@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/geometry/stl_file.hpp"
+#include "safeplan/geometry/convex_polytope.hpp"
 #include "safeplan/model/self_collision.hpp"
 #include "fcl_support.hpp"
 #include "test_support.hpp"
@@ -456,6 +458,116 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
   std::printf("pairs %zu (convex %zu), colliding %zu, within 5 cm %zu, max(fast-exact) %.3g, max(exact-fast) %.4f; "
               "self pairs %zu, in contact %zu\n",
               pairs, convex_pairs, colliding, near, worst_excess, worst_gap, self_pairs_seen, self_contacts);
+}
+
+
+// The exact model's distance to a convex polytope, against a reference written here from first
+// principles: two disjoint convex solids are as far apart as their surfaces, and two triangle
+// meshes' distance is the least over triangle pairs of the least of the six point-triangle
+// and nine segment-segment distances.
+namespace reference {
+
+using V = Eigen::Vector3d;
+
+double pointTriangle2(const V& p, const V& a, const V& b, const V& c) {
+  // Minimises |p - (a + s (b - a) + t (c - a))|^2 over the triangle: the face when the
+  // projection falls inside, else the nearest of the three edges.
+  const V ab = b - a, ac = c - a, n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  const V q = p - n * (n.dot(p - a) / n2);  // projection onto the plane
+  const double u = n.dot((b - q).cross(c - q)) / n2, v = n.dot((c - q).cross(a - q)) / n2;
+  if (u >= 0.0 && v >= 0.0 && u + v <= 1.0) return (p - q).squaredNorm();
+  auto edge = [&](const V& e0, const V& e1) {
+    const double t = std::clamp((p - e0).dot(e1 - e0) / (e1 - e0).squaredNorm(), 0.0, 1.0);
+    return (p - (e0 + t * (e1 - e0))).squaredNorm();
+  };
+  return std::min({edge(a, b), edge(b, c), edge(c, a)});
+}
+
+double segmentSegment2(const V& p0, const V& p1, const V& q0, const V& q1) {
+  // The closest points of two segments: the interior solution when it lies in both, else the
+  // best of the four end points projected onto the other segment.
+  auto toSegment = [](const V& x, const V& a, const V& b) {
+    const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (x - (a + t * (b - a))).squaredNorm();
+  };
+  double best = std::min({toSegment(p0, q0, q1), toSegment(p1, q0, q1), toSegment(q0, p0, p1), toSegment(q1, p0, p1)});
+  const V d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+  const double den = a * e - b * b;
+  if (den > 1e-18 * a * e) {
+    const double s = (b * f - c * e) / den, t = (a * f - b * c) / den;
+    if (s >= 0.0 && s <= 1.0 && t >= 0.0 && t <= 1.0) best = std::min(best, (p0 + s * d1 - (q0 + t * d2)).squaredNorm());
+  }
+  return best;
+}
+
+// Distance between the surfaces of two polytopes, each placed by its pose.
+double surfaceDistance(const ConvexPolytope& A, const Eigen::Isometry3d& root_T_a, const ConvexPolytope& B,
+                       const Eigen::Isometry3d& root_T_b) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& ta : A.triangles()) {
+    const V a[3] = {root_T_a * A.vertices()[ta[0]], root_T_a * A.vertices()[ta[1]], root_T_a * A.vertices()[ta[2]]};
+    for (const auto& tb : B.triangles()) {
+      const V b[3] = {root_T_b * B.vertices()[tb[0]], root_T_b * B.vertices()[tb[1]], root_T_b * B.vertices()[tb[2]]};
+      for (int i = 0; i < 3; ++i) {
+        best = std::min({best, pointTriangle2(a[i], b[0], b[1], b[2]), pointTriangle2(b[i], a[0], a[1], a[2])});
+        for (int j = 0; j < 3; ++j) best = std::min(best, segmentSegment2(a[i], a[(i + 1) % 3], b[j], b[(j + 1) % 3]));
+      }
+    }
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace reference
+
+TEST(DistanceEngine, ExactDistancesToAConvexPolytopeMatchATriangleByTriangleReference) {
+  // The torso piece is the link (its mesh file read where ../shared has it), a box the
+  // obstacle: with FCL's own GJK, this order gave distances up to 1.66 mm too long.
+  const std::string mesh = test::sourcePath("../shared/reference/baxter/vamp-model/meshes/torso/base_link_collision_1.stl");
+  const std::string dir = (std::filesystem::temp_directory_path() / ("safeplan_exact_convex_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/piece.urdf") << R"(<robot name="piece">
+  <link name="base"/>
+  <link name="piece"><collision><geometry><mesh filename=")" << mesh << R"("/></geometry></collision></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="piece"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+</robot>
+)";
+  const RobotModel model = RobotModel::fromUrdfFile(dir + "/piece.urdf");
+  std::filesystem::remove_all(dir);
+  const JointGroup group(model, "base", {"piece"});
+  const ConvexPolytope& piece = *model.links()[static_cast<std::size_t>(model.linkIndex("piece"))].collisions[0].shape.polytope;
+  const Eigen::Vector3d half(0.05, 0.1, 0.025);
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < 8; ++i) corners.emplace_back(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(), i & 4 ? half.z() : -half.z());
+  const auto box = ConvexPolytope::hullOf(corners);
+  Obstacle o;
+  o.name = "box";
+  o.shape = Shape::box(2.0 * half);
+  DistanceEngine engine(model, group, {o}, {});
+  const auto ws = engine.makeWorkspace();
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int separated = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 600; ++i) {
+    Eigen::Isometry3d root_T_box = Eigen::Isometry3d::Identity();
+    root_T_box.translation() = Eigen::Vector3d(u(rng) * 0.6, u(rng) * 0.6, 0.3 + u(rng) * 0.6);
+    root_T_box.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    engine.setObstaclePoses({root_T_box});
+    const double q = 3.0 * u(rng);
+    const double exact = engine.pairDistance(&q, 0, 0, DistanceModel::Exact, *ws);
+    Eigen::Isometry3d root_T_piece = Eigen::Isometry3d::Identity();
+    root_T_piece.linear() = Eigen::AngleAxisd(q, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double ref = reference::surfaceDistance(piece, root_T_piece, *box, root_T_box);
+    if (exact <= 0.0 || ref < 1e-3) continue;  // in contact, or too near to tell a surface from a solid
+    ++separated;
+    worst = std::max(worst, std::abs(exact - ref));
+    ASSERT_NEAR(exact, ref, 1e-6) << "pose " << i;
+  }
+  EXPECT_GT(separated, 300);
+  std::printf("%d separated poses, largest |exact - reference| %.2e m\n", separated, worst);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -178,6 +179,7 @@ TEST(ConvexPolytope, HullEnclosesEveryPointAndRefusesFlatOrBadInput) {
 // and none exactly convex; each is read and its hull holds every one of its vertices.
 TEST(ConvexPolytope, BaxtersShellPiecesLoadAsHulls) {
   const std::string root = test::sourcePath("../shared/reference/baxter/vamp-model/meshes/");
+  double most_concave = 0.0;
   for (const std::string piece : {"torso/base_link_collision_1.stl", "torso/base_link_collision_2.stl",
                                   "torso/base_link_collision_3.stl", "torso/base_link_collision_6.stl",
                                   "torso/base_link_collision_7.stl", "base/pedestal_link_collision_1.stl",
@@ -188,7 +190,17 @@ TEST(ConvexPolytope, BaxtersShellPiecesLoadAsHulls) {
     double outside = -INFINITY;
     for (const Vector3d& c : corners) outside = std::max(outside, hull->planeDistance(c));
     EXPECT_LE(outside, 1e-12) << piece;
+    // How far the piece is from convex: the deepest of its triangles' centroids inside its
+    // hull (0 for a convex mesh, whose every face lies on the hull).
+    double deepest = 0.0;
+    for (std::size_t t = 0; t < corners.size(); t += 3) {
+      deepest = std::max(deepest, -hull->planeDistance((corners[t] + corners[t + 1] + corners[t + 2]) / 3.0));
+    }
+    most_concave = std::max(most_concave, deepest);
+    std::printf("%s: %zu vertices on the hull, a face %.4f m inside it\n", piece.c_str(), hull->vertices().size(), deepest);
   }
+  // The published pieces are not convex (so the hull, not the mesh, is the shape).
+  EXPECT_GT(most_concave, 0.01);
 }
 
 const char* kMeshUrdf = R"(<?xml version="1.0"?>

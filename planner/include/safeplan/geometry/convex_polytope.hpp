@@ -3,9 +3,11 @@
 // e.g. one of the pieces Baxter's torso and pedestal are decomposed into. It is the convex
 // hull of the mesh's vertices (Qhull, from Debian): never smaller than the mesh, so every
 // distance to it is at most the distance to the mesh (conservative), and equal to it for a
-// convex piece. The pieces of Baxter's shell as published are only nearly convex (a vertex
-// up to 3 cm outside a face of its own piece) and some are not closed, so the hull is what
-// can be trusted. Made only by hullOf(); immutable and shared by every Shape that uses it.
+// convex piece. The pieces of Baxter's shell as published are not convex (faces of torso
+// piece 1 up to 7 cm inside its hull, of pedestal piece 2 13 cm: ConvexPolytope.Baxters-
+// ShellPiecesLoadAsHulls prints them) and some are not closed, so the hull is what can be
+// trusted, at the price of being larger than the piece where it is not convex. Made only by
+// hullOf(); immutable and shared by every Shape that uses it.
 #include <array>
 #include <memory>
 #include <string>
