@@ -6,6 +6,7 @@ add_executable(safeplan
   cli/cost.cpp
   cli/distance.cpp
   cli/fk.cpp
+  cli/hull.cpp
   cli/import.cpp
   cli/plan.cpp
   cli/render.cpp

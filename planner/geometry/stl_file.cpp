@@ -11,6 +11,8 @@
 #include <string_view>
 #include <system_error>
 
+#include <Eigen/Geometry>
+
 #include "safeplan/base/error.hpp"
 
 namespace safeplan {
@@ -117,6 +119,28 @@ std::vector<Eigen::Vector3d> readStlFile(const std::string& path) {
   }
   if (corners.empty()) throw InputError(path, 0, "", "the mesh holds no triangle");
   return corners;
+}
+
+}  // namespace safeplan
+
+namespace safeplan {
+
+std::string stlText(const std::string& name, const std::vector<Eigen::Vector3d>& vertices,
+                    const std::vector<std::array<int, 3>>& triangles) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "solid " << name << "\n";
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d& a = vertices.at(static_cast<std::size_t>(t[0]));
+    const Eigen::Vector3d& b = vertices.at(static_cast<std::size_t>(t[1]));
+    const Eigen::Vector3d& c = vertices.at(static_cast<std::size_t>(t[2]));
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    out << "  facet normal " << n.x() << ' ' << n.y() << ' ' << n.z() << "\n    outer loop\n";
+    for (const Eigen::Vector3d* v : {&a, &b, &c}) out << "      vertex " << v->x() << ' ' << v->y() << ' ' << v->z() << "\n";
+    out << "    endloop\n  endfacet\n";
+  }
+  out << "endsolid " << name << "\n";
+  return out.str();
 }
 
 }  // namespace safeplan

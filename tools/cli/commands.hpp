@@ -18,5 +18,6 @@ Runner addRender(CLI::App& app);
 Runner addPlan(CLI::App& app);
 Runner addBatch(CLI::App& app);
 Runner addImport(CLI::App& app);
+Runner addHull(CLI::App& app);
 
 }  // namespace safeplan::cli
