@@ -10,6 +10,7 @@ add_executable(safeplan
   cli/import.cpp
   cli/plan.cpp
   cli/render.cpp
+  cli/self_pairs.cpp
   cli/simulate.cpp)
 target_include_directories(safeplan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(safeplan PRIVATE safeplan_ompl CLI11::CLI11 nlohmann_json::nlohmann_json safeplan_warnings)

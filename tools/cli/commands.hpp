@@ -19,5 +19,6 @@ Runner addPlan(CLI::App& app);
 Runner addBatch(CLI::App& app);
 Runner addImport(CLI::App& app);
 Runner addHull(CLI::App& app);
+Runner addSelfPairs(CLI::App& app);
 
 }  // namespace safeplan::cli

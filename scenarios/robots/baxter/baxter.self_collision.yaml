@@ -1,55 +1,53 @@
-# baxter.self_collision.yaml - the complete list of link pairs of baxter.urdf that
-# the self-collision check skips. Nothing is exempted automatically: every pair
-# not listed here is checked, and the order inside a pair does not matter.
+# baxter.self_collision.yaml - the complete list of link pairs of baxter.urdf (the
+# complete model: grippers, the torso and pedestal pieces, one head sphere) that the
+# self-collision check skips. Nothing is exempted automatically: every pair not
+# listed here is checked, and the order inside a pair does not matter.
 #
-# Only links with collision geometry appear: torso, pedestal, the two head
-# spheres (collision_head_link_1/2), and per arm upper_shoulder, lower_shoulder,
-# upper_elbow, upper_elbow_visual, lower_elbow, upper_forearm,
-# upper_forearm_visual, lower_forearm, wrist, hand.
+# Only links with collision geometry appear: torso, pedestal, head, and per arm
+# upper_shoulder, lower_shoulder, upper_elbow, upper_elbow_visual, lower_elbow,
+# upper_forearm, upper_forearm_visual, lower_forearm, wrist, hand, gripper_base and
+# the two fingers (r_/l_gripper_l_finger, r_/l_gripper_r_finger).
 #
 # Rule for an exemption (a pair is listed only for one of these reasons):
 #   adjacent   - joined by a joint, directly or through links that carry no
 #                geometry (arm_mount), or two links hung on the same parent at
 #                the same joint (upper_elbow / upper_elbow_visual on
 #                lower_shoulder, upper_forearm / upper_forearm_visual on
-#                lower_elbow).
+#                lower_elbow). The gripper base and its fingers are fixed to the
+#                hand and to each other: they always touch.
 #   mounting   - a *_visual cylinder and the link beyond the next joint: the
 #                cylinders overlap in every configuration because of how the
 #                model is built.
-#   shoulder   - torso boxes versus the shoulder cylinders (FACTS.md section 2b):
-#                the upper_shoulder column stands on the shoulder-block box, and
-#                the lower_shoulder housing reaches into the chest box.
-#   static     - both links are fixed to the base frame and overlap by
-#                construction (head spheres with each other and with the torso).
+#   static     - neither link moves with an arm (torso, pedestal, head at
+#                head_pan = 0): no arm motion can change whether they touch.
 #   one joint  - two links on either side of one joint housing whose cylinders
 #                overlap over much of that joint's range (and in the standard
-#                poses of FACTS.md section 5) although the real links do not:
-#                upper_shoulder/upper_elbow across s1 (contact for s1 < -0.79 or
-#                > 0.07), upper_elbow_visual/upper_forearm across e1 (e1 < 0 or
-#                > 1.97), upper_forearm_visual/wrist across w1 (w1 < -0.72 or
-#                > 0.98; neutral has 1.26). Whether they meet depends on that one
-#                joint only, and its limits already keep the real links apart.
-# A pair is NOT exempted just because it rarely meets: e.g. forearm, wrist or
-# hand versus torso stays checked.
+#                poses) although the real links do not: upper_shoulder /
+#                upper_elbow across s1 (in contact in 73 % of the samples),
+#                upper_elbow_visual / upper_forearm across e1 (26 %),
+#                upper_forearm_visual / wrist across w1 (54 %; neutral has
+#                w1 = 1.26). Whether they meet depends on that one joint only,
+#                and its limits already keep the real links apart.
+# A pair is NOT exempted because it rarely meets: forearm, wrist, hand, gripper and
+# fingers versus torso, pedestal, head and the other arm all stay checked. Unlike
+# the primitive model, torso / lower_shoulder is checked: the real torso pieces
+# leave the s1 housing free (0 of 20000 samples in contact).
 #
-# How it was checked (throwaway script, not kept): exact signed distances
-# between the primitives (support-function method, cylinders/boxes/spheres as
-# in baxter.urdf) over 20000 uniform random configurations of both arms within
-# the joint limits. The pairs in contact in ALL samples are exactly the
-# adjacent ones that touch plus the two "mounting" pairs per arm; every other
-# pair is free in some sample. upper_elbow / upper_elbow_visual never touch
-# (5 mm axial gap) but are listed as siblings on the same joint.
+# How it was checked: `safeplan self-pairs baxter.urdf --samples 20000` (exact
+# model, nothing exempt, both arms uniform within their limits, seed 1). The pairs
+# in contact in all 20000 samples are exactly the adjacent ones that touch and the
+# two mounting pairs per arm; every other pair is free in some sample (the one-joint
+# pairs in the fractions above). `safeplan self-pairs baxter.urdf --q ...` at zero,
+# neutral, untuck and tuck (FACTS.md section 5) reports only exempt pairs.
 urdf: baxter.urdf
 exempt:
   # --- body ---
-  - {links: [torso, pedestal], reason: "adjacent: fixed at identity, boxes share the seam at z = -0.0615"}
-  - {links: [collision_head_link_1, collision_head_link_2], reason: "static: both head spheres fixed to base, always overlapping"}
-  - {links: [collision_head_link_1, torso], reason: "static: head sphere fixed to base, overlaps the neck box"}
-  - {links: [collision_head_link_2, torso], reason: "static: head sphere fixed to base, overlaps the neck box"}
+  - {links: [torso, pedestal], reason: "static: fixed at identity, the pieces share the seam at z = -0.061"}
+  - {links: [head, torso], reason: "static at head_pan = 0 (not an arm joint): the head sphere rests on the trunk piece"}
+  - {links: [head, pedestal], reason: "static: neither moves with an arm"}
 
   # --- right arm ---
-  - {links: [torso, right_upper_shoulder], reason: "adjacent via right_arm_mount; shoulder: column stands on the shoulder block"}
-  - {links: [torso, right_lower_shoulder], reason: "shoulder: s1 housing reaches into the chest box"}
+  - {links: [torso, right_upper_shoulder], reason: "adjacent via right_arm_mount: the s0 column stands on the shoulder piece"}
   - {links: [right_upper_shoulder, right_lower_shoulder], reason: "adjacent: joint right_s1"}
   - {links: [right_lower_shoulder, right_upper_elbow], reason: "adjacent: joint right_e0"}
   - {links: [right_lower_shoulder, right_upper_elbow_visual], reason: "adjacent: fixed joint right_e0_fixed"}
@@ -63,13 +61,15 @@ exempt:
   - {links: [right_upper_forearm_visual, right_lower_forearm], reason: "mounting: forearm tube always overlaps the w1 housing"}
   - {links: [right_lower_forearm, right_wrist], reason: "adjacent: joint right_w2"}
   - {links: [right_wrist, right_hand], reason: "adjacent: fixed joint right_hand"}
+  - {links: [right_hand, right_gripper_base], reason: "adjacent: fixed joint right_gripper_base, the gripper body sits on the flange"}
+  - {links: [right_gripper_base, r_gripper_l_finger], reason: "adjacent: fixed joint r_gripper_l_finger_joint, the finger rides on the body"}
+  - {links: [right_gripper_base, r_gripper_r_finger], reason: "adjacent: fixed joint r_gripper_r_finger_joint, the finger rides on the body"}
   - {links: [right_upper_shoulder, right_upper_elbow], reason: "one joint: cylinders overlap across the s1 housing"}
   - {links: [right_upper_elbow_visual, right_upper_forearm], reason: "one joint: cylinders overlap across the e1 housing"}
   - {links: [right_upper_forearm_visual, right_wrist], reason: "one joint: cylinders overlap across the w1 housing"}
 
-  # --- left arm (mirror of the right) ---
-  - {links: [torso, left_upper_shoulder], reason: "adjacent via left_arm_mount; shoulder: column stands on the shoulder block"}
-  - {links: [torso, left_lower_shoulder], reason: "shoulder: s1 housing reaches into the chest box"}
+  # --- left arm ---
+  - {links: [torso, left_upper_shoulder], reason: "adjacent via left_arm_mount: the s0 column stands on the shoulder piece"}
   - {links: [left_upper_shoulder, left_lower_shoulder], reason: "adjacent: joint left_s1"}
   - {links: [left_lower_shoulder, left_upper_elbow], reason: "adjacent: joint left_e0"}
   - {links: [left_lower_shoulder, left_upper_elbow_visual], reason: "adjacent: fixed joint left_e0_fixed"}
@@ -83,6 +83,9 @@ exempt:
   - {links: [left_upper_forearm_visual, left_lower_forearm], reason: "mounting: forearm tube always overlaps the w1 housing"}
   - {links: [left_lower_forearm, left_wrist], reason: "adjacent: joint left_w2"}
   - {links: [left_wrist, left_hand], reason: "adjacent: fixed joint left_hand"}
+  - {links: [left_hand, left_gripper_base], reason: "adjacent: fixed joint left_gripper_base, the gripper body sits on the flange"}
+  - {links: [left_gripper_base, l_gripper_l_finger], reason: "adjacent: fixed joint l_gripper_l_finger_joint, the finger rides on the body"}
+  - {links: [left_gripper_base, l_gripper_r_finger], reason: "adjacent: fixed joint l_gripper_r_finger_joint, the finger rides on the body"}
   - {links: [left_upper_shoulder, left_upper_elbow], reason: "one joint: cylinders overlap across the s1 housing"}
   - {links: [left_upper_elbow_visual, left_upper_forearm], reason: "one joint: cylinders overlap across the e1 housing"}
   - {links: [left_upper_forearm_visual, left_wrist], reason: "one joint: cylinders overlap across the w1 housing"}

@@ -1,12 +1,18 @@
 <?xml version="1.0"?>
 <!--
   baxter.urdf - kinematic, inertial and collision model of the Rethink Robotics
-  Baxter (two 7-DOF arms, panning head, standard pedestal) for safeplan.
+  Baxter (two 7-DOF arms, panning head, standard pedestal, an electric parallel
+  gripper on each arm) for safeplan: the complete model (issue 12).
+  baxter_primitive.urdf is the same robot with enclosing boxes for the torso and
+  pedestal and no gripper (kept for tests of FACTS.md's numbers).
 
   Written for safeplan from shared/reference/baxter/FACTS.md. The numbers (joint
   origins, axes, limits, damping, masses, inertia tensors, arm collision
   cylinders) come from Rethink Robotics' BSD-licensed baxter_description
-  (baxter_common v1.2.0, urdf/baxter.urdf); the file itself is our own.
+  (baxter_common v1.2.0, urdf/baxter.urdf); the gripper's dimensions and the
+  torso and pedestal pieces from the electric-gripper Baxter in
+  shared/reference/baxter/vamp-model/ (Rethink's collision pieces); the file
+  itself is our own.
 
   Frames and units:
     * Root link "base" = "torso" frame (REP-103): x forward (the way the robot
@@ -17,10 +23,16 @@
       so forward kinematics matches FACTS.md section 6 exactly.
     * The floor is about 0.92 m below the base origin (bottom of the pedestal).
 
-  Collision geometry (primitives only, no meshes):
-    * torso and pedestal: axis-aligned boxes (FACTS.md section 2b) that ENCLOSE
-      the upstream collision meshes; they are approximations, slightly larger
-      than the real shells.
+  Collision geometry:
+    * torso (5 pieces) and pedestal (2 pieces): convex polytopes in
+      meshes/*.stl, each the convex hull of one of Rethink's collision pieces,
+      made by `safeplan hull` (scenarios/README.md gives the commands). The
+      distance engine takes a mesh's hull anyway; writing the hull makes the file
+      say what is checked. Torso piece 1 is not convex as published: its hull is
+      up to 7 cm larger than the piece on its concave side (conservative).
+    * grippers: the electric parallel gripper, fingers fixed at their default
+      opening (see the GRIPPER comments); the tool frame *_gripper is the point
+      between the fingertips, 0.1577 m past the hand along its z axis.
     * head: two fixed spheres hung off "base" (they do not turn with head_pan),
       as upstream; the "head" link itself has no collision.
     * arms: the upstream cylinders. The long upper-arm and forearm cylinders sit
@@ -50,30 +62,35 @@
     <child link="torso"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
-  <!-- Torso shell: four stacked boxes enclosing the upstream collision mesh
-       (z from -0.062 to 0.876). The shoulder block carries the arm-mount flanges and
-       always overlaps the *_upper_shoulder cylinders (exempted in the yaml). -->
+  <!-- Torso shell: five convex pieces (z from -0.062 to 0.613; the head spheres
+       cover what is above): 1 the trunk, 2 and 3 the right and left shoulder
+       blocks that carry the arm mounts, 6 the back, 7 the plate under the
+       shoulders. Rethink's pieces 4 and 5 are left out, as in the reference. -->
   <link name="torso">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="35.336455"/>
       <inertia ixx="1.849155" ixy="-0.000354" ixz="-0.154188" iyy="1.662671" iyz="0.003292" izz="0.802239"/>
     </inertial>
-    <collision name="torso_lower">
-      <origin xyz="-0.0165 0 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.393 0.450 0.115"/></geometry>
+    <collision name="torso_piece_1">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/torso_piece_1.stl"/></geometry>
     </collision>
-    <collision name="torso_shoulder_block">
-      <origin xyz="-0.0090 0 0.1290" rpy="0 0 0"/>
-      <geometry><box size="0.418 0.672 0.152"/></geometry>
+    <collision name="torso_piece_2">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/torso_piece_2.stl"/></geometry>
     </collision>
-    <collision name="torso_chest">
-      <origin xyz="-0.0325 0 0.3775" rpy="0 0 0"/>
-      <geometry><box size="0.371 0.452 0.345"/></geometry>
+    <collision name="torso_piece_3">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/torso_piece_3.stl"/></geometry>
     </collision>
-    <collision name="torso_neck_head_mount">
-      <origin xyz="-0.0330 0 0.7130" rpy="0 0 0"/>
-      <geometry><box size="0.352 0.340 0.326"/></geometry>
+    <collision name="torso_piece_6">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/torso_piece_6.stl"/></geometry>
+    </collision>
+    <collision name="torso_piece_7">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/torso_piece_7.stl"/></geometry>
     </collision>
   </link>
   <joint name="pedestal_fixed" type="fixed">
@@ -81,21 +98,21 @@
     <child link="pedestal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
-  <!-- Standard pedestal: foot plate and column boxes enclosing the upstream mesh
-       (z from -0.925 up to the torso seam at -0.061). -->
+  <!-- Standard pedestal: 1 the column (z from -0.663 up to the torso seam at
+       -0.061), 2 the foot (z from -0.924 to -0.647). -->
   <link name="pedestal">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="60.86397744"/>
       <inertia ixx="5.0635929" ixy="0.00103417" ixz="0.80199628" iyy="6.08689388" iyz="0.00105311" izz="4.96191932"/>
     </inertial>
-    <collision name="pedestal_foot_plate">
-      <origin xyz="-0.0420 0 -0.7858" rpy="0 0 0"/>
-      <geometry><box size="0.920 0.832 0.2784"/></geometry>
+    <collision name="pedestal_piece_1">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/pedestal_piece_1.stl"/></geometry>
     </collision>
-    <collision name="pedestal_column">
-      <origin xyz="0 0 -0.3538" rpy="0 0 0"/>
-      <geometry><box size="0.326 0.322 0.5856"/></geometry>
+    <collision name="pedestal_piece_2">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/pedestal_piece_2.stl"/></geometry>
     </collision>
   </link>
 
@@ -113,47 +130,23 @@
     <limit lower="-1.57079632679" upper="1.57079632679" effort="50" velocity="1.0"/>
     <dynamics damping="0.7" friction="0"/>
   </joint>
-  <!-- Pan head. No collision here: the head proxies are the two spheres below. -->
+  <!-- Pan head: one sphere about the screen and the pan mechanism, 0.02 behind the
+       pan axis, turning with head_pan (as in the reference model), r 0.21 rather
+       than the reference's 0.22: the shipping pose (tuck), which the real robot
+       takes, passes the upper arms 0.278 m from its centre (0.0016 m into r 0.22),
+       and r 0.21 still encloses the display (0.218 x 0.16 m, 0.1227 m in front of
+       the pan axis, tilted 10 degrees: corners 0.207 m from the centre). The
+       primitive model's two spheres r 0.22, 6.4 cm higher and fixed to the base,
+       reach 2.7 cm into the upper arms in tuck. -->
   <link name="head">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.547767"/>
       <inertia ixx="0.004641" ixy="0.000159" ixz="0.000242" iyy="0.003295" iyz="-0.001324" izz="0.003415"/>
     </inertial>
-  </link>
-  <!-- Head collision proxies, as upstream: two spheres r 0.22 on links fixed to base,
-       so they do not turn with head_pan. Centres in base: (0.04, -0.04, 0.75) and
-       (0.04, 0.04, 0.75). -->
-  <joint name="collision_head_1" type="fixed">
-    <parent link="base"/>
-    <child link="collision_head_link_1"/>
-    <origin xyz="0.11 0 0.75" rpy="0 0 0"/>
-  </joint>
-  <link name="collision_head_link_1">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.0001"/>
-      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
-    </inertial>
-    <collision name="head_sphere_right">
-      <origin xyz="-0.07 -0.04 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.22"/></geometry>
-    </collision>
-  </link>
-  <joint name="collision_head_2" type="fixed">
-    <parent link="base"/>
-    <child link="collision_head_link_2"/>
-    <origin xyz="0.11 0 0.75" rpy="0 0 0"/>
-  </joint>
-  <link name="collision_head_link_2">
-    <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.0001"/>
-      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
-    </inertial>
-    <collision name="head_sphere_left">
-      <origin xyz="-0.07 0.04 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.22"/></geometry>
+    <collision name="head_sphere">
+      <origin xyz="-0.02 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.21"/></geometry>
     </collision>
   </link>
 
@@ -377,26 +370,87 @@
       <geometry><cylinder radius="0.04" length="0.0464"/></geometry>
     </collision>
   </link>
-  <!-- Gripper mount frame, at the hand frame. No collision geometry (the upstream
-       visual box lies inside the hand cylinder). -->
+  <!-- GRIPPER (right): Rethink's electric parallel gripper. The gripper base is
+       0.025 past the hand; its body is a bar across the hand, a cylinder r 0.029,
+       0.1 long along the base's y axis (the fingers' slide). The fingers are
+       fixed joints at the default opening, their paddles 0.079 m from the
+       gripper's axis (the reference URDF's finger joints, +-0.069333 along y; a
+       MoveIt robot state's finger positions are ignored on import). -->
   <joint name="right_gripper_base" type="fixed">
     <parent link="right_hand"/>
     <child link="right_gripper_base"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.025" rpy="0 0 0"/>
   </joint>
   <link name="right_gripper_base">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.0001"/>
-      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+      <mass value="0.3"/>
+      <inertia ixx="0.0003" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0003"/>
     </inertial>
+    <collision name="right_gripper_body">
+      <origin xyz="0 0 0" rpy="1.57079632679 0 0"/>
+      <geometry><cylinder radius="0.029" length="0.1"/></geometry>
+    </collision>
   </link>
-  <!-- Tool point of this model: 0.025 past the hand along its z axis (no fingers
-       modelled; the xacro electric grippers put it further out). No collision. -->
+  <!-- Each finger: a root block on the slide, the long finger (0.1127) and the
+       paddle tip, boxes in the finger frame. The reference puts the right
+       finger's paddle 0.0045 outside its finger and the left one's 0.0045 inside;
+       the fingers are mirror images, so both paddles face inwards here. -->
+  <joint name="r_gripper_l_finger_joint" type="fixed">
+    <parent link="right_gripper_base"/>
+    <child link="r_gripper_l_finger"/>
+    <origin xyz="0 0.069333 0.02" rpy="0 0 0"/>
+  </joint>
+  <link name="r_gripper_l_finger">
+    <inertial>
+      <origin xyz="0 0.01725 0.0615" rpy="0 0 0"/>
+      <mass value="0.02"/>
+      <inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="1e-06"/>
+    </inertial>
+    <collision name="r_gripper_l_finger_root">
+      <origin xyz="-0.005 -0.003 0.0083" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.05 0.017"/></geometry>
+    </collision>
+    <collision name="r_gripper_l_finger_long">
+      <origin xyz="0 0.01725 0.0615" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.0135 0.1127"/></geometry>
+    </collision>
+    <collision name="r_gripper_l_finger_tip">
+      <origin xyz="0 0.01275 0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
+    </collision>
+  </link>
+  <joint name="r_gripper_r_finger_joint" type="fixed">
+    <parent link="right_gripper_base"/>
+    <child link="r_gripper_r_finger"/>
+    <origin xyz="0 -0.069333 0.02" rpy="0 0 0"/>
+  </joint>
+  <link name="r_gripper_r_finger">
+    <inertial>
+      <origin xyz="0 -0.01725 0.0615" rpy="0 0 0"/>
+      <mass value="0.02"/>
+      <inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="1e-06"/>
+    </inertial>
+    <collision name="r_gripper_r_finger_root">
+      <origin xyz="0.005 0.003 0.0083" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.05 0.017"/></geometry>
+    </collision>
+    <collision name="r_gripper_r_finger_long">
+      <origin xyz="0 -0.01725 0.0615" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.0135 0.1127"/></geometry>
+    </collision>
+    <collision name="r_gripper_r_finger_tip">
+      <origin xyz="0 -0.01275 0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
+    </collision>
+  </link>
+  <!-- Tool point: between the fingertips, 0.1327 past the gripper base (0.1577
+       past the hand) along its z axis; pose goals and awareness measure the end
+       effector here. No collision. -->
   <joint name="right_endpoint" type="fixed">
     <parent link="right_gripper_base"/>
     <child link="right_gripper"/>
-    <origin xyz="0 0 0.025" rpy="0 0 0"/>
+    <origin xyz="0 0 0.1327" rpy="0 0 0"/>
   </joint>
   <link name="right_gripper">
     <inertial>
@@ -626,26 +680,87 @@
       <geometry><cylinder radius="0.04" length="0.0464"/></geometry>
     </collision>
   </link>
-  <!-- Gripper mount frame, at the hand frame. No collision geometry (the upstream
-       visual box lies inside the hand cylinder). -->
+  <!-- GRIPPER (left): Rethink's electric parallel gripper. The gripper base is
+       0.025 past the hand; its body is a bar across the hand, a cylinder r 0.029,
+       0.1 long along the base's y axis (the fingers' slide). The fingers are
+       fixed joints at the default opening, their paddles 0.079 m from the
+       gripper's axis (the reference URDF's finger joints, +-0.069333 along y; a
+       MoveIt robot state's finger positions are ignored on import). -->
   <joint name="left_gripper_base" type="fixed">
     <parent link="left_hand"/>
     <child link="left_gripper_base"/>
-    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <origin xyz="0 0 0.025" rpy="0 0 0"/>
   </joint>
   <link name="left_gripper_base">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.0001"/>
-      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+      <mass value="0.3"/>
+      <inertia ixx="0.0003" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0003"/>
     </inertial>
+    <collision name="left_gripper_body">
+      <origin xyz="0 0 0" rpy="1.57079632679 0 0"/>
+      <geometry><cylinder radius="0.029" length="0.1"/></geometry>
+    </collision>
   </link>
-  <!-- Tool point of this model: 0.025 past the hand along its z axis (no fingers
-       modelled; the xacro electric grippers put it further out). No collision. -->
+  <!-- Each finger: a root block on the slide, the long finger (0.1127) and the
+       paddle tip, boxes in the finger frame. The reference puts the right
+       finger's paddle 0.0045 outside its finger and the left one's 0.0045 inside;
+       the fingers are mirror images, so both paddles face inwards here. -->
+  <joint name="l_gripper_l_finger_joint" type="fixed">
+    <parent link="left_gripper_base"/>
+    <child link="l_gripper_l_finger"/>
+    <origin xyz="0 0.069333 0.02" rpy="0 0 0"/>
+  </joint>
+  <link name="l_gripper_l_finger">
+    <inertial>
+      <origin xyz="0 0.01725 0.0615" rpy="0 0 0"/>
+      <mass value="0.02"/>
+      <inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="1e-06"/>
+    </inertial>
+    <collision name="l_gripper_l_finger_root">
+      <origin xyz="-0.005 -0.003 0.0083" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.05 0.017"/></geometry>
+    </collision>
+    <collision name="l_gripper_l_finger_long">
+      <origin xyz="0 0.01725 0.0615" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.0135 0.1127"/></geometry>
+    </collision>
+    <collision name="l_gripper_l_finger_tip">
+      <origin xyz="0 0.01275 0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
+    </collision>
+  </link>
+  <joint name="l_gripper_r_finger_joint" type="fixed">
+    <parent link="left_gripper_base"/>
+    <child link="l_gripper_r_finger"/>
+    <origin xyz="0 -0.069333 0.02" rpy="0 0 0"/>
+  </joint>
+  <link name="l_gripper_r_finger">
+    <inertial>
+      <origin xyz="0 -0.01725 0.0615" rpy="0 0 0"/>
+      <mass value="0.02"/>
+      <inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="1e-06"/>
+    </inertial>
+    <collision name="l_gripper_r_finger_root">
+      <origin xyz="0.005 0.003 0.0083" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.05 0.017"/></geometry>
+    </collision>
+    <collision name="l_gripper_r_finger_long">
+      <origin xyz="0 -0.01725 0.0615" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.0135 0.1127"/></geometry>
+    </collision>
+    <collision name="l_gripper_r_finger_tip">
+      <origin xyz="0 -0.01275 0.0977" rpy="0 0 0"/>
+      <geometry><box size="0.042 0.0065 0.037"/></geometry>
+    </collision>
+  </link>
+  <!-- Tool point: between the fingertips, 0.1327 past the gripper base (0.1577
+       past the hand) along its z axis; pose goals and awareness measure the end
+       effector here. No collision. -->
   <joint name="left_endpoint" type="fixed">
     <parent link="left_gripper_base"/>
     <child link="left_gripper"/>
-    <origin xyz="0 0 0.025" rpy="0 0 0"/>
+    <origin xyz="0 0 0.1327" rpy="0 0 0"/>
   </joint>
   <link name="left_gripper">
     <inertial>

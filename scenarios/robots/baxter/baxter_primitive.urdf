@@ -1,0 +1,658 @@
+<?xml version="1.0"?>
+<!--
+  baxter.urdf - kinematic, inertial and collision model of the Rethink Robotics
+  Baxter (two 7-DOF arms, panning head, standard pedestal) for safeplan.
+
+  Written for safeplan from shared/reference/baxter/FACTS.md. The numbers (joint
+  origins, axes, limits, damping, masses, inertia tensors, arm collision
+  cylinders) come from Rethink Robotics' BSD-licensed baxter_description
+  (baxter_common v1.2.0, urdf/baxter.urdf); the file itself is our own.
+
+  Frames and units:
+    * Root link "base" = "torso" frame (REP-103): x forward (the way the robot
+      faces), y to the robot's left, z up. The right arm is on the -y side.
+    * Metres, radians, kilograms, kg*m^2, N*m, rad/s.
+    * Joint transform: T = Trans(xyz) * Rz(yaw) * Ry(pitch) * Rx(roll) * Rot(axis, q).
+      pi/2 is written 1.57079632679 and the arm-mount yaw +-0.7854, as upstream,
+      so forward kinematics matches FACTS.md section 6 exactly.
+    * The floor is about 0.92 m below the base origin (bottom of the pedestal).
+
+  Collision geometry (primitives only, no meshes):
+    * torso and pedestal: axis-aligned boxes (FACTS.md section 2b) that ENCLOSE
+      the upstream collision meshes; they are approximations, slightly larger
+      than the real shells.
+    * head: two fixed spheres hung off "base" (they do not turn with head_pan),
+      as upstream; the "head" link itself has no collision.
+    * arms: the upstream cylinders. The long upper-arm and forearm cylinders sit
+      on the fixed side links *_upper_elbow_visual / *_upper_forearm_visual.
+    Self-collision exemptions for this model: baxter.self_collision.yaml.
+
+  Left out on purpose: visual meshes, screen, cameras, sonar ring, display,
+  ITB buttons, hand camera/range/accelerometer frames, gazebo tags. Links that
+  have no geometry carry a tiny inertial (0.0001 kg, 1e-8 kg*m^2) so that every
+  link has mass (needed by a Bullet multibody).
+-->
+<robot name="baxter">
+
+  <!-- ================================================================== -->
+  <!-- BODY: base (root), torso, pedestal. All three share one frame.     -->
+  <!-- ================================================================== -->
+  <!-- Root frame. Frame only; tiny inertial. -->
+  <link name="base">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+  <joint name="torso_t0" type="fixed">
+    <parent link="base"/>
+    <child link="torso"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <!-- Torso shell: four stacked boxes enclosing the upstream collision mesh
+       (z from -0.062 to 0.876). The shoulder block carries the arm-mount flanges and
+       always overlaps the *_upper_shoulder cylinders (exempted in the yaml). -->
+  <link name="torso">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="35.336455"/>
+      <inertia ixx="1.849155" ixy="-0.000354" ixz="-0.154188" iyy="1.662671" iyz="0.003292" izz="0.802239"/>
+    </inertial>
+    <collision name="torso_lower">
+      <origin xyz="-0.0165 0 -0.0045" rpy="0 0 0"/>
+      <geometry><box size="0.393 0.450 0.115"/></geometry>
+    </collision>
+    <collision name="torso_shoulder_block">
+      <origin xyz="-0.0090 0 0.1290" rpy="0 0 0"/>
+      <geometry><box size="0.418 0.672 0.152"/></geometry>
+    </collision>
+    <collision name="torso_chest">
+      <origin xyz="-0.0325 0 0.3775" rpy="0 0 0"/>
+      <geometry><box size="0.371 0.452 0.345"/></geometry>
+    </collision>
+    <collision name="torso_neck_head_mount">
+      <origin xyz="-0.0330 0 0.7130" rpy="0 0 0"/>
+      <geometry><box size="0.352 0.340 0.326"/></geometry>
+    </collision>
+  </link>
+  <joint name="pedestal_fixed" type="fixed">
+    <parent link="torso"/>
+    <child link="pedestal"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <!-- Standard pedestal: foot plate and column boxes enclosing the upstream mesh
+       (z from -0.925 up to the torso seam at -0.061). -->
+  <link name="pedestal">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="60.86397744"/>
+      <inertia ixx="5.0635929" ixy="0.00103417" ixz="0.80199628" iyy="6.08689388" iyz="0.00105311" izz="4.96191932"/>
+    </inertial>
+    <collision name="pedestal_foot_plate">
+      <origin xyz="-0.0420 0 -0.7858" rpy="0 0 0"/>
+      <geometry><box size="0.920 0.832 0.2784"/></geometry>
+    </collision>
+    <collision name="pedestal_column">
+      <origin xyz="0 0 -0.3538" rpy="0 0 0"/>
+      <geometry><box size="0.326 0.322 0.5856"/></geometry>
+    </collision>
+  </link>
+
+  <!-- ================================================================== -->
+  <!-- HEAD                                                               -->
+  <!-- ================================================================== -->
+  <!-- head_pan: the reference file has simulation placeholders here (effort 50000,
+       velocity 10000); we use sane values. Limits +-pi/2 as in baxter.urdf (the
+       xacro has +-1.3963). -->
+  <joint name="head_pan" type="revolute">
+    <parent link="torso"/>
+    <child link="head"/>
+    <origin xyz="0.06 0 0.686" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.57079632679" upper="1.57079632679" effort="50" velocity="1.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Pan head. No collision here: the head proxies are the two spheres below. -->
+  <link name="head">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.547767"/>
+      <inertia ixx="0.004641" ixy="0.000159" ixz="0.000242" iyy="0.003295" iyz="-0.001324" izz="0.003415"/>
+    </inertial>
+  </link>
+  <!-- Head collision proxies, as upstream: two spheres r 0.22 on links fixed to base,
+       so they do not turn with head_pan. Centres in base: (0.04, -0.04, 0.75) and
+       (0.04, 0.04, 0.75). -->
+  <joint name="collision_head_1" type="fixed">
+    <parent link="base"/>
+    <child link="collision_head_link_1"/>
+    <origin xyz="0.11 0 0.75" rpy="0 0 0"/>
+  </joint>
+  <link name="collision_head_link_1">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="head_sphere_right">
+      <origin xyz="-0.07 -0.04 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.22"/></geometry>
+    </collision>
+  </link>
+  <joint name="collision_head_2" type="fixed">
+    <parent link="base"/>
+    <child link="collision_head_link_2"/>
+    <origin xyz="0.11 0 0.75" rpy="0 0 0"/>
+  </joint>
+  <link name="collision_head_link_2">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="head_sphere_left">
+      <origin xyz="-0.07 0.04 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.22"/></geometry>
+    </collision>
+  </link>
+
+  <!-- ================================================================== -->
+  <!-- RIGHT ARM (-y side). Serial chain:                              -->
+  <!--   torso > arm_mount > s0 > s1 > e0 > e1 > w0 > w1 > w2 > hand > gripper   -->
+  <!-- Every revolute joint turns about the z axis of its child link frame. -->
+  <!-- ================================================================== -->
+  <!-- Shoulder flange on the torso, yawed out to the right by -0.7854 rad (as written upstream, not exactly pi/4). -->
+  <joint name="right_torso_arm_mount" type="fixed">
+    <parent link="torso"/>
+    <child link="right_arm_mount"/>
+    <origin xyz="0.024645 -0.219645 0.118588" rpy="0 0 -0.7854"/>
+  </joint>
+  <!-- Frame only, no geometry: tiny inertial so every link has mass. -->
+  <link name="right_arm_mount">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+  <!-- s0: shoulder yaw (vertical axis). -->
+  <joint name="right_s0" type="revolute">
+    <parent link="right_arm_mount"/>
+    <child link="right_upper_shoulder"/>
+    <origin xyz="0.055695 0 0.011038" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.70167993878" upper="1.70167993878" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Upright shoulder column; its cylinder stands on the arm-mount flange. -->
+  <link name="right_upper_shoulder">
+    <inertial>
+      <origin xyz="0.01783 0.00086 0.19127" rpy="0 0 0"/>
+      <mass value="5.70044"/>
+      <inertia ixx="0.04709102262" ixy="0.00012787556" ixz="0.00614870039" iyy="0.03766976455" iyz="0.00078086899" izz="0.03595988478"/>
+    </inertial>
+    <collision name="right_upper_shoulder_column">
+      <origin xyz="0 0 0.1361" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2722"/></geometry>
+    </collision>
+  </link>
+  <!-- s1: shoulder pitch. (Effort 100 as in baxter.urdf; the xacro says 50.) -->
+  <joint name="right_s1" type="revolute">
+    <parent link="right_upper_shoulder"/>
+    <child link="right_lower_shoulder"/>
+    <origin xyz="0.069 0 0.27035" rpy="-1.57079632679 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.147" upper="1.047" effort="100.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Shoulder-pitch housing; its cylinder lies along the s1 axis. -->
+  <link name="right_lower_shoulder">
+    <inertial>
+      <origin xyz="0.06845 0.00269 -0.00529" rpy="0 0 0"/>
+      <mass value="3.22698"/>
+      <inertia ixx="0.01175209419" ixy="-0.00030096398" ixz="0.00207675762" iyy="0.0278859752" iyz="-0.00018821993" izz="0.02078749298"/>
+    </inertial>
+    <collision name="right_lower_shoulder_s1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+    </collision>
+  </link>
+  <!-- e0: upper-arm roll. -->
+  <joint name="right_e0" type="revolute">
+    <parent link="right_lower_shoulder"/>
+    <child link="right_upper_elbow"/>
+    <origin xyz="0.102 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.05417993878" upper="3.05417993878" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Upper arm (moved by e0). Only the short stub around e0 is on this link;
+       the long upper-arm cylinder sits on the fixed side link below. -->
+  <link name="right_upper_elbow">
+    <inertial>
+      <origin xyz="-0.00276 0.00132 0.18086" rpy="0 0 0"/>
+      <mass value="4.31272"/>
+      <inertia ixx="0.02661733557" ixy="0.00029270634" ixz="0.00392189887" iyy="0.02844355207" iyz="0.0010838933" izz="0.01248008322"/>
+    </inertial>
+    <collision name="right_upper_elbow_e0_stub">
+      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+    </collision>
+  </link>
+  <!-- Side link on lower_shoulder, 5 mm past e0 along the e0 axis. Its cylinder is
+       coaxial with e0, so it need not turn with e0. -->
+  <joint name="right_e0_fixed" type="fixed">
+    <parent link="right_lower_shoulder"/>
+    <child link="right_upper_elbow_visual"/>
+    <origin xyz="0.107 0 0" rpy="1.57079632679 0 1.57079632679"/>
+  </joint>
+  <link name="right_upper_elbow_visual">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="right_upper_arm_tube">
+      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
+    </collision>
+  </link>
+  <!-- e1: elbow pitch. -->
+  <joint name="right_e1" type="revolute">
+    <parent link="right_upper_elbow"/>
+    <child link="right_lower_elbow"/>
+    <origin xyz="0.069 0 0.26242" rpy="-1.57079632679 -1.57079632679 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.05" upper="2.618" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Elbow-pitch housing; its cylinder lies along the e1 axis. -->
+  <link name="right_lower_elbow">
+    <inertial>
+      <origin xyz="0.02611 0.00159 -0.01117" rpy="0 0 0"/>
+      <mass value="2.07206"/>
+      <inertia ixx="0.00711582686" ixy="0.00036036173" ixz="0.0007459496" iyy="0.01318227876" iyz="-0.00019663418" izz="0.00926852064"/>
+    </inertial>
+    <collision name="right_lower_elbow_e1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.10"/></geometry>
+    </collision>
+  </link>
+  <!-- w0: forearm roll. -->
+  <joint name="right_w0" type="revolute">
+    <parent link="right_lower_elbow"/>
+    <child link="right_upper_forearm"/>
+    <origin xyz="0.10359 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.059" upper="3.059" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Forearm (moved by w0). Short stub around w0 only; the long forearm
+       cylinder sits on the fixed side link below. -->
+  <link name="right_upper_forearm">
+    <inertial>
+      <origin xyz="-0.00168 0.0046 0.13952" rpy="0 0 0"/>
+      <mass value="2.24665"/>
+      <inertia ixx="0.01667742825" ixy="0.00018403705" ixz="0.00018657629" iyy="0.01675457264" iyz="-0.00064732352" izz="0.0037463115"/>
+    </inertial>
+    <collision name="right_upper_forearm_w0_stub">
+      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
+    </collision>
+  </link>
+  <!-- Side link on lower_elbow, coaxial with w0 (starts where the w0 stub ends). -->
+  <joint name="right_w0_fixed" type="fixed">
+    <parent link="right_lower_elbow"/>
+    <child link="right_upper_forearm_visual"/>
+    <origin xyz="0.088 0 0" rpy="1.57079632679 0 1.57079632679"/>
+  </joint>
+  <link name="right_upper_forearm_visual">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="right_forearm_tube">
+      <origin xyz="0 0 0.136" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.272"/></geometry>
+    </collision>
+  </link>
+  <!-- w1: wrist pitch. -->
+  <joint name="right_w1" type="revolute">
+    <parent link="right_upper_forearm"/>
+    <child link="right_lower_forearm"/>
+    <origin xyz="0.01 0 0.2707" rpy="-1.57079632679 -1.57079632679 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.57079632679" upper="2.094" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Wrist-pitch housing; its cylinder lies along the w1 axis. -->
+  <link name="right_lower_forearm">
+    <inertial>
+      <origin xyz="0.06041 0.00697 0.006" rpy="0 0 0"/>
+      <mass value="1.60979"/>
+      <inertia ixx="0.00387607152" ixy="-0.00044384784" ixz="-0.00021115038" iyy="0.00700537914" iyz="0.00015348067" izz="0.0055275524"/>
+    </inertial>
+    <collision name="right_lower_forearm_w1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.10"/></geometry>
+    </collision>
+  </link>
+  <!-- w2: wrist roll. -->
+  <joint name="right_w2" type="revolute">
+    <parent link="right_lower_forearm"/>
+    <child link="right_wrist"/>
+    <origin xyz="0.115975 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.059" upper="3.059" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Wrist-roll housing, centred on the w2 frame along the w2 axis. -->
+  <link name="right_wrist">
+    <inertial>
+      <origin xyz="0.00198 0.00125 0.01855" rpy="0 0 0"/>
+      <mass value="0.35093"/>
+      <inertia ixx="0.00025289155" ixy="0.00000575311" ixz="-0.00000159345" iyy="0.0002688601" iyz="-0.00000519818" izz="0.0003074118"/>
+    </inertial>
+    <collision name="right_wrist_w2_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.165"/></geometry>
+    </collision>
+  </link>
+  <!-- Hand flange, 0.11355 along the w2 axis. (Joint and link share the name, as upstream.) -->
+  <joint name="right_hand" type="fixed">
+    <parent link="right_wrist"/>
+    <child link="right_hand"/>
+    <origin xyz="0 0 0.11355" rpy="0 0 0"/>
+  </joint>
+  <link name="right_hand">
+    <inertial>
+      <origin xyz="0.01093 0.00042 -0.01532" rpy="0 0 0"/>
+      <mass value="0.19125"/>
+      <inertia ixx="0.00017588" ixy="0.00000147073" ixz="0.0000243633" iyy="0.00021166377" iyz="0.00000172689" izz="0.00023745397"/>
+    </inertial>
+    <collision name="right_hand_flange">
+      <origin xyz="0 0 -0.0232" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.0464"/></geometry>
+    </collision>
+  </link>
+  <!-- Gripper mount frame, at the hand frame. No collision geometry (the upstream
+       visual box lies inside the hand cylinder). -->
+  <joint name="right_gripper_base" type="fixed">
+    <parent link="right_hand"/>
+    <child link="right_gripper_base"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="right_gripper_base">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+  <!-- Tool point of this model: 0.025 past the hand along its z axis (no fingers
+       modelled; the xacro electric grippers put it further out). No collision. -->
+  <joint name="right_endpoint" type="fixed">
+    <parent link="right_gripper_base"/>
+    <child link="right_gripper"/>
+    <origin xyz="0 0 0.025" rpy="0 0 0"/>
+  </joint>
+  <link name="right_gripper">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+
+  <!-- ================================================================== -->
+  <!-- LEFT ARM (+y side). Serial chain:                              -->
+  <!--   torso > arm_mount > s0 > s1 > e0 > e1 > w0 > w1 > w2 > hand > gripper   -->
+  <!-- Every revolute joint turns about the z axis of its child link frame. -->
+  <!-- ================================================================== -->
+  <!-- Shoulder flange on the torso, yawed out to the left by 0.7854 rad (as written upstream, not exactly pi/4). -->
+  <joint name="left_torso_arm_mount" type="fixed">
+    <parent link="torso"/>
+    <child link="left_arm_mount"/>
+    <origin xyz="0.024645 0.219645 0.118588" rpy="0 0 0.7854"/>
+  </joint>
+  <!-- Frame only, no geometry: tiny inertial so every link has mass. -->
+  <link name="left_arm_mount">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+  <!-- s0: shoulder yaw (vertical axis). -->
+  <joint name="left_s0" type="revolute">
+    <parent link="left_arm_mount"/>
+    <child link="left_upper_shoulder"/>
+    <origin xyz="0.055695 0 0.011038" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.70167993878" upper="1.70167993878" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Upright shoulder column; its cylinder stands on the arm-mount flange. -->
+  <link name="left_upper_shoulder">
+    <inertial>
+      <origin xyz="0.01783 0.00086 0.19127" rpy="0 0 0"/>
+      <mass value="5.70044"/>
+      <inertia ixx="0.04709102262" ixy="0.00012787556" ixz="0.00614870039" iyy="0.03766976455" iyz="0.00078086899" izz="0.03595988478"/>
+    </inertial>
+    <collision name="left_upper_shoulder_column">
+      <origin xyz="0 0 0.1361" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2722"/></geometry>
+    </collision>
+  </link>
+  <!-- s1: shoulder pitch. (Effort 100 as in baxter.urdf; the xacro says 50.) -->
+  <joint name="left_s1" type="revolute">
+    <parent link="left_upper_shoulder"/>
+    <child link="left_lower_shoulder"/>
+    <origin xyz="0.069 0 0.27035" rpy="-1.57079632679 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-2.147" upper="1.047" effort="100.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Shoulder-pitch housing; its cylinder lies along the s1 axis. -->
+  <link name="left_lower_shoulder">
+    <inertial>
+      <origin xyz="0.06845 0.00269 -0.00529" rpy="0 0 0"/>
+      <mass value="3.22698"/>
+      <inertia ixx="0.01175209419" ixy="-0.00030096398" ixz="0.00207675762" iyy="0.0278859752" iyz="-0.00018821993" izz="0.02078749298"/>
+    </inertial>
+    <collision name="left_lower_shoulder_s1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
+    </collision>
+  </link>
+  <!-- e0: upper-arm roll. -->
+  <joint name="left_e0" type="revolute">
+    <parent link="left_lower_shoulder"/>
+    <child link="left_upper_elbow"/>
+    <origin xyz="0.102 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.05417993878" upper="3.05417993878" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Upper arm (moved by e0). Only the short stub around e0 is on this link;
+       the long upper-arm cylinder sits on the fixed side link below. -->
+  <link name="left_upper_elbow">
+    <inertial>
+      <origin xyz="-0.00276 0.00132 0.18086" rpy="0 0 0"/>
+      <mass value="4.31272"/>
+      <inertia ixx="0.02661733557" ixy="0.00029270634" ixz="0.00392189887" iyy="0.02844355207" iyz="0.0010838933" izz="0.01248008322"/>
+    </inertial>
+    <collision name="left_upper_elbow_e0_stub">
+      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+    </collision>
+  </link>
+  <!-- Side link on lower_shoulder, 5 mm past e0 along the e0 axis. Its cylinder is
+       coaxial with e0, so it need not turn with e0. -->
+  <joint name="left_e0_fixed" type="fixed">
+    <parent link="left_lower_shoulder"/>
+    <child link="left_upper_elbow_visual"/>
+    <origin xyz="0.107 0 0" rpy="1.57079632679 0 1.57079632679"/>
+  </joint>
+  <link name="left_upper_elbow_visual">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="left_upper_arm_tube">
+      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
+    </collision>
+  </link>
+  <!-- e1: elbow pitch. -->
+  <joint name="left_e1" type="revolute">
+    <parent link="left_upper_elbow"/>
+    <child link="left_lower_elbow"/>
+    <origin xyz="0.069 0 0.26242" rpy="-1.57079632679 -1.57079632679 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-0.05" upper="2.618" effort="50.0" velocity="1.5"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Elbow-pitch housing; its cylinder lies along the e1 axis. -->
+  <link name="left_lower_elbow">
+    <inertial>
+      <origin xyz="0.02611 0.00159 -0.01117" rpy="0 0 0"/>
+      <mass value="2.07206"/>
+      <inertia ixx="0.00711582686" ixy="0.00036036173" ixz="0.0007459496" iyy="0.01318227876" iyz="-0.00019663418" izz="0.00926852064"/>
+    </inertial>
+    <collision name="left_lower_elbow_e1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.10"/></geometry>
+    </collision>
+  </link>
+  <!-- w0: forearm roll. -->
+  <joint name="left_w0" type="revolute">
+    <parent link="left_lower_elbow"/>
+    <child link="left_upper_forearm"/>
+    <origin xyz="0.10359 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.059" upper="3.059" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Forearm (moved by w0). Short stub around w0 only; the long forearm
+       cylinder sits on the fixed side link below. -->
+  <link name="left_upper_forearm">
+    <inertial>
+      <origin xyz="-0.00168 0.0046 0.13952" rpy="0 0 0"/>
+      <mass value="2.24665"/>
+      <inertia ixx="0.01667742825" ixy="0.00018403705" ixz="0.00018657629" iyy="0.01675457264" iyz="-0.00064732352" izz="0.0037463115"/>
+    </inertial>
+    <collision name="left_upper_forearm_w0_stub">
+      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
+    </collision>
+  </link>
+  <!-- Side link on lower_elbow, coaxial with w0 (starts where the w0 stub ends). -->
+  <joint name="left_w0_fixed" type="fixed">
+    <parent link="left_lower_elbow"/>
+    <child link="left_upper_forearm_visual"/>
+    <origin xyz="0.088 0 0" rpy="1.57079632679 0 1.57079632679"/>
+  </joint>
+  <link name="left_upper_forearm_visual">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+    <collision name="left_forearm_tube">
+      <origin xyz="0 0 0.136" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.272"/></geometry>
+    </collision>
+  </link>
+  <!-- w1: wrist pitch. -->
+  <joint name="left_w1" type="revolute">
+    <parent link="left_upper_forearm"/>
+    <child link="left_lower_forearm"/>
+    <origin xyz="0.01 0 0.2707" rpy="-1.57079632679 -1.57079632679 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.57079632679" upper="2.094" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Wrist-pitch housing; its cylinder lies along the w1 axis. -->
+  <link name="left_lower_forearm">
+    <inertial>
+      <origin xyz="0.06041 0.00697 0.006" rpy="0 0 0"/>
+      <mass value="1.60979"/>
+      <inertia ixx="0.00387607152" ixy="-0.00044384784" ixz="-0.00021115038" iyy="0.00700537914" iyz="0.00015348067" izz="0.0055275524"/>
+    </inertial>
+    <collision name="left_lower_forearm_w1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.10"/></geometry>
+    </collision>
+  </link>
+  <!-- w2: wrist roll. -->
+  <joint name="left_w2" type="revolute">
+    <parent link="left_lower_forearm"/>
+    <child link="left_wrist"/>
+    <origin xyz="0.115975 0 0" rpy="1.57079632679 0 1.57079632679"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.059" upper="3.059" effort="15.0" velocity="4.0"/>
+    <dynamics damping="0.7" friction="0"/>
+  </joint>
+  <!-- Wrist-roll housing, centred on the w2 frame along the w2 axis. -->
+  <link name="left_wrist">
+    <inertial>
+      <origin xyz="0.00198 0.00125 0.01855" rpy="0 0 0"/>
+      <mass value="0.35093"/>
+      <inertia ixx="0.00025289155" ixy="0.00000575311" ixz="-0.00000159345" iyy="0.0002688601" iyz="-0.00000519818" izz="0.0003074118"/>
+    </inertial>
+    <collision name="left_wrist_w2_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.165"/></geometry>
+    </collision>
+  </link>
+  <!-- Hand flange, 0.11355 along the w2 axis. (Joint and link share the name, as upstream.) -->
+  <joint name="left_hand" type="fixed">
+    <parent link="left_wrist"/>
+    <child link="left_hand"/>
+    <origin xyz="0 0 0.11355" rpy="0 0 0"/>
+  </joint>
+  <link name="left_hand">
+    <inertial>
+      <origin xyz="0.01093 0.00042 -0.01532" rpy="0 0 0"/>
+      <mass value="0.19125"/>
+      <inertia ixx="0.00017588" ixy="0.00000147073" ixz="0.0000243633" iyy="0.00021166377" iyz="0.00000172689" izz="0.00023745397"/>
+    </inertial>
+    <collision name="left_hand_flange">
+      <origin xyz="0 0 -0.0232" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.0464"/></geometry>
+    </collision>
+  </link>
+  <!-- Gripper mount frame, at the hand frame. No collision geometry (the upstream
+       visual box lies inside the hand cylinder). -->
+  <joint name="left_gripper_base" type="fixed">
+    <parent link="left_hand"/>
+    <child link="left_gripper_base"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="left_gripper_base">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+  <!-- Tool point of this model: 0.025 past the hand along its z axis (no fingers
+       modelled; the xacro electric grippers put it further out). No collision. -->
+  <joint name="left_endpoint" type="fixed">
+    <parent link="left_gripper_base"/>
+    <child link="left_gripper"/>
+    <origin xyz="0 0 0.025" rpy="0 0 0"/>
+  </joint>
+  <link name="left_gripper">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.0001"/>
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08"/>
+    </inertial>
+  </link>
+
+</robot>
