@@ -7,6 +7,7 @@ add_executable(safeplan
   cli/distance.cpp
   cli/fk.cpp
   cli/hull.cpp
+  cli/ik.cpp
   cli/import.cpp
   cli/plan.cpp
   cli/render.cpp

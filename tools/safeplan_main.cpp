@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
       {"fk", addFk},     {"distance", addDistance}, {"clearance", addClearance}, {"cost", addCost},
       {"awareness-grid", addAwarenessGrid},         {"plan", addPlan},           {"simulate", addSimulate},
       {"render", addRender},                        {"batch", addBatch},         {"import", addImport},
-      {"hull", addHull},                            {"self-pairs", addSelfPairs}};
+      {"hull", addHull},                            {"self-pairs", addSelfPairs},
+      {"ik", addIk}};
   // Only the subcommand named first is set up: CLI11's set-up of all of them was a twentieth
   // of a plan process's way to planning (issue 11: within 30 ms of exec). Anything else first
   // (--help, a misspelt name) gets them all, so that help and errors list every subcommand.

@@ -79,6 +79,13 @@ Eigen::Isometry3d frameOf(const std::string& frame, const RobotModel& model, con
   return poses[static_cast<std::size_t>(link)];
 }
 
+bool isFixedJoint(const RobotModel& model, const std::string& name) {
+  for (const Link& link : model.links()) {
+    if (link.joint_type == JointType::Fixed && link.joint_name == name) return true;
+  }
+  return false;
+}
+
 // joint_state {name: [...], position: [...]} into `state`; every name must be a joint of the URDF.
 void readJointState(const Field& f, const RobotModel& model, std::map<std::string, double>& state) {
   f.requireMap({"name", "position", "velocity", "effort", "header"});
@@ -88,8 +95,13 @@ void readJointState(const Field& f, const RobotModel& model, std::map<std::strin
   const std::vector<double> p = positions.asDoubles(0);
   if (n.size() != p.size()) positions.fail(std::to_string(p.size()) + " positions for " + std::to_string(n.size()) + " names");
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (model.jointIndex(n[i]) < 0) names.at(i).fail("joint '" + n[i] + "' is not a movable joint of " + model.source());
-    state[n[i]] = p[i];
+    if (model.jointIndex(n[i]) >= 0) {
+      state[n[i]] = p[i];
+    } else if (!isFixedJoint(model, n[i])) {
+      names.at(i).fail("joint '" + n[i] + "' is not a joint of " + model.source());
+    }
+    // A joint the URDF has as fixed (Baxter's fingers, at their default opening in the
+    // project's model) keeps the URDF's value: the state's is not a degree of freedom here.
   }
 }
 

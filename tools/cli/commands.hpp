@@ -20,5 +20,6 @@ Runner addBatch(CLI::App& app);
 Runner addImport(CLI::App& app);
 Runner addHull(CLI::App& app);
 Runner addSelfPairs(CLI::App& app);
+Runner addIk(CLI::App& app);
 
 }  // namespace safeplan::cli

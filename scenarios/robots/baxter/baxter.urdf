@@ -373,9 +373,15 @@
   <!-- GRIPPER (right): Rethink's electric parallel gripper. The gripper base is
        0.025 past the hand; its body is a bar across the hand, a cylinder r 0.029,
        0.1 long along the base's y axis (the fingers' slide). The fingers are
-       fixed joints at the default opening, their paddles 0.079 m from the
-       gripper's axis (the reference URDF's finger joints, +-0.069333 along y; a
-       MoveIt robot state's finger positions are ignored on import). -->
+       fixed joints at the default opening, fully open: each finger's slide sits
+       0.019333 m off the axis and opens by at most 0.020833 m (the gripper's
+       prismatic joint range [0, 0.020833]), so the finger frames are at
+       +-0.040166 m and the paddles 0.0497 m from the axis (0.099 m apart). The
+       reference URDF bakes in MotionBenchMaker's finger state, 0.05, outside that
+       range (+-0.069333): with it, 38 of MotionBenchMaker's 600 bookshelf goals,
+       valid for the planner that made them, put an outer finger up to 0.0207 m
+       into a shelf side; fully open, none does. A MoveIt robot state's finger
+       positions are ignored on import. -->
   <joint name="right_gripper_base" type="fixed">
     <parent link="right_hand"/>
     <child link="right_gripper_base"/>
@@ -399,7 +405,7 @@
   <joint name="r_gripper_l_finger_joint" type="fixed">
     <parent link="right_gripper_base"/>
     <child link="r_gripper_l_finger"/>
-    <origin xyz="0 0.069333 0.02" rpy="0 0 0"/>
+    <origin xyz="0 0.040166 0.02" rpy="0 0 0"/>
   </joint>
   <link name="r_gripper_l_finger">
     <inertial>
@@ -423,7 +429,7 @@
   <joint name="r_gripper_r_finger_joint" type="fixed">
     <parent link="right_gripper_base"/>
     <child link="r_gripper_r_finger"/>
-    <origin xyz="0 -0.069333 0.02" rpy="0 0 0"/>
+    <origin xyz="0 -0.040166 0.02" rpy="0 0 0"/>
   </joint>
   <link name="r_gripper_r_finger">
     <inertial>
@@ -683,9 +689,15 @@
   <!-- GRIPPER (left): Rethink's electric parallel gripper. The gripper base is
        0.025 past the hand; its body is a bar across the hand, a cylinder r 0.029,
        0.1 long along the base's y axis (the fingers' slide). The fingers are
-       fixed joints at the default opening, their paddles 0.079 m from the
-       gripper's axis (the reference URDF's finger joints, +-0.069333 along y; a
-       MoveIt robot state's finger positions are ignored on import). -->
+       fixed joints at the default opening, fully open: each finger's slide sits
+       0.019333 m off the axis and opens by at most 0.020833 m (the gripper's
+       prismatic joint range [0, 0.020833]), so the finger frames are at
+       +-0.040166 m and the paddles 0.0497 m from the axis (0.099 m apart). The
+       reference URDF bakes in MotionBenchMaker's finger state, 0.05, outside that
+       range (+-0.069333): with it, 38 of MotionBenchMaker's 600 bookshelf goals,
+       valid for the planner that made them, put an outer finger up to 0.0207 m
+       into a shelf side; fully open, none does. A MoveIt robot state's finger
+       positions are ignored on import. -->
   <joint name="left_gripper_base" type="fixed">
     <parent link="left_hand"/>
     <child link="left_gripper_base"/>
@@ -709,7 +721,7 @@
   <joint name="l_gripper_l_finger_joint" type="fixed">
     <parent link="left_gripper_base"/>
     <child link="l_gripper_l_finger"/>
-    <origin xyz="0 0.069333 0.02" rpy="0 0 0"/>
+    <origin xyz="0 0.040166 0.02" rpy="0 0 0"/>
   </joint>
   <link name="l_gripper_l_finger">
     <inertial>
@@ -733,7 +745,7 @@
   <joint name="l_gripper_r_finger_joint" type="fixed">
     <parent link="left_gripper_base"/>
     <child link="l_gripper_r_finger"/>
-    <origin xyz="0 -0.069333 0.02" rpy="0 0 0"/>
+    <origin xyz="0 -0.040166 0.02" rpy="0 0 0"/>
   </joint>
   <link name="l_gripper_r_finger">
     <inertial>
