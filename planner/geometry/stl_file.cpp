@@ -1,8 +1,10 @@
 #include "safeplan/geometry/stl_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,7 +42,21 @@ std::vector<Eigen::Vector3d> readBinary(const std::string& bytes, std::uint32_t 
   return corners;
 }
 
-std::vector<Eigen::Vector3d> readAscii(const std::string& text, const std::string& path) {
+// Why a file of `size` bytes whose header counts `count` triangles is not a binary STL file,
+// for the message that it is neither kind.
+std::string notBinary(std::size_t size, std::uint32_t count) {
+  if (size < kHeader + 4) return "binary (" + std::to_string(size) + " bytes, shorter than its header)";
+  return "binary (" + std::to_string(size) + " bytes, where its count of " + std::to_string(count) + " triangles needs " +
+         std::to_string(kHeader + 4 + kRecord * static_cast<std::size_t>(count)) + ")";
+}
+
+// A byte that no text holds: a control character other than whitespace.
+bool isBinaryByte(char b) {
+  const auto c = static_cast<unsigned char>(b);
+  return (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r') || c == 0x7f;
+}
+
+std::vector<Eigen::Vector3d> readAscii(const std::string& text, const std::string& path, const std::string& not_binary) {
   std::vector<Eigen::Vector3d> corners;
   std::istringstream in(text);
   std::string line;
@@ -62,7 +78,7 @@ std::vector<Eigen::Vector3d> readAscii(const std::string& text, const std::strin
     if (key.empty()) continue;
     const auto fail = [&](const std::string& what) { throw InputError(path, line_no, "", what); };
     if (!solid) {
-      if (key != "solid") fail("not an STL file: neither binary (its size does not match its triangle count) nor ASCII (no 'solid')");
+      if (key != "solid") fail("not an STL file: neither " + not_binary + " nor ASCII (no 'solid')");
       solid = true;
     } else if (ended) {
       fail("text after 'endsolid'");
@@ -115,7 +131,17 @@ std::vector<Eigen::Vector3d> readStlFile(const std::string& path) {
   if (bytes.size() >= kHeader + 4 && bytes.size() == kHeader + 4 + kRecord * static_cast<std::size_t>(count)) {
     corners = readBinary(bytes, count, path);
   } else {
-    corners = readAscii(bytes, path);
+    // Binary files often begin with "solid" too: one whose count is wrong would otherwise be
+    // read as text, and its bytes quoted in the message.
+    const auto binary = std::find_if(bytes.begin(), bytes.end(), isBinaryByte);
+    if (binary != bytes.end()) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", static_cast<unsigned char>(*binary));
+      throw InputError(path, 1 + static_cast<int>(std::count(bytes.begin(), binary, '\n')), "",
+                       "not an STL file: neither " + notBinary(bytes.size(), count) + " nor ASCII (byte " + code + " at offset " +
+                           std::to_string(binary - bytes.begin()) + " is not text)");
+    }
+    corners = readAscii(bytes, path, notBinary(bytes.size(), count));
   }
   if (corners.empty()) throw InputError(path, 0, "", "the mesh holds no triangle");
   return corners;

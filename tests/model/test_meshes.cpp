@@ -3,8 +3,10 @@
 // (relative, package://) and read, with one-line errors naming the URDF, its line and the mesh.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "safeplan/geometry/stl_file.hpp"
 #include "safeplan/model/robot_model.hpp"
 #include "input_support.hpp"
+#include "stl_support.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
@@ -29,47 +32,11 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
+using test::asciiStl;
+using test::binaryStl;
+using test::boxTriangles;
 using test::expectInputError;
 using test::TempDir;
-
-// The 12 triangles of an axis-aligned box from lo to hi, outward.
-std::vector<Vector3d> boxTriangles(const Vector3d& lo, const Vector3d& hi) {
-  auto c = [&](int i) { return Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  std::vector<Vector3d> out;
-  for (const auto& q : quads) {
-    for (const int i : {q[0], q[1], q[2], q[0], q[2], q[3]}) out.push_back(c(i));
-  }
-  return out;
-}
-
-std::string binaryStl(const std::vector<Vector3d>& corners) {
-  std::string bytes(80, ' ');
-  const auto count = static_cast<std::uint32_t>(corners.size() / 3);
-  bytes.append(reinterpret_cast<const char*>(&count), 4);
-  for (std::size_t t = 0; t < count; ++t) {
-    float record[12] = {0, 0, 0};
-    for (int k = 0; k < 3; ++k) {
-      for (int i = 0; i < 3; ++i) record[3 + 3 * k + i] = static_cast<float>(corners[3 * t + k][i]);
-    }
-    bytes.append(reinterpret_cast<const char*>(record), sizeof record);
-    bytes.append(2, '\0');
-  }
-  return bytes;
-}
-
-std::string asciiStl(const std::vector<Vector3d>& corners) {
-  std::string text = "solid box\n";
-  for (std::size_t t = 0; t < corners.size(); t += 3) {
-    text += "  facet normal 0 0 0\n    outer loop\n";
-    for (int k = 0; k < 3; ++k) {
-      const Vector3d& c = corners[t + k];
-      text += "      vertex " + std::to_string(c.x()) + " " + std::to_string(c.y()) + " " + std::to_string(c.z()) + "\n";
-    }
-    text += "    endloop\n  endfacet\n";
-  }
-  return text + "endsolid box\n";
-}
 
 // Exact signed distance to an axis-aligned box, from first principles.
 double boxDistance(const Vector3d& p, const Vector3d& lo, const Vector3d& hi) {
@@ -120,6 +87,15 @@ TEST(StlFile, EveryBadFileIsOneErrorNamingIt) {
        "exactly 3 vertices", 7},
       {"unended.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n",
        "without 'endsolid'", 8},
+      {"words.stl", "lorem ipsum dolor\nsit amet\n", "not an STL file", 1},
+      {"picture.stl", test::pngHeader(), "not an STL file", 2},  // "\x89PNG\r\n" then a control byte
+      // Binary files whose triangle count disagrees with their size, their header begun with
+      // "solid" as many exporters write it: not ASCII either, at the first byte no text has
+      // (the count's zero bytes: on line 1 after a count of 11, a vertical tab; on line 2 after
+      // a count of 10, a newline).
+      {"solid_count.stl", test::withTriangleCount(binaryStl(boxTriangles(kLo, kHi), "solid part"), 11), "not an STL file", 1},
+      {"solid_newline.stl", test::withTriangleCount(binaryStl(boxTriangles(kLo, kHi), "solid part"), 10), "not an STL file",
+       2},
   };
   for (const Case& c : cases) {
     const std::string path = dir.write(c.name, c.bytes);
@@ -127,7 +103,12 @@ TEST(StlFile, EveryBadFileIsOneErrorNamingIt) {
     EXPECT_EQ(e.source(), path) << c.name;
     EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << c.name << ": " << e.what();
+    const std::string what = e.what();
+    EXPECT_TRUE(std::all_of(what.begin(), what.end(), [](char b) { return static_cast<unsigned char>(b) >= 0x20 && b != 0x7f; }))
+        << c.name << ": control bytes in the message";
   }
+  // Text that is not ASCII (a UTF-8 name) is still an ASCII STL file.
+  EXPECT_EQ(readStlFile(dir.write("utf8.stl", "solid \xc3\xa4rm\n" + asciiStl(boxTriangles(kLo, kHi)).substr(10))).size(), 36u);
   EXPECT_NE(std::string(expectInputError([&] { readStlFile((dir.path() / "missing.stl").string()); }).what()).find("does not exist"),
             std::string::npos);
   EXPECT_NE(std::string(expectInputError([&] { readStlFile(dir.path().string()); }).what()).find("not a regular file"),
@@ -259,6 +240,9 @@ TEST(UrdfMeshes, EveryBadMeshIsOneErrorNamingTheUrdfItsLineAndTheMesh) {
   dir.write("flat.stl", binaryStl({Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 0),
                                    Vector3d(1, 1, 0), Vector3d(0, 1, 0)}));
   dir.write("junk.stl", "this is no mesh\n");
+  dir.write("empty.stl", "");
+  dir.write("picture.stl", test::pngHeader());
+  dir.write("solid_count.stl", test::withTriangleCount(binaryStl(boxTriangles(kLo, kHi), "solid part"), 10));
   dir.write("arm.dae", "<COLLADA/>");
   struct Case {
     std::string arm, expect;
@@ -266,6 +250,9 @@ TEST(UrdfMeshes, EveryBadMeshIsOneErrorNamingTheUrdfItsLineAndTheMesh) {
   const std::vector<Case> cases = {
       {"missing.stl", "no such file"},
       {"junk.stl", "not an STL file"},
+      {"empty.stl", "empty"},
+      {"picture.stl", "not an STL file"},
+      {"solid_count.stl", "not an STL file"},
       {"flat.stl", "no volume"},
       {"arm.dae", "only STL"},
       {"package://nowhere/arm.stl", "package 'nowhere' not found"},
@@ -285,6 +272,19 @@ TEST(UrdfMeshes, EveryBadMeshIsOneErrorNamingTheUrdfItsLineAndTheMesh) {
   zero.replace(zero.find("scale=\"2 1 1\""), 13, "scale=\"0 1 1\"");
   const InputError e = expectInputError([&] { RobotModel::fromUrdfFile(dir.write("zero.urdf", zero)); });
   EXPECT_NE(std::string(e.what()).find("scale"), std::string::npos) << e.what();
+}
+
+TEST(UrdfMeshes, AnUnreadableMeshIsOneErrorNamingTheUrdfItsLineAndTheMesh) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root, who reads a file whatever its mode";
+  TempDir dir;
+  dir.write("good.stl", binaryStl(boxTriangles(kLo, kHi)));
+  const std::string locked = dir.write("locked.stl", binaryStl(boxTriangles(kLo, kHi)));
+  ASSERT_EQ(::chmod(locked.c_str(), 0), 0);
+  const std::string path = dir.write("robot.urdf", meshUrdf("good.stl", "locked.stl"));
+  const InputError e = expectInputError([&] { RobotModel::fromUrdfFile(path); });
+  EXPECT_EQ(e.source(), path) << e.what();
+  EXPECT_EQ(e.line(), 8) << e.what();
+  EXPECT_NE(std::string(e.what()).find(locked + ": cannot open the mesh file"), std::string::npos) << e.what();
 }
 
 }  // namespace

@@ -17,7 +17,9 @@ namespace safeplan {
 
 /// The triangles of STL file `path`, three corners each, in the file's units (URDF meshes
 /// are in metres, before the URDF's scale). Binary when the size is exactly 84 + 50 n bytes
-/// for the n triangles its header announces, else ASCII (`solid` ... `endsolid`).
+/// for the n triangles its header announces, else ASCII (`solid` ... `endsolid`); a file of
+/// neither size nor text (a control byte other than whitespace: a binary file whose count is
+/// wrong, though its header begins with "solid") is neither form.
 /// Throws InputError naming the file (and the line, for ASCII) when it cannot be read, is
 /// neither form, holds no triangle, or has a coordinate that is not a finite number.
 std::vector<Eigen::Vector3d> readStlFile(const std::string& path);
