@@ -1,5 +1,6 @@
 #include "safeplan/scenario/moveit_import.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -181,15 +182,28 @@ void readTextScene(const std::string& path, MoveItProblem& out) {
   std::size_t at = 0;
   // `at` is the index of the next line, so the 1-based number of the line just read.
   auto fail = [&](const std::string& what) { throw InputError(path, static_cast<int>(std::min(at, lines.size())), "", what); };
+  auto words = [&](std::size_t i) {
+    std::istringstream s(i < lines.size() ? lines[i] : "");
+    std::vector<std::string> w;
+    for (std::string x; s >> x;) w.push_back(x);
+    return w;
+  };
+  // The next line as `n` numbers; each word is read whole, so that "nan" and "inf" are numbers
+  // (and refused as not finite), not the end of the line.
   auto numbers = [&](std::size_t n, const char* what) {
     if (at >= lines.size()) fail(std::string("the file ends where ") + what + " was expected");
-    std::istringstream s(lines[at]);
-    std::vector<double> v;
-    for (double x; s >> x;) v.push_back(x);
+    const std::vector<std::string> w = words(at);
     ++at;
-    if (v.size() != n || !s.eof()) fail(std::string("expected ") + what + ": " + std::to_string(n) + " numbers");
-    for (double x : v) {
-      if (!std::isfinite(x)) fail(std::string(what) + " must be finite numbers");
+    const std::string expected = std::string("expected ") + what + ": " + std::to_string(n) + " numbers";
+    if (w.size() != n) fail(expected + ", got " + std::to_string(w.size()) + " words");
+    std::vector<double> v;
+    for (const std::string& x : w) {
+      const char* first = x.data() + (x.size() > 1 && x[0] == '+' ? 1 : 0);  // from_chars takes no '+'
+      double d = 0.0;
+      const auto [end, ec] = std::from_chars(first, x.data() + x.size(), d);
+      if (ec != std::errc() || end != x.data() + x.size()) fail(expected + ", got '" + x + "'");
+      if (!std::isfinite(d)) fail(std::string(what) + " must be finite numbers, got '" + x + "'");
+      v.push_back(d);
     }
     return v;
   };
@@ -207,18 +221,13 @@ void readTextScene(const std::string& path, MoveItProblem& out) {
     ++at;
     if (!ids.insert(id).second) fail("duplicate object id '" + id + "'");
     // The newer format puts the object's pose (a position line, a quaternion line) before the
-    // shape count: a line of three numbers there is a position.
+    // shape count: a line of three words there is a position.
     Eigen::Isometry3d root_T_object = Eigen::Isometry3d::Identity();
-    {
-      std::istringstream s(at < lines.size() ? lines[at] : "");
-      std::vector<double> v;
-      for (double x; s >> x;) v.push_back(x);
-      if (v.size() == 3) {
-        const auto p = numbers(3, "the object's position");
-        const auto q = numbers(4, "the object's orientation (x y z w)");
-        root_T_object = poseOf(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector4d(q[0], q[1], q[2], q[3]),
-                               InputLocation{path, static_cast<int>(at), ""});
-      }
+    if (words(at).size() == 3) {
+      const auto p = numbers(3, "the object's position");
+      const auto q = numbers(4, "the object's orientation (x y z w)");
+      root_T_object = poseOf(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector4d(q[0], q[1], q[2], q[3]),
+                             InputLocation{path, static_cast<int>(at), ""});
     }
     const auto count = numbers(1, "the number of shapes");
     if (count[0] < 1 || count[0] != std::floor(count[0])) fail("the number of shapes must be a whole number >= 1");
