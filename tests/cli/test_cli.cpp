@@ -28,10 +28,13 @@ TEST(Cli, FkPrintsEveryLinkInTheRootFrame) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frame"], "base");
+  // FACTS §6 at neutral: Rethink's right_gripper frame (0.025 past the hand) at (0.635883,
+  // -0.830885, 0.194505) with z axis (0.0782, -0.0782, -0.9939); the complete model's tool frame
+  // is 0.1327 m further along that axis (between the fingertips).
   const auto& g = j["links"]["right_gripper"];
-  EXPECT_NEAR(g["position"][0].get<double>(), 0.635883, 1e-5);
-  EXPECT_NEAR(g["position"][1].get<double>(), -0.830885, 1e-5);
-  EXPECT_NEAR(g["position"][2].get<double>(), 0.194505, 1e-5);
+  EXPECT_NEAR(g["position"][0].get<double>(), 0.635883 + 0.1327 * 0.0782, 1e-4);
+  EXPECT_NEAR(g["position"][1].get<double>(), -0.830885 - 0.1327 * 0.0782, 1e-4);
+  EXPECT_NEAR(g["position"][2].get<double>(), 0.194505 - 0.1327 * 0.9939, 1e-4);
   EXPECT_EQ(g["quaternion"].size(), 4u);
   EXPECT_TRUE(j["links"].contains("left_gripper"));
   EXPECT_TRUE(j["links"].contains("pedestal"));

@@ -59,16 +59,21 @@ TEST(SelfCollision, ExemptionFileNamesOnlyRealLinksAndKeepsTheForearmChecked) {
   EXPECT_TRUE(checked("torso", "right_lower_forearm"));
   EXPECT_TRUE(checked("torso", "right_wrist"));
   EXPECT_TRUE(checked("right_hand", "left_hand"));
-  EXPECT_FALSE(checked("torso", "right_upper_shoulder"));  // FACTS §2b: always overlapping
-  EXPECT_FALSE(checked("torso", "right_lower_shoulder"));
+  EXPECT_FALSE(checked("torso", "right_upper_shoulder"));  // the s0 column stands on the shoulder piece
+  // The real torso pieces leave the s1 housing free (the primitive model's chest box does not).
+  EXPECT_TRUE(checked("torso", "right_lower_shoulder"));
+  EXPECT_TRUE(checked("head", "right_upper_elbow_visual"));
+  EXPECT_TRUE(checked("r_gripper_l_finger", "torso"));
+  EXPECT_TRUE(checked("r_gripper_l_finger", "left_hand"));
 }
 
-TEST(SelfCollision, StandardPosesZeroNeutralUntuckAreFree) {
+// Issue 2's last item, issue 12: the standard poses of FACTS §5, the shipping pose tuck
+// included, are free of self-collision in the complete model (real torso pieces, grippers).
+TEST(SelfCollision, StandardPosesZeroNeutralUntuckAndTuckAreFree) {
   const BothArms b;
   const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
   const auto ws = engine.makeWorkspace();
   for (const Pose& p : kStandardPoses) {
-    if (std::string(p.name) == "tuck") continue;  // see the next test
     const Eigen::VectorXd q = b.configuration(p);
     std::string contacts;
     for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
@@ -78,25 +83,26 @@ TEST(SelfCollision, StandardPosesZeroNeutralUntuckAreFree) {
   }
 }
 
-// Tuck (the shipping pose) folds the arms against the body. The torso boxes of FACTS §2b
-// and the head spheres enclose the real body with centimetres to spare, so the folded arms
-// reach into them (the upper-arm cylinder 2.66 cm into baxter.urdf's own head sphere); what
-// must hold is that the arms touch nothing else (no arm-arm contact, no pedestal), and that
-// the contacts are those shallow body-proxy overlaps.
-TEST(SelfCollision, TuckTouchesOnlyTheEnclosingBodyProxies) {
-  const BothArms b;
-  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+// The primitive model keeps its enclosing boxes and head spheres: there tuck reaches 2.7 cm
+// into a head sphere, which is why the complete model exists.
+TEST(SelfCollision, ThePrimitiveModelsHeadSpheresTouchTheArmsInTuck) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::sourcePath("scenarios/robots/baxter/baxter_primitive.urdf"));
+  const JointGroup arms(model, "base", {"right_gripper", "left_gripper"});
+  const auto exemptions =
+      loadSelfCollisionExemptions(test::sourcePath("scenarios/robots/baxter/baxter_primitive.self_collision.yaml"), model);
+  const DistanceEngine engine(model, arms, {}, exemptions);
   const auto ws = engine.makeWorkspace();
-  const Eigen::VectorXd q = b.configuration(kStandardPoses[3]);
-  const auto contacts = engine.selfCollidingPairs(q.data(), *ws);
-  EXPECT_FALSE(contacts.empty());
-  for (const auto& [x, y] : contacts) {
-    const std::string a = b.model.links()[static_cast<std::size_t>(x)].name;
-    const std::string c = b.model.links()[static_cast<std::size_t>(y)].name;
-    const bool body_proxy = a == "torso" || c == "torso" || a.rfind("collision_head_link", 0) == 0 ||
-                            c.rfind("collision_head_link", 0) == 0;
-    EXPECT_TRUE(body_proxy) << a << " / " << c;
+  Eigen::VectorXd q(static_cast<Eigen::Index>(arms.dof()));
+  for (int i = 0; i < 7; ++i) {
+    q[arms.indexOf(std::string("right_") + kArmJoints[i])] = kStandardPoses[3].right[i];
+    q[arms.indexOf(std::string("left_") + kArmJoints[i])] = kStandardPoses[3].left[i];
   }
+  bool head = false;
+  for (const auto& [x, y] : engine.selfCollidingPairs(q.data(), *ws)) {
+    const std::string a = model.links()[static_cast<std::size_t>(x)].name, c = model.links()[static_cast<std::size_t>(y)].name;
+    head = head || a.rfind("collision_head_link", 0) == 0 || c.rfind("collision_head_link", 0) == 0;
+  }
+  EXPECT_TRUE(head);
 }
 
 TEST(SelfCollision, ForearmFoldedIntoTheTorsoCollides) {

@@ -22,7 +22,9 @@ namespace {
 
 constexpr double kTol = 1e-4;  // FACTS gives 4 decimals
 
-const std::string kUrdf = SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf";
+// FACTS.md describes Rethink's URDF, whose kinematics and primitives baxter_primitive.urdf keeps
+// (baxter.urdf adds the gripper: its tool frame lies further out, see CompleteModel below).
+const std::string kUrdf = SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter_primitive.urdf";
 const std::array<const char*, 7> kRightJoints = {"right_s0", "right_s1", "right_e0", "right_e1",
                                                  "right_w0", "right_w1", "right_w2"};
 const std::array<const char*, 7> kLeftJoints = {"left_s0", "left_s1", "left_e0", "left_e1",
@@ -337,6 +339,57 @@ TEST_F(BaxterFk, GroupKinematicsEqualsComputeLinkPoses) {
   }
   EXPECT_FALSE(right().moves(link("right_arm_mount")));
   EXPECT_FALSE(right().moves(link("torso")));
+}
+
+
+// The complete model (baxter.urdf) is the primitive model's kinematics plus the gripper: every
+// link both have is in the same place at any configuration, the gripper base is 0.025 m and the
+// tool frame (right_gripper, between the fingertips) 0.1577 m past the hand along its z axis, and
+// the fingers sit fully open at +-0.040166 m along the gripper base's y axis (README: "tool frame").
+TEST(CompleteModel, IsThePrimitiveKinematicsWithTheToolFrameBetweenTheFingertips) {
+  const RobotModel primitive = RobotModel::fromUrdfFile(kUrdf);
+  const RobotModel complete = RobotModel::fromUrdfFile(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf");
+  ASSERT_EQ(complete.joints().size(), primitive.joints().size());
+  std::mt19937_64 rng(12);
+  std::vector<Eigen::Isometry3d> p_poses, c_poses;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd qp(static_cast<Eigen::Index>(primitive.joints().size()));
+    Eigen::VectorXd qc(qp.size());
+    for (std::size_t j = 0; j < primitive.joints().size(); ++j) {
+      const Joint& joint = primitive.joints()[j];
+      qp[static_cast<Eigen::Index>(j)] = std::uniform_real_distribution<double>(joint.limits.lower, joint.limits.upper)(rng);
+      const int cj = complete.jointIndex(joint.name);
+      ASSERT_GE(cj, 0) << joint.name;
+      qc[cj] = qp[static_cast<Eigen::Index>(j)];
+    }
+    primitive.computeLinkPoses(qp, p_poses);
+    complete.computeLinkPoses(qc, c_poses);
+    auto pose = [&](const char* name) { return c_poses[static_cast<std::size_t>(complete.linkIndex(name))]; };
+    for (std::size_t li = 0; li < primitive.links().size(); ++li) {
+      const std::string& name = primitive.links()[li].name;
+      const int ci = complete.linkIndex(name);
+      if (name.find("gripper") != std::string::npos || name.rfind("collision_head", 0) == 0) continue;
+      ASSERT_GE(ci, 0) << name;
+      ASSERT_LT(poseError(c_poses[static_cast<std::size_t>(ci)], p_poses[li]), 1e-12) << name;
+    }
+    for (const std::string side : {"right", "left"}) {
+      const Eigen::Isometry3d hand = pose((side + "_hand").c_str());
+      const Eigen::Isometry3d tool = hand * Eigen::Translation3d(0, 0, 0.1577);
+      ASSERT_LT(poseError(pose((side + "_gripper").c_str()), tool), 1e-12) << side;
+      ASSERT_LT(poseError(pose((side + "_gripper_base").c_str()), hand * Eigen::Translation3d(0, 0, 0.025)), 1e-12);
+      const std::string p = side.substr(0, 1);
+      const Eigen::Isometry3d base = pose((side + "_gripper_base").c_str());
+      ASSERT_LT(poseError(pose((p + "_gripper_l_finger").c_str()), base * Eigen::Translation3d(0, 0.040166, 0.02)), 1e-12);
+      ASSERT_LT(poseError(pose((p + "_gripper_r_finger").c_str()), base * Eigen::Translation3d(0, -0.040166, 0.02)), 1e-12);
+    }
+  }
+  // FACTS §6 at zero: the primitive's right_gripper (0.025 past the hand) at (0.8151, -1.0101,
+  // 0.3210), the hand's z axis (0.7071, -0.7071, 0): the complete tool frame lies 0.1327 m
+  // further along it.
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(complete.joints().size()));
+  complete.computeLinkPoses(zero, c_poses);
+  const Eigen::Vector3d tool = c_poses[static_cast<std::size_t>(complete.linkIndex("right_gripper"))].translation();
+  EXPECT_LT((tool - (Eigen::Vector3d(0.815139, -1.010142, 0.320976) + 0.1327 * Eigen::Vector3d(M_SQRT1_2, -M_SQRT1_2, 0))).norm(), 1e-5);
 }
 
 }  // namespace

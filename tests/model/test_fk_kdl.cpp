@@ -31,7 +31,9 @@ namespace {
 
 constexpr double kTol = 1e-9;
 constexpr int kSamples = 1000;
-const std::string kUrdf = SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf";
+// FACTS.md describes Rethink's URDF, whose kinematics and primitives baxter_primitive.urdf keeps
+// (baxter.urdf adds the gripper: its tool frame lies further out, see CompleteModel below).
+const std::string kUrdf = SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter_primitive.urdf";
 
 KDL::Vector toKdl(const urdf::Vector3& v) { return KDL::Vector(v.x, v.y, v.z); }
 

@@ -2,6 +2,7 @@
 // Eq. 12 against dense sampling, and free segments checked densely with exact FCL.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <tuple>
 
@@ -324,16 +325,23 @@ TEST(SelfCollisionGuard, FoldingIntoTheTorsoIsRejected) {
   EXPECT_FALSE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
   qb << 0.1, 0.0, 0.9, 1.9, 0.0, -0.2, 0.0;
   EXPECT_TRUE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
-  // Both ends free, a self-contact in between (found by the random search below).
-  qa << 0.220226, -0.279424, -0.311163, 2.57328, 2.57126, -1.18698, -0.668943;
-  qb << 0.362765, -0.530038, 0.500998, 2.38588, 2.45411, -0.889845, -0.819406;
+  // Both ends free, a self-contact in between: the first such short segment of a seeded search
+  // (a dense check finds the contact), so that the case survives changes to the model.
   const auto dws = engine.makeWorkspace();
-  ASSERT_FALSE(engine.selfCollision(qa.data(), *dws));
-  ASSERT_FALSE(engine.selfCollision(qb.data(), *dws));
+  std::mt19937_64 rng(31);
   bool contact = false;
-  for (int i = 1; i < 200; ++i) {
-    const Eigen::VectorXd q = qa + (i / 200.0) * (qb - qa);
-    contact = contact || engine.selfCollision(q.data(), *dws);
+  for (int trial = 0; trial < 20000 && !contact; ++trial) {
+    qa = test::randomConfiguration(b.group, rng);
+    qb = qa;
+    for (Eigen::Index j = 0; j < qb.size(); ++j) {
+      qb[j] = std::clamp(qa[j] + std::uniform_real_distribution<double>(-0.3, 0.3)(rng), b.group.lowerLimits()[j],
+                         b.group.upperLimits()[j]);
+    }
+    if (engine.selfCollision(qa.data(), *dws) || engine.selfCollision(qb.data(), *dws)) continue;
+    for (int i = 1; i < 200 && !contact; ++i) {
+      const Eigen::VectorXd q = qa + (i / 200.0) * (qb - qa);
+      contact = engine.selfCollision(q.data(), *dws);
+    }
   }
   ASSERT_TRUE(contact);
   EXPECT_FALSE(clearance.selfCollisionFree(qa.data(), qb.data(), *ws));
