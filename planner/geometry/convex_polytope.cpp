@@ -134,6 +134,8 @@ std::shared_ptr<const ConvexPolytope> ConvexPolytope::hullOf(const std::vector<E
       n = -n;
     }
     kept.push_back(tri);
+    p.triangle_normals_.push_back(n);
+    p.triangle_offsets_.push_back(n.dot(a));
     bool known = false;
     for (std::size_t k = 0; k < p.normals_.size() && !known; ++k) known = (p.normals_[k] - n).norm() < 1e-12;
     if (known) continue;
@@ -155,8 +157,16 @@ double ConvexPolytope::planeDistance(const Eigen::Vector3d& p) const {
 double ConvexPolytope::signedDistance(const Eigen::Vector3d& p) const {
   const double plane = planeDistance(p);
   if (plane <= 0.0) return plane;  // inside: minus the distance to the nearest face plane
+  // The nearest point q of the surface lies on a face that p is in front of: p - q is in the
+  // normal cone at q, a non-negative combination of the normals of the faces through q, so
+  // (p - q).(p - q) > 0 makes n.(p - q) > 0 for one of them. Only those triangles are searched
+  // (a few of them from any outside point); the margin keeps a face that rounding would put
+  // a hair behind p.
+  constexpr double kFrontMargin = 1e-9;  // [m]
   double best = kInf;
-  for (const auto& t : triangles_) {
+  for (std::size_t i = 0; i < triangles_.size(); ++i) {
+    if (triangle_normals_[i].dot(p) - triangle_offsets_[i] < -kFrontMargin) continue;
+    const auto& t = triangles_[i];
     best = std::min(best, squaredDistanceToTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]));
   }
   // The planes were moved out to the farthest vertex; the triangles were not: never report

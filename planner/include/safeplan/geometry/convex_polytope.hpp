@@ -52,6 +52,8 @@ class ConvexPolytope {
   ConvexPolytope() = default;
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<int, 3>> triangles_;
+  std::vector<Eigen::Vector3d> triangle_normals_;  // per triangle: its outward unit normal n
+  std::vector<double> triangle_offsets_;           // and n . (its first corner)
   std::vector<Eigen::Vector3d> normals_;
   std::vector<double> offsets_;
   double bounding_radius_ = 0.0;
