@@ -607,6 +607,24 @@ double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, cons
   return best;
 }
 
+// A lower bound of convexSlotDistance(): per sphere the polytope's plane distance (exact in
+// front of a face, smaller near edges and corners) minus its radius, one dot product per face
+// and no triangle search. For the fixed partners of a self pair, whose bound needs only to be
+// a lower one (a bound <= 0 goes on to FCL's exact decision).
+double convexSlotLowerBound(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                            const DistanceWorkspace::Data& d) {
+  const ConvexPolytope& polytope = *k.polytope;
+  double best = kInf;
+  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
+    const double r = im.group_radius[g];
+    for (std::size_t i = im.group_begin[g]; i < im.group_begin[g + 1]; ++i) {
+      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
+      best = std::min(best, polytope.planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - r);
+    }
+  }
+  return best;
+}
+
 // The same for an obstacle of any shape.
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
@@ -788,8 +806,18 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
       d.placed_version[s] = fk.version();
     }
     double bound = kInf;
+    const Eigen::Vector3d centre = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
     for (std::size_t k = im.static_begin[pair]; k < im.static_begin[pair + 1]; ++k) {
-      bound = std::min(bound, slotDistance(im, s, im.static_kernels[k], d));
+      const ObstacleKernel& kernel = im.static_kernels[k];
+      if (kernel.type != ShapeType::Convex) {
+        bound = std::min(bound, slotDistance(im, s, kernel, d));
+        continue;
+      }
+      // A convex piece (the torso's, the pedestal's): the sphere enclosing all of the slot's
+      // spheres first, one plane pass for the slot; only when it reaches the piece, each sphere.
+      const LocalPoint<double> c = toObstacleFrame<double>(kernel, centre.x(), centre.y(), centre.z());
+      const double whole = kernel.polytope->planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - im.slot_bound_radius[s];
+      bound = std::min(bound, whole > 0.0 ? whole : convexSlotLowerBound(im, s, kernel, d));
     }
     if (bound > 0.0) return bound;
   }
