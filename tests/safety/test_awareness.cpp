@@ -74,6 +74,49 @@ TEST(SegmentAwareness, WorstAlongTheSegmentAtTheResolution) {
   }
 }
 
+// Both arms (tips right_gripper, left_gripper): the deviation is the worst over the tips.
+// The viewer looks straight at the right gripper (the group's first tip), so an awareness
+// of the first tip alone would be 0; the left gripper, off to the side, sets it.
+TEST(SegmentAwareness, WithBothArmsTheWorstOfTheTwoGrippersCounts) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup group(model, "base", {"right_gripper", "left_gripper"});
+  ASSERT_EQ(group.dof(), 14u);
+  const int right = group.tipLinkIndices()[0], left = group.tipLinkIndices()[1];
+  Eigen::VectorXd qa(14), qb(14);
+  qa << 0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0, -0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0;
+  qb = qa;
+  qb.tail(7) << 0.4, -0.3, -0.2, 1.1, -0.3, 0.9, -0.3;  // only the left arm moves
+  GroupKinematics fk(model, group);
+  fk.setConfiguration(qa.data());
+  const Eigen::Vector3d right_a = fk.rootTLink(right).translation(), left_a = fk.rootTLink(left).translation();
+  const Eigen::Vector3d head = right_a + Eigen::Vector3d(0.8, 0.0, 0.4);
+  const Viewer v{"carol", head, right_a - head};  // watches the right gripper
+  ASSERT_LT((left_a - head).norm(), 2.0);  // the left one is within the threshold too
+  const SegmentAwareness awareness(model, group, {v}, {2.0, 0.02});
+
+  EXPECT_NEAR(gazeDeviation(v, right_a, 2.0), 0.0, 1e-9);
+  const double left_deviation = gazeDeviation(v, left_a, 2.0);
+  ASSERT_GT(left_deviation, 0.5);
+  EXPECT_DOUBLE_EQ(awareness.state(qa.data(), fk), left_deviation);
+
+  // Along a segment on which only the left arm moves, the states are spaced by the left
+  // gripper's travel, and the worst is the left gripper's worst.
+  fk.setConfiguration(qb.data());
+  const double left_travel = (fk.rootTLink(left).translation() - left_a).norm();
+  ASSERT_GT(left_travel, 0.1);
+  EXPECT_GE(static_cast<double>(awareness.intervals(qa.data(), qb.data())), left_travel / 0.02);
+  double dense = 0.0, nearest = 1e9;
+  for (int i = 0; i <= 1000; ++i) {
+    const Eigen::VectorXd q = qa + (i / 1000.0) * (qb - qa);
+    fk.setConfiguration(q.data());
+    dense = std::max(dense, gazeDeviation(v, fk.rootTLink(left).translation(), 2.0));
+    nearest = std::min(nearest, (fk.rootTLink(left).translation() - head).norm());
+    EXPECT_NEAR(gazeDeviation(v, fk.rootTLink(right).translation(), 2.0), 0.0, 1e-9);
+  }
+  EXPECT_NEAR(awareness.segment(qa.data(), qb.data(), fk), dense, 0.01 / nearest + 1e-3);  // as above
+  EXPECT_GT(awareness.segment(qa.data(), qb.data(), fk), 0.5);
+}
+
 TEST(SegmentAwareness, NoViewerMeansNoDeviationAndBadOptionsAreRejected) {
   const RightArm b;
   const SegmentAwareness awareness(b.model, b.group, {});
