@@ -24,20 +24,26 @@ std::vector<ProfilePoint> costProfile(const SafetyModel& model, const std::vecto
   }
   std::vector<ProfilePoint> out;
   if (path.empty()) return out;
-  const int tip = group.tipLinkIndices().front();
-  // Eq. 10 for the tip's origin: a bound on how far it moves along a straight segment.
+  // Eq. 10 for every tip's origin: bounds on how far each moves along a straight segment.
+  // With several tips (both arms) the samples are spaced by the tip that moves farthest, so
+  // that no tip moves more than `resolution` between them.
+  const std::vector<int>& tips = group.tipLinkIndices();
   std::vector<double> tip_motion;
-  appendMotionCoefficients(model.model(), group, tip, {LocalSphere{}}, tip_motion);
+  for (const int tip : tips) appendMotionCoefficients(model.model(), group, tip, {LocalSphere{}}, tip_motion);
   GroupKinematics fk(model.model(), group, model.engine().referenceConfiguration());
   const auto ws = model.evaluator().makeWorkspace();
 
-  Eigen::Vector3d previous_tip = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> previous(tips.size(), Eigen::Vector3d::Zero());
   double s = 0.0;
   auto add = [&](const double* q) {
     fk.setConfiguration(q);
-    const Eigen::Vector3d p = fk.rootTLink(tip).translation();
-    if (!out.empty()) s += (p - previous_tip).norm();
-    previous_tip = p;
+    double step = 0.0;  // the travel of the farthest-moving tip since the last sample
+    for (std::size_t t = 0; t < tips.size(); ++t) {
+      const Eigen::Vector3d p = fk.rootTLink(tips[t]).translation();
+      step = std::max(step, (p - previous[t]).norm());
+      previous[t] = p;
+    }
+    if (!out.empty()) s += step;
     const Cost c = model.evaluator().stateCost(q, *ws);  // Eq. 3
     out.push_back({s, c.clearance.layer1, c.awareness.layer1});
   };
@@ -46,7 +52,8 @@ std::vector<ProfilePoint> costProfile(const SafetyModel& model, const std::vecto
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const double* qa = path[i].data();
     const double* qb = path[i + 1].data();
-    const double bound = motionBound(tip_motion.data(), qa, qb, dof);
+    double bound = 0.0;
+    for (std::size_t t = 0; t < tips.size(); ++t) bound = std::max(bound, motionBound(tip_motion.data() + t * dof, qa, qb, dof));
     const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(bound / resolution)));
     for (std::size_t k = 1; k < n; ++k) {
       interpolate(qa, qb, static_cast<double>(k) / static_cast<double>(n), dof, q.data());  // Eq. 5

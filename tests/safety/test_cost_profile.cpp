@@ -70,6 +70,48 @@ TEST(CostProfile, SamplesEveryWaypointAndAtMostTheResolutionApart) {
   EXPECT_GT(profile.front().awareness, 0.0);  // alice, within 2 m, does not look at the gripper
 }
 
+// Both arms (two tips): the samples are spaced by whichever gripper moves, and s is the
+// travel of the one that moves. A profile of the first tip alone would have no sample
+// between the waypoints here and s = 0 throughout: the right arm holds still.
+TEST(CostProfile, WithBothArmsTheMovingGripperSetsTheSpacingAndTheTravel) {
+  const RobotModel robot = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup group(robot, "base", {"right_gripper", "left_gripper"});
+  const auto exemptions = loadSelfCollisionExemptions(test::baxterExemptions(), robot);
+  ASSERT_EQ(group.dof(), 14u);
+  const auto both = [&](const Eigen::VectorXd& right, const Eigen::VectorXd& left) {
+    Eigen::VectorXd q(14);
+    q << right, left;  // group order: the first tip's joints first
+    return q;
+  };
+  const Eigen::VectorXd right = q7(0.3, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0);
+  const std::vector<Eigen::VectorXd> path = {both(right, q7(-0.3, -0.55, 0, 0.75, 0, 1.26, 0)),
+                                             both(right, q7(0.2, -0.3, -0.2, 1.1, -0.3, 0.9, -0.3))};
+  GroupKinematics fk(robot, group);
+  const int left_tip = group.tipLinkIndices()[1];
+  fk.setConfiguration(path[0].data());
+  // A viewer who looks straight at the (still) right gripper: the worst over the tips is the
+  // left gripper's deviation.
+  const Eigen::Vector3d right_tip = fk.rootTLink(group.tipLinkIndices()[0]).translation();
+  const Eigen::Vector3d head = right_tip + Eigen::Vector3d(0.8, 0.0, 0.4);
+  const SafetyModel model(robot, group, {}, exemptions, {{"carol", head, right_tip - head}});
+  const double resolution = 0.02;
+  const auto profile = costProfile(model, path, resolution);
+  const Eigen::Vector3d a = fk.rootTLink(left_tip).translation();
+  fk.setConfiguration(path[1].data());
+  const double straight = (fk.rootTLink(left_tip).translation() - a).norm();
+  ASSERT_GT(straight, 0.1);
+  ASSERT_GE(profile.size(), static_cast<std::size_t>(straight / resolution) + 2);
+  for (std::size_t i = 1; i < profile.size(); ++i) {
+    const double step = profile[i].s - profile[i - 1].s;
+    EXPECT_GE(step, 0.0) << "sample " << i;
+    EXPECT_LE(step, resolution + 1e-12) << "sample " << i;
+  }
+  EXPECT_GE(profile.back().s, straight - 1e-12);
+  // The awareness along the profile is the moving left gripper's.
+  EXPECT_GT(profile.front().awareness, 0.1);
+  EXPECT_NE(profile.front().awareness, profile.back().awareness);
+}
+
 TEST(CostProfile, OneWaypointIsOnePointAndBadInputIsRefused) {
   const ProfileScene sc;
   const auto one = costProfile(sc.model, {q7(0, -0.55, 0, 0.75, 0, 1.26, 0)}, 0.02);
