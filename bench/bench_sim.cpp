@@ -62,7 +62,7 @@ void BM_Render(benchmark::State& state, bool write_png) {
   PhysicsWorld world(scenario());
   Renderer renderer(640, 480);
   SceneView view = viewOf(world);
-  view.path = plannedPath(scenario(), straightPlan().path);
+  view.paths = plannedPaths(scenario(), straightPlan().path);
   const std::string png = "/tmp/safeplan-bench-frame.png";
   for (auto _ : state) {
     const Image& img = renderer.render(view);

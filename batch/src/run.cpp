@@ -266,7 +266,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
       const std::string folder = replay ? std::string("frames") : framesFolder(batch, key);
       sim::FrameRecorder recorder((std::filesystem::path(replay ? replay->dir : results_dir) / folder).string(),
                                   sim::FrameOptions{spec.fps, spec.width, spec.height, false},
-                                  sim::plannedPath(*scenario, outcome->path));
+                                  sim::plannedPaths(*scenario, outcome->path));
       recording = recorder.record(simulation);
       r["frames"] = folder;
     } else {

@@ -53,9 +53,9 @@ std::string frameName(std::size_t k) {
 
 }  // namespace
 
-SceneView frameView(const Simulation& sim, std::vector<Eigen::Vector3d> path, bool colour_by_clearance) {
+SceneView frameView(const Simulation& sim, EndEffectorPaths paths, bool colour_by_clearance) {
   SceneView view = viewOf(sim.world());
-  view.path = std::move(path);
+  view.paths = std::move(paths);
   if (colour_by_clearance && !sim.steps().empty()) view.weighted_clearance = sim.steps().back().measurement.weighted.distance;
   return view;
 }
@@ -77,8 +77,8 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& f
   return {w, h};
 }
 
-FrameRecorder::FrameRecorder(std::string folder, FrameOptions options, std::vector<Eigen::Vector3d> path)
-    : folder_(std::move(folder)), options_(options), path_(std::move(path)), renderer_(options.width, options.height) {
+FrameRecorder::FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths)
+    : folder_(std::move(folder)), options_(options), paths_(std::move(paths)), renderer_(options.width, options.height) {
   if (!(options_.fps > 0.0)) throw SettingError("fps", "expected a positive frame rate [1/s]");  // before any folder is made
   std::error_code ec;
   fs::create_directories(folder_, ec);
@@ -90,7 +90,7 @@ void FrameRecorder::capture(const Simulation& sim) {
   const double slack = 0.5 / sim.options().control_rate;
   while (static_cast<double>(frames_) / options_.fps <= sim.time() + slack) {
     writePng((fs::path(folder_) / frameName(frames_)).string(),
-             renderer_.render(frameView(sim, path_, options_.colour_by_clearance)), "--frames");
+             renderer_.render(frameView(sim, paths_, options_.colour_by_clearance)), "--frames");
     ++frames_;
   }
 }

@@ -176,13 +176,20 @@ bool render(void* context, const SafeplanGlFrame* f, std::uint8_t* rgba, char* e
     c->drawShape(s, *f);
     glPopMatrix();
   }
-  if (f->path_points >= 2) {
+  if (f->path_strips > 0) {
     glDisable(GL_LIGHTING);
     glLineWidth(3.0f);
     setColour(f->path_colour);
-    glBegin(GL_LINE_STRIP);
-    for (std::size_t i = 0; i < f->path_points; ++i) glVertex3d(f->path_xyz[3 * i], f->path_xyz[3 * i + 1], f->path_xyz[3 * i + 2]);
-    glEnd();
+    std::size_t first = 0;  // of the strip, in points
+    for (std::size_t k = 0; k < f->path_strips; ++k) {
+      const std::size_t n = f->path_strip_points[k];
+      if (n >= 2 && first + n <= f->path_points) {
+        glBegin(GL_LINE_STRIP);
+        for (std::size_t i = first; i < first + n; ++i) glVertex3d(f->path_xyz[3 * i], f->path_xyz[3 * i + 1], f->path_xyz[3 * i + 2]);
+        glEnd();
+      }
+      first += n;
+    }
     glEnable(GL_LIGHTING);
   }
   glFinish();

@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 
-inline constexpr std::uint32_t kRenderModuleVersion = 2;  // 2: convex shapes' triangles (issue 12)
+inline constexpr std::uint32_t kRenderModuleVersion = 3;  // 2: convex shapes' triangles; 3: one path per tip (issue 12)
 /// The one symbol the module exports: `const SafeplanRenderModule* safeplan_render_module()`.
 inline constexpr const char* kRenderModuleEntry = "safeplan_render_module";
 
@@ -51,8 +51,12 @@ struct SafeplanGlFrame {
   /// normal per triangle, from its corners.
   const double* triangle_xyz;
   std::size_t triangle_count;
-  const double* path_xyz;  ///< x, y, z of each point of the end-effector path (a line strip)
-  std::size_t path_points;
+  /// The planned end-effector paths, one line strip per tip of the group (both arms: two):
+  /// x, y, z of every point, strip after strip; strip i has path_strip_points[i] points.
+  const double* path_xyz;
+  std::size_t path_points;  ///< all strips' points
+  const std::size_t* path_strip_points;
+  std::size_t path_strips;
   float path_colour[3];
   float background[3];
   float floor_light[3], floor_dark[3];

@@ -106,16 +106,18 @@ SceneView viewOf(const PhysicsWorld& world) {
   return v;
 }
 
-std::vector<Eigen::Vector3d> plannedPath(const Scenario& sc, const std::vector<Eigen::VectorXd>& path, int samples) {
+EndEffectorPaths plannedPaths(const Scenario& sc, const std::vector<Eigen::VectorXd>& path, int samples) {
   GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
-  const int tip = sc.scene.group->tipLinkIndices().front();
-  std::vector<Eigen::Vector3d> out;
+  const std::vector<int>& tips = sc.scene.group->tipLinkIndices();
+  EndEffectorPaths out;
+  if (path.empty()) return out;
+  out.resize(tips.size());
   for (std::size_t i = 0; i < path.size(); ++i) {
     const int n = i + 1 < path.size() ? samples : 1;
     for (int k = 0; k < n; ++k) {
       const Eigen::VectorXd q = i + 1 < path.size() ? Eigen::VectorXd(path[i] + (path[i + 1] - path[i]) * (double(k) / n)) : path[i];
       fk.setConfiguration(q);
-      out.push_back(fk.rootTLink(tip).translation());
+      for (std::size_t t = 0; t < tips.size(); ++t) out[t].push_back(fk.rootTLink(tips[t]).translation());
     }
   }
   return out;
@@ -127,6 +129,7 @@ struct Renderer::Impl {
   std::vector<SafeplanGlShape> shapes;  // kept from frame to frame: no allocation per frame
   std::vector<double> triangles;        // the convex shapes' (SafeplanGlFrame::triangle_xyz)
   std::vector<double> path;
+  std::vector<std::size_t> strip_points;  // points of each path strip
 };
 
 Renderer::Renderer(int width, int height, std::array<std::uint8_t, 4> marker)
@@ -171,7 +174,11 @@ const Image& Renderer::render(const SceneView& view) {
   }
   for (const DrawnObstacle& d : view.obstacles) im.shapes.push_back(glShape(d.obstacle.root_T_obstacle, d.obstacle.shape, d.colour, im.triangles));
   im.path.clear();
-  for (const Eigen::Vector3d& p : view.path) im.path.insert(im.path.end(), {p.x(), p.y(), p.z()});
+  im.strip_points.clear();
+  for (const std::vector<Eigen::Vector3d>& strip : view.paths) {
+    for (const Eigen::Vector3d& p : strip) im.path.insert(im.path.end(), {p.x(), p.y(), p.z()});
+    im.strip_points.push_back(strip.size());
+  }
 
   SafeplanGlFrame f{};
   f.shapes = im.shapes.data();
@@ -179,7 +186,9 @@ const Image& Renderer::render(const SceneView& view) {
   f.triangle_xyz = im.triangles.data();
   f.triangle_count = im.triangles.size() / 9;
   f.path_xyz = im.path.data();
-  f.path_points = view.path.size();
+  f.path_points = im.path.size() / 3;
+  f.path_strip_points = im.strip_points.data();
+  f.path_strips = im.strip_points.size();
   copy3(f.path_colour, palette::kPath);
   copy3(f.background, palette::kBackground);
   copy3(f.floor_light, palette::kFloorLight);

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/model/kinematics.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/physics_world.hpp"
 #include "safeplan/sim/renderer.hpp"
@@ -88,6 +89,73 @@ TEST(Render, BalloonsFrameIsDrawnAndObjectsLandOnTheirColours) {
     const int x = static_cast<int>(where.x()), y = static_cast<int>(where.y());
     ASSERT_TRUE(x >= 0 && x < 640 && y >= 0 && y < 480) << expected << " projects off the image";
     EXPECT_EQ(nearestColour(img, x, y), expected) << "at pixel (" << x << ", " << y << ")";
+  }
+}
+
+// Both arms (scenarios/both_arms.yaml, tips right_gripper and left_gripper): a planned path
+// is drawn as one line per gripper, and both arms are drawn where the simulation has them.
+TEST(Render, BothArmsAreDrawnMovingWithAPathLinePerGripper) {
+  const Scenario sc = loadScenario(test::sourcePath("scenarios/both_arms.yaml"));
+  ASSERT_EQ(sc.scene.group->dof(), 14u);
+  const std::vector<Eigen::VectorXd> plan = {sc.start, sc.goal.joints};
+  const EndEffectorPaths paths = plannedPaths(sc, plan, 20);
+  ASSERT_EQ(paths.size(), 2u);
+  GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const int tip = sc.scene.group->tipLinkIndices()[t];
+    ASSERT_EQ(paths[t].size(), 21u);
+    fk.setConfiguration(sc.start);
+    EXPECT_LT((paths[t].front() - fk.rootTLink(tip).translation()).norm(), 1e-12) << "tip " << t;
+    fk.setConfiguration(sc.goal.joints);
+    EXPECT_LT((paths[t].back() - fk.rootTLink(tip).translation()).norm(), 1e-12) << "tip " << t;
+    EXPECT_GT((paths[t].back() - paths[t].front()).norm(), 0.3) << "tip " << t;  // both grippers travel
+  }
+  EXPECT_TRUE(plannedPaths(sc, {}).empty());
+
+  // The paths alone (no robot, no obstacles): each line's middle lands on the path colour.
+  Renderer renderer(320, 240);
+  PhysicsWorld world(sc);
+  SceneView lines = viewOf(world);
+  lines.robot = nullptr;
+  lines.obstacles.clear();
+  lines.paths = paths;
+  const Image& img = renderer.render(lines);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const auto at = renderer.project(lines.camera, paths[t][10]);
+    ASSERT_TRUE(at.has_value());
+    bool found = false;  // within a pixel of the projection (the line is 3 pixels wide)
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = static_cast<int>(at->x()) + dx, y = static_cast<int>(at->y()) + dy;
+        if (x >= 0 && x < img.width && y >= 0 && y < img.height) found = found || nearestColour(img, x, y) == "path";
+      }
+    }
+    EXPECT_TRUE(found) << "no path line at tip " << t << "'s path";
+  }
+
+  // The robot at the start and at the goal: each hand is drawn where it is, in the robot's
+  // colour, and the picture changes at both hands.
+  SceneView robot = viewOf(world);
+  robot.obstacles.clear();
+  std::array<Image, 2> frames;
+  std::array<std::array<Eigen::Vector2d, 2>, 2> hands;  // [frame][arm]
+  for (int k = 0; k < 2; ++k) {
+    world.resetRobot(k == 0 ? sc.start : sc.goal.joints);
+    robot.link_poses = world.linkPoses();
+    frames[static_cast<std::size_t>(k)] = renderer.render(robot);
+    for (int arm = 0; arm < 2; ++arm) {
+      const int hand = sc.scene.robot->linkIndex(arm == 0 ? "right_hand" : "left_hand");
+      const auto at = renderer.project(robot.camera, world.linkPoses()[static_cast<std::size_t>(hand)].translation());
+      ASSERT_TRUE(at.has_value());
+      hands[static_cast<std::size_t>(k)][static_cast<std::size_t>(arm)] = *at;
+      EXPECT_EQ(nearestColour(frames[static_cast<std::size_t>(k)], static_cast<int>(at->x()), static_cast<int>(at->y())), "robot")
+          << (arm == 0 ? "right" : "left") << " hand, frame " << k;
+    }
+  }
+  for (int arm = 0; arm < 2; ++arm) {
+    const Eigen::Vector2d& p = hands[0][static_cast<std::size_t>(arm)];
+    EXPECT_NE(nearestColour(frames[1], static_cast<int>(p.x()), static_cast<int>(p.y())), "robot")
+        << (arm == 0 ? "right" : "left") << " hand's start position still covered at the goal";
   }
 }
 

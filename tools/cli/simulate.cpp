@@ -58,7 +58,7 @@ Runner addSimulate(CLI::App& app) {
       simulation.run();
     } else {
       sim::FrameRecorder recorder(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
-                                  sim::plannedPath(scenario, plan.path));
+                                  sim::plannedPaths(scenario, plan.path));
       frames = recorder.record(simulation);
     }
     const json report = sim::simReportJson(simulation, a->scenario, a->plan, frames);

@@ -31,15 +31,16 @@ struct FrameRecording {
   std::optional<std::string> video;  ///< folder/video.mp4, when ffmpeg made one
 };
 
-/// The scene of `sim` as it is now, with the planned end-effector `path` drawn and, when
-/// `colour_by_clearance`, the robot coloured by the latest weighted clearance: what a frame shows.
-SceneView frameView(const Simulation& sim, std::vector<Eigen::Vector3d> path, bool colour_by_clearance);
+/// The scene of `sim` as it is now, with the planned end-effector `paths` drawn (one per tip,
+/// plannedPaths()) and, when `colour_by_clearance`, the robot coloured by the latest weighted
+/// clearance: what a frame shows.
+SceneView frameView(const Simulation& sim, EndEffectorPaths paths, bool colour_by_clearance);
 
 class FrameRecorder {
  public:
-  /// Creates `folder` if needed (InputError naming it when it cannot). `path` is the planned
-  /// end-effector path drawn as a line (root frame).
-  FrameRecorder(std::string folder, FrameOptions options, std::vector<Eigen::Vector3d> path);
+  /// Creates `folder` if needed (InputError naming it when it cannot). `paths` are the
+  /// planned end-effector paths drawn as lines (root frame, one per tip: plannedPaths()).
+  FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths);
 
   /// Writes every frame due by the simulation's current time (frame k at k / fps), from the
   /// world as it is now. Call after each control step (and once before the first).
@@ -56,7 +57,7 @@ class FrameRecorder {
  private:
   std::string folder_;
   FrameOptions options_;
-  std::vector<Eigen::Vector3d> path_;
+  EndEffectorPaths paths_;
   Renderer renderer_;
   std::size_t frames_ = 0;
 };

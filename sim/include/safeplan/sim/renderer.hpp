@@ -1,8 +1,9 @@
 #pragma once
 // Off-screen rendering of the simulated scene (issue 5) with OSMesa (software OpenGL, no
 // display, no X server): the floor, the robot's collision primitives, rods and balloons, the
-// people part by part, the planned end-effector path as a line; the robot optionally coloured
-// by its current weighted clearance. Camera and every position in the robot's root frame.
+// people part by part, the planned end-effector path of every tip of the group as a line
+// (both arms: one per gripper); the robot optionally coloured by its current weighted
+// clearance. Camera and every position in the robot's root frame.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -61,13 +62,17 @@ struct DrawnObstacle {
   Colour colour = palette::kObject;
 };
 
+/// Planned end-effector paths (root frame), one polyline per tip of the group, in the
+/// group's tip order (JointGroup::tipLinks()).
+using EndEffectorPaths = std::vector<std::vector<Eigen::Vector3d>>;
+
 /// What to draw.
 struct SceneView {
   const RobotModel* robot = nullptr;
   std::vector<Eigen::Isometry3d> link_poses;  ///< every URDF link, root frame
   std::vector<DrawnObstacle> obstacles;       ///< objects, balloons, rods, people's parts
   double floor_z = -0.92;
-  std::vector<Eigen::Vector3d> path;          ///< planned end-effector path, root frame
+  EndEffectorPaths paths;                     ///< planned end-effector paths, each a line
   std::optional<double> weighted_clearance;   ///< set: the robot is coloured by it
   Camera camera;
 };
@@ -75,9 +80,11 @@ struct SceneView {
 /// The scene of a simulation as it is now (no path, robot in its own colour).
 SceneView viewOf(const PhysicsWorld& world);
 
-/// The first tip's path (root frame) along the straight joint-space segments of `path`,
-/// `samples` points per segment: the line drawn for the planned end-effector path.
-std::vector<Eigen::Vector3d> plannedPath(const Scenario& scenario, const std::vector<Eigen::VectorXd>& path, int samples = 20);
+/// Every tip's path (root frame) along the straight joint-space segments of `path`,
+/// `samples` points per segment, one polyline per tip in the group's tip order: the lines
+/// drawn for the planned end-effector paths (both arms: both grippers'). An empty `path`
+/// gives no polyline.
+EndEffectorPaths plannedPaths(const Scenario& scenario, const std::vector<Eigen::VectorXd>& path, int samples = 20);
 
 class Renderer {
  public:
