@@ -84,12 +84,16 @@ void Measurement::measure(const PhysicsWorld& world, StepMeasurement& out) const
   }
   // Awareness: each person's current gaze against every tip of the group.
   const auto& people = world.humans();
+  const std::vector<int>& tips = scenario_.scene.group->tipLinkIndices();
   out.awareness.assign(people.size(), 0.0);
+  out.tip_awareness.assign(tips.size(), 0.0);
   for (std::size_t h = 0; h < people.size(); ++h) {
     const Viewer viewer = humans::viewerOf(people[h]);
-    for (const int tip : scenario_.scene.group->tipLinkIndices()) {
-      const Eigen::Vector3d ee = world.linkPoses()[static_cast<std::size_t>(tip)].translation();
-      out.awareness[h] = std::max(out.awareness[h], gazeDeviation(viewer, ee, scenario_.awareness.threshold));
+    for (std::size_t t = 0; t < tips.size(); ++t) {
+      const Eigen::Vector3d ee = world.linkPoses()[static_cast<std::size_t>(tips[t])].translation();
+      const double deviation = gazeDeviation(viewer, ee, scenario_.awareness.threshold);
+      out.awareness[h] = std::max(out.awareness[h], deviation);
+      out.tip_awareness[t] = std::max(out.tip_awareness[t], deviation);
     }
   }
 }

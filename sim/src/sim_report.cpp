@@ -40,6 +40,9 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
   json awareness = json::object();
   const auto& people = sim.world().humans();
   for (std::size_t h = 0; h < people.size(); ++h) awareness[people[h].name()] = s.max_awareness_per_human[h];
+  json awareness_per_tip = json::object();
+  const auto& tips = sim.world().scenario().scene.group->tipLinks();
+  for (std::size_t t = 0; t < tips.size(); ++t) awareness_per_tip[tips[t]] = s.max_awareness_per_tip[t];
   json contacts = json::array();
   for (const ContactSummary& c : s.contacts) {
     contacts.push_back({{"link", c.link},
@@ -57,6 +60,7 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
           {"min_weighted_clearance", weighted},
           {"max_awareness_deviation", s.max_awareness},
           {"max_awareness_deviation_per_human", awareness},
+          {"max_awareness_deviation_per_tip", awareness_per_tip},
           {"time_near_humans", s.time_near_humans},
           {"proximity_threshold", sim.options().proximity_threshold},
           {"contact_count", s.contacts.size()},
@@ -99,7 +103,10 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
                    {"goal_tolerance", o.goal_tolerance},
                    {"distance_model", distanceModelName(o.distance_model)},
                    {"distance_source", "safeplan distance engine at the simulated poses"},
-                   {"awareness_threshold", sc.awareness.threshold}};
+                   {"awareness_threshold", sc.awareness.threshold},
+                   // The end effectors: awareness is measured at each and reported as the
+                   // worst over them, per person, and per tip.
+                   {"tips", sc.scene.group->tipLinks()}};
   if (frames) settings["frames"] = framesJson(*frames);
   json t = json::array(), q = json::array(), qd = json::array(), err = json::array(), weighted = json::array();
   json per_category = json::object();
@@ -107,6 +114,9 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
   json awareness = json::object();
   const auto& people = sim.world().humans();
   for (const auto& p : people) awareness[p.name()] = json::array();
+  const auto& tips = sc.scene.group->tipLinks();
+  json awareness_per_tip = json::object();
+  for (const auto& tip : tips) awareness_per_tip[tip] = json::array();
   json contacts = json::array();
   for (const StepRecord& r : sim.steps()) {
     t.push_back(r.time);
@@ -116,6 +126,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
     for (std::size_t c = 0; c < 4; ++c) per_category[kCategories[c]].push_back(finiteOrNull(r.measurement.category_min[c].distance));
     weighted.push_back(finiteOrNull(r.measurement.weighted.distance));
     for (std::size_t h = 0; h < people.size(); ++h) awareness[people[h].name()].push_back(r.measurement.awareness[h]);
+    for (std::size_t t = 0; t < tips.size(); ++t) awareness_per_tip[tips[t]].push_back(r.measurement.tip_awareness[t]);
     for (const ContactRecord& c : r.contacts) {
       contacts.push_back({{"t", c.time}, {"link", c.link}, {"part", c.other}, {"impulse", c.impulse}});
     }
@@ -135,6 +146,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
             {"min_distance", per_category},
             {"weighted_clearance", weighted},
             {"awareness", awareness},
+            {"awareness_per_tip", awareness_per_tip},
             {"contacts", contacts}}},
           {"summary", summaryJson(sim, sim.summary())}};
 }

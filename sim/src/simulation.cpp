@@ -104,6 +104,7 @@ SimulationSummary Simulation::summary() const {
   s.duration = world_.time();
   s.trajectory_duration = trajectory_.duration();
   s.max_awareness_per_human.assign(scenario_.humans.size(), 0.0);
+  s.max_awareness_per_tip.assign(scenario_.scene.group->tipLinks().size(), 0.0);
   std::map<std::pair<std::string, std::string>, ContactSummary> contacts;
   double squared = 0.0;
   std::size_t terms = 0;
@@ -123,6 +124,9 @@ SimulationSummary Simulation::summary() const {
     for (std::size_t h = 0; h < m.awareness.size(); ++h) {
       s.max_awareness_per_human[h] = std::max(s.max_awareness_per_human[h], m.awareness[h]);
       s.max_awareness = std::max(s.max_awareness, m.awareness[h]);
+    }
+    for (std::size_t t = 0; t < m.tip_awareness.size(); ++t) {
+      s.max_awareness_per_tip[t] = std::max(s.max_awareness_per_tip[t], m.tip_awareness[t]);
     }
     // Time near a person: the interval up to this step counts when this step is near.
     const double nearest_person = std::min({m.category_min[1].distance, m.category_min[2].distance, m.category_min[3].distance});

@@ -80,6 +80,88 @@ TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
   EXPECT_GT(steps_with_contact, 0u);
 }
 
+// Both arms (scenarios/both_arms.yaml, 14 joints): the simulation drives every joint of the
+// group along the plan and measures both arms. Each gripper is driven into its own balloon
+// at once (the right one into balloon_near, the left one into balloon_left) and back.
+TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
+  const Scenario sc = loadScenario(test::sourcePath("scenarios/both_arms.yaml"));
+  const JointGroup& group = *sc.scene.group;
+  ASSERT_EQ(group.dof(), 14u);
+  Eigen::VectorXd into = sc.start;
+  for (const char* side : {"right", "left"}) {
+    const JointGroup arm(*sc.scene.robot, "base", {std::string(side) + "_gripper"});
+    GroupKinematics fk(*sc.scene.robot, arm, sc.reference);
+    PoseGoal goal;
+    goal.tip_link = sc.scene.robot->linkIndex(std::string(side) + "_gripper");
+    const std::string balloon = std::string(side) == "right" ? "balloon_near" : "balloon_left";
+    goal.root_T_tip.translation() = sc.allObstacles()[obstacleIndex(sc, balloon)].root_T_obstacle.translation();
+    goal.position_tolerance = 0.01;
+    goal.orientation_tolerance = 4.0;  // any orientation
+    Eigen::VectorXd seed(7);
+    for (std::size_t j = 0; j < 7; ++j) seed[static_cast<Eigen::Index>(j)] = sc.start[group.indexOf(arm.jointNames()[j])];
+    const auto q = solveIk(goal, fk, seed.data());
+    ASSERT_TRUE(q.has_value()) << side;
+    for (std::size_t j = 0; j < 7; ++j) into[group.indexOf(arm.jointNames()[j])] = (*q)[static_cast<Eigen::Index>(j)];
+  }
+  SimulationOptions options;
+  options.duration = 6.0;
+  Simulation sim(sc, planOf({sc.start, into, sc.start}), options);
+  sim.run();
+  const SimulationSummary s = sim.summary();
+
+  // Every joint of both arms followed the plan: at the via point each arm was where it was sent.
+  const double via = sim.trajectory().duration() / 2.0;  // two segments of the same length
+  const StepRecord* at_via = nullptr;
+  for (const StepRecord& r : sim.steps()) {
+    ASSERT_EQ(r.q.size(), 14);
+    if (!at_via || std::abs(r.time - via) < std::abs(at_via->time - via)) at_via = &r;
+  }
+  ASSERT_NE(at_via, nullptr);
+  EXPECT_LT((at_via->q_desired - into).lpNorm<Eigen::Infinity>(), 0.02);
+  EXPECT_LT((at_via->q - into).head(7).lpNorm<Eigen::Infinity>(), 0.1) << "right arm";
+  EXPECT_LT((at_via->q - into).tail(7).lpNorm<Eigen::Infinity>(), 0.1) << "left arm";
+  EXPECT_LT(s.tracking_max, 0.1);
+
+  // Both arms' contacts, each with its own balloon, and both balloons pushed.
+  bool right = false, left = false;
+  for (const ContactSummary& c : s.contacts) {
+    right |= c.link.rfind("right_", 0) == 0 && c.other == "balloon_near" && c.total_impulse > 0.0;
+    left |= c.link.rfind("left_", 0) == 0 && c.other == "balloon_left" && c.total_impulse > 0.0;
+  }
+  EXPECT_TRUE(right) << "no contact of the right arm with balloon_near";
+  EXPECT_TRUE(left) << "no contact of the left arm with balloon_left";
+  ASSERT_EQ(s.balloons.size(), 3u);
+  for (const BalloonSummary& b : s.balloons) {
+    if (b.name == "balloon_far") {
+      EXPECT_LT(b.max_displacement, 1e-4) << b.name;
+    } else {
+      EXPECT_GT(b.max_displacement, 0.05) << b.name;
+    }
+  }
+  // The measurement saw both arms in their balloons.
+  bool right_overlap = false, left_overlap = false;
+  for (const StepRecord& r : sim.steps()) {
+    const PairDistance& o = r.measurement.category_min[0];
+    if (o.distance < 0.0 && o.link >= 0) {
+      const std::string& link = sc.scene.robot->links()[static_cast<std::size_t>(o.link)].name;
+      right_overlap |= link.rfind("right_", 0) == 0;
+      left_overlap |= link.rfind("left_", 0) == 0;
+    }
+  }
+  EXPECT_TRUE(right_overlap);
+  EXPECT_TRUE(left_overlap);
+  // Awareness per tip, the worst of which is the reported one.
+  ASSERT_EQ(s.max_awareness_per_tip.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.max_awareness, std::max(s.max_awareness_per_tip[0], s.max_awareness_per_tip[1]));
+  EXPECT_GT(s.max_awareness_per_tip[1], 0.0);
+  for (const StepRecord& r : sim.steps()) {
+    ASSERT_EQ(r.measurement.tip_awareness.size(), 2u);
+    const double worst_tip = std::max(r.measurement.tip_awareness[0], r.measurement.tip_awareness[1]);
+    const double worst_person = *std::max_element(r.measurement.awareness.begin(), r.measurement.awareness.end());
+    ASSERT_DOUBLE_EQ(worst_tip, worst_person) << "t = " << r.time;
+  }
+}
+
 TEST(Sim, APathThatKeepsClearRecordsNoContact) {
   const Scenario& sc = balloons();
   // Raise the shoulder, away from the balloons below the hand: verified clear by the engine.

@@ -38,6 +38,10 @@ struct StepMeasurement {
   /// Per person (Scenario::humans order): the worst deviation [rad] over the group's tips
   /// between their current gaze and the direction to the tip; 0 beyond the awareness threshold.
   std::vector<double> awareness;
+  /// Per tip of the group (JointGroup::tipLinks() order; both arms: right_gripper,
+  /// left_gripper): the worst deviation [rad] over the people at that tip. The maximum of
+  /// these is the maximum of `awareness`.
+  std::vector<double> tip_awareness;
 };
 
 class Measurement {

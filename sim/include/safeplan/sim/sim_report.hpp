@@ -3,13 +3,17 @@
 //
 //   {"settings": {scenario, plan, physics_rate, control_rate, duration, distance_model,
 //                 distance_source, proximity_threshold, velocity_scale, ...,
+//                 "tips": [TIP, ...]   (the group's end effectors: both arms, two),
 //                 "frames": {folder, count, fps, size: [W, H], video}   (recorded runs only)},
-//    "joint_names": [...], "humans": [...],
+//    "joint_names": [...] (every joint of the group), "humans": [...],
 //    "series": {"t": [...], "q": [[...], ...], "q_desired": [[...], ...], "tracking_error": [...],
 //               "min_distance": {"object": [...], "limb": [...], "torso": [...], "head": [...]},
-//               "weighted_clearance": [...], "awareness": {PERSON: [...], ...},
+//               "weighted_clearance": [...],
+//               "awareness": {PERSON: [...], ...}      (the worst over the tips),
+//               "awareness_per_tip": {TIP: [...], ...} (the worst over the people),
 //               "contacts": [{"t", "link", "part", "impulse"}, ...]},
-//    "summary": {...}}
+//    "summary": {..., "max_awareness_deviation" (over people, tips and time),
+//                "max_awareness_deviation_per_human": {PERSON: ...}, "max_awareness_deviation_per_tip": {TIP: ...}}}
 // Distances in metres (null where there is no obstacle of a category), angles in radians,
 // times in seconds, impulses in N s; "video" is null when no video was made.
 //

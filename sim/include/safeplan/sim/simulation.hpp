@@ -72,8 +72,9 @@ struct SimulationSummary {
   std::array<double, 4> min_clearance_time{};  ///< [s] when
   PairDistance min_weighted;
   double min_weighted_time = 0.0;
-  double max_awareness = 0.0;                  ///< [rad] over people and time
-  std::vector<double> max_awareness_per_human; ///< [rad]
+  double max_awareness = 0.0;                  ///< [rad] over people, the group's tips and time
+  std::vector<double> max_awareness_per_human; ///< [rad] over the tips and time
+  std::vector<double> max_awareness_per_tip;   ///< [rad] over people and time, JointGroup::tipLinks() order
   double time_near_humans = 0.0;               ///< [s] with any human part nearer than the threshold
   std::vector<ContactSummary> contacts;
   std::vector<BalloonSummary> balloons;
