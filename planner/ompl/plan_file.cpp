@@ -163,6 +163,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
           {"planning_time", r.planning_time},
           {"cpu_time", r.cpu_time},
           {"joint_names", r.joint_names},
+          {"tips", scenario.scene.group->tipLinks()},
           {"path", path},
           {"cost", r.solved ? pathCostJson(r.cost, r.model->engine()) : json(nullptr)},
           {"cost_from_goal", r.solved && !r.cost_from_goal.empty() ? costJson(r.cost_from_goal) : json(nullptr)},

@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "cli_support.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "test_support.hpp"
 
 namespace safeplan::test {
@@ -103,6 +105,56 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
   }
   EXPECT_DOUBLE_EQ(k["timeline"].back()["cost"]["awareness"].get<double>(), k["cost"]["awareness"].get<double>());
   fs::remove(base);
+}
+
+// Both arms (scenarios/both_arms.yaml): one plan of all 14 joints, from the start to the
+// goal of both arms, scored at both grippers; the command that rescores a plan agrees.
+TEST(CliPlan, BothArmsPlanMovesAllFourteenJointsFromStartToGoal) {
+  const std::string both = sourcePath("scenarios/both_arms.yaml");
+  const Scenario sc = loadScenario(both);
+  const JointGroup& group = *sc.scene.group;
+  ASSERT_EQ(group.dof(), 14u);
+  const fs::path out = tempFile("both-arms.json");
+  const auto r = run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  ASSERT_TRUE(j["solved"].get<bool>());
+  EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), group.jointNames());
+  int right = 0, left = 0;
+  for (const auto& n : group.jointNames()) {
+    right += n.rfind("right_", 0) == 0;
+    left += n.rfind("left_", 0) == 0;
+  }
+  EXPECT_EQ(right, 7);
+  EXPECT_EQ(left, 7);
+  EXPECT_EQ(j["tips"], nlohmann::json({"right_gripper", "left_gripper"}));
+  const auto& path = j["path"];
+  ASSERT_GE(path.size(), 2u);
+  for (const auto& q : path) ASSERT_EQ(q.size(), 14u);
+  for (std::size_t i = 0; i < 14; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    EXPECT_NEAR(path.front()[i].get<double>(), sc.start[e], 1e-9) << group.jointNames()[i];
+    EXPECT_NEAR(path.back()[i].get<double>(), sc.goal.joints[e], 1e-9) << group.jointNames()[i];
+    ASSERT_GT(std::abs(sc.goal.joints[e] - sc.start[e]), 0.1) << "the scenario moves every joint";
+  }
+  // The profile follows both grippers: its travel is at least each one's straight distance.
+  GroupKinematics fk(*sc.scene.robot, group, sc.reference);
+  double straight = 0.0;
+  for (const int tip : group.tipLinkIndices()) {
+    fk.setConfiguration(sc.start);
+    const Eigen::Vector3d a = fk.rootTLink(tip).translation();
+    fk.setConfiguration(sc.goal.joints);
+    straight = std::max(straight, (fk.rootTLink(tip).translation() - a).norm());
+  }
+  EXPECT_GE(j["profile"].back()["s"].get<double>(), straight);
+
+  const auto c = run("cost " + both + " --path " + out.string());
+  ASSERT_EQ(c.status, 0) << c.err;
+  const auto recomputed = nlohmann::json::parse(c.out)["cost"];
+  for (const char* key : {"weighted_clearance", "awareness"}) {
+    EXPECT_DOUBLE_EQ(recomputed[key].get<double>(), j["cost"][key].get<double>()) << key;
+  }
+  fs::remove(out);
 }
 
 TEST(CliPlan, EveryBaselineWritesAScoredPlan) {

@@ -3,12 +3,16 @@
 // saved as and that the simulation executes.
 //   {"scenario": ..., "planner": ..., "settings": {..., "reference": [c, a] | null}, "seed": ...,
 //    "solved": ..., "first_solution_time": ..., "planning_time": ..., "cpu_time": ...,
-//    "joint_names": ["right_s0", ...], "path": [[q0, q1, ...], ...], "cost": {...},
-//    "cost_from_goal": {...}, "profile": [{"s": .., "weighted_clearance": .., "awareness": ..}, ...],
+//    "joint_names": ["right_s0", ...], "tips": ["right_gripper", ...], "path": [[q0, q1, ...], ...],
+//    "cost": {...}, "cost_from_goal": {...},
+//    "profile": [{"s": .., "weighted_clearance": .., "awareness": ..}, ...],
 //    "path_length": ..., "timeline": [{"time", "solved", "cost", "g_score", ...}, ...],
 //    "counters": {...}}
 // Rows list the joints in the order of joint_names, radians; times in seconds, clearances
-// in metres, awareness deviations in radians. The reader needs only joint_names and path
+// in metres, awareness deviations in radians. "tips" are the group's end effectors (both
+// arms: right_gripper and left_gripper): every awareness deviation is the worst over them
+// (and over the people), and the profile's "s" is their travel, the farthest-moving tip's
+// from sample to sample (cost_profile.hpp). The reader needs only joint_names and path
 // (a PATH.json is a PLAN.json without the rest); every problem is an InputError naming the
 // file and the field: malformed JSON, a missing key, an unknown or repeated joint, a group
 // joint missing, a row of the wrong length, a value that is not a number or outside the
