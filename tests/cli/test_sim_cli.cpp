@@ -8,11 +8,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "safeplan/model/inverse_kinematics.hpp"
+#include "safeplan/model/kinematics.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -139,6 +143,120 @@ TEST_F(SimCli, RendersOneFrame) {
   const RunResult bad = run("render " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --size 200by100 --out " + out);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--size"), std::string::npos) << bad.err;
+}
+
+// Both arms (scenarios/both_arms.yaml): `safeplan plan`'s PLAN.json simulated by `safeplan
+// simulate`: every one of the 14 joints driven from the start to the goal, recorded in the
+// series, and the awareness reported per gripper as well as the worst.
+TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
+  const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
+  const safeplan::Scenario sc = safeplan::loadScenario(both);
+  ASSERT_EQ(sc.scene.group->dof(), 14u);
+  const std::string plan = (dir_ / "plan.json").string();
+  const RunResult p = run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan);
+  ASSERT_EQ(p.status, 0) << p.err;
+  const std::string out = (dir_ / "SIM.json").string();
+  const RunResult r = run("simulate " + both + " --plan " + plan + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["joint_names"].get<std::vector<std::string>>(), sc.scene.group->jointNames());
+  EXPECT_EQ(j["settings"]["tips"], nlohmann::json({"right_gripper", "left_gripper"}));
+  const auto& series = j["series"];
+  const std::size_t n = series["t"].size();
+  ASSERT_GT(n, 240u);
+  const auto& q = series["q"];
+  ASSERT_EQ(q.size(), n);
+  for (std::size_t i = 0; i < 14; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    const std::string& name = sc.scene.group->jointNames()[i];
+    EXPECT_NEAR(q.front()[i].get<double>(), sc.start[e], 1e-3) << name;
+    EXPECT_NEAR(q.back()[i].get<double>(), sc.goal.joints[e], 0.02) << name;  // the goal tolerance
+    double lo = 1e9, hi = -1e9;
+    for (const auto& row : q) lo = std::min(lo, row[i].get<double>()), hi = std::max(hi, row[i].get<double>());
+    EXPECT_GE(hi - lo, std::abs(sc.goal.joints[e] - sc.start[e]) - 0.02) << name << " did not move its way";
+  }
+  for (const char* tip : {"right_gripper", "left_gripper"}) EXPECT_EQ(series["awareness_per_tip"][tip].size(), n) << tip;
+  const auto& s = j["summary"];
+  EXPECT_TRUE(s["goal_reached"].get<bool>());
+  const auto& per_tip = s["max_awareness_deviation_per_tip"];
+  ASSERT_EQ(per_tip.size(), 2u);
+  EXPECT_DOUBLE_EQ(s["max_awareness_deviation"].get<double>(),
+                   std::max(per_tip["right_gripper"].get<double>(), per_tip["left_gripper"].get<double>()));
+  // Alice sees the left gripper worse (the scenario's comment): the worst is the left one's.
+  EXPECT_GT(per_tip["left_gripper"].get<double>(), per_tip["right_gripper"].get<double>());
+}
+
+// Both arms driven into their balloons at once (a plan of three waypoints written here):
+// SIM.json's contacts have each arm's, in the series and in the summary.
+TEST_F(SimCli, BothArmsContactsAreEachRecorded) {
+  const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
+  const safeplan::Scenario sc = safeplan::loadScenario(both);
+  const safeplan::JointGroup& group = *sc.scene.group;
+  Eigen::VectorXd into = sc.start;
+  for (const std::string side : {"right", "left"}) {
+    const safeplan::JointGroup arm(*sc.scene.robot, "base", {side + "_gripper"});
+    safeplan::GroupKinematics fk(*sc.scene.robot, arm, sc.reference);
+    safeplan::PoseGoal goal;
+    goal.tip_link = sc.scene.robot->linkIndex(side + "_gripper");
+    const std::string balloon = side == "right" ? "balloon_near" : "balloon_left";
+    for (const auto& o : sc.scene.obstacles) {
+      if (o.name == balloon) goal.root_T_tip.translation() = o.root_T_obstacle.translation();
+    }
+    goal.position_tolerance = 0.01;
+    goal.orientation_tolerance = 4.0;  // any orientation
+    Eigen::VectorXd seed(7);
+    for (std::size_t k = 0; k < 7; ++k) seed[static_cast<Eigen::Index>(k)] = sc.start[group.indexOf(arm.jointNames()[k])];
+    const auto q = safeplan::solveIk(goal, fk, seed.data());
+    ASSERT_TRUE(q.has_value()) << side;
+    for (std::size_t k = 0; k < 7; ++k) into[group.indexOf(arm.jointNames()[k])] = (*q)[static_cast<Eigen::Index>(k)];
+  }
+  const auto row = [](const Eigen::VectorXd& v) {
+    return nlohmann::json(std::vector<double>(v.data(), v.data() + v.size()));
+  };
+  const std::string plan =
+      writePlan("plan.json", nlohmann::json{{"joint_names", group.jointNames()}, {"path", {row(sc.start), row(into), row(sc.start)}}}.dump());
+  const std::string out = (dir_ / "SIM.json").string();
+  const RunResult r = run("simulate " + both + " --plan " + plan + " --out " + out + " --duration 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  const auto arms = [](const nlohmann::json& contacts, const char* other_key) {
+    std::set<std::string> seen;  // "right/balloon_near", ...
+    for (const auto& c : contacts) {
+      const std::string link = c["link"].get<std::string>(), other = c[other_key].get<std::string>();
+      seen.insert(link.substr(0, link.find('_')) + "/" + other);
+    }
+    return seen;
+  };
+  for (const auto& seen : {arms(j["series"]["contacts"], "part"), arms(j["summary"]["contacts"], "part")}) {
+    EXPECT_TRUE(seen.count("right/balloon_near")) << "no right-arm contact with balloon_near";
+    EXPECT_TRUE(seen.count("left/balloon_left")) << "no left-arm contact with balloon_left";
+  }
+  EXPECT_EQ(j["summary"]["contact_count"].get<std::size_t>(), j["summary"]["contacts"].size());
+}
+
+// Both arms rendered by `safeplan render` at two times of the plan: frames written, and the
+// arms have moved between them.
+TEST_F(SimCli, BothArmsRenderWritesFramesThatShowTheArmsMoving) {
+  const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
+  const std::string plan = (dir_ / "plan.json").string();
+  ASSERT_EQ(run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan).status, 0);
+  std::vector<std::string> frames;
+  for (const char* t : {"0", "4"}) {
+    const std::string png = (dir_ / (std::string("frame-") + t + ".png")).string();
+    const RunResult r = run("render " + both + " --plan " + plan + " --t " + t + " --size 160x120 --out " + png);
+    ASSERT_EQ(r.status, 0) << r.err;
+    frames.push_back(slurp(png));
+    ASSERT_GT(frames.back().size(), 24u);
+    EXPECT_EQ(frames.back().substr(1, 3), "PNG");
+  }
+  EXPECT_NE(frames[0], frames[1]) << "the same picture at 0 s and at 4 s";
+  const fs::path dir = dir_ / "frames";
+  const RunResult r = run("simulate " + both + " --plan " + plan + " --out " + (dir_ / "SIM.json").string() +
+                          " --duration 1 --fps 2 --size 80x60 --frames " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"frame_00000.png", "frame_00001.png", "frame_00002.png"}) {
+    EXPECT_EQ(slurp(dir / name).substr(1, 3), "PNG") << name;
+  }
 }
 
 struct BadPlan {
