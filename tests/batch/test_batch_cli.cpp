@@ -115,6 +115,54 @@ TEST(BatchCli, SmokeBatchRecordsEveryRunAndOmplsParserReadsTheSameFromTheLog) {
   }
 }
 
+// Both arms (scenarios/batches/both-arms-smoke.yaml on scenarios/both_arms.yaml): every run
+// is of the 14-joint group, planned, simulated to the goal of both arms and rendered, and
+// the database says which end effectors its awareness figures are taken at.
+TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
+  TempDir dir("both-arms");
+  const std::string out = dir / "out";
+  const auto r = run("batch " + std::string(SAFEPLAN_SOURCE_DIR) + "/scenarios/batches/both-arms-smoke.yaml --out " + out);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string db = out + "/results.db";
+  EXPECT_EQ(*query(db, "PRAGMA integrity_check")[0][0], "ok");
+  // 2 samples x 3 configurations, each once, each a result (solved or not).
+  EXPECT_EQ(*query(db, "SELECT count(*), count(DISTINCT run) FROM safeplan_runs")[0][0], "6");
+  EXPECT_EQ(*query(db, "SELECT count(*) FROM safeplan_runs WHERE status NOT IN ('solved', 'unsolved')")[0][0], "0");
+  const Rows solved = query(db, "SELECT s.run, s.plan, s.sim, r.sim_max_awareness, r.sim_goal_reached, s.frames, s.sample "
+                                "FROM safeplan_runs s JOIN runs r ON r.id = s.run WHERE r.solved = 1");
+  ASSERT_GE(solved.size(), 3u) << "at most half of the runs unsolved";
+  const std::vector<std::string> tips = {"right_gripper", "left_gripper"};
+  for (const auto& row : solved) {
+    const std::string& id = *row[0];
+    const json plan = json::parse(*row[1]);
+    ASSERT_EQ(plan.at("joint_names").size(), 14u) << "run " << id;
+    EXPECT_EQ(plan.at("tips"), json(tips)) << "run " << id;
+    // The path rows in the database: all 14 joints, from both arms' start to their goal.
+    const Rows path = query(db, "SELECT q FROM safeplan_path WHERE run = " + id + " ORDER BY i");
+    ASSERT_GE(path.size(), 2u) << "run " << id;
+    const json first = json::parse(*path.front()[0]), last = json::parse(*path.back()[0]);
+    ASSERT_EQ(first.size(), 14u);
+    ASSERT_EQ(last.size(), 14u);
+    std::size_t moved = 0;
+    for (std::size_t j = 0; j < 14; ++j) moved += std::abs(last[j].get<double>() - first[j].get<double>()) > 0.1;
+    EXPECT_EQ(moved, 14u) << "run " << id << ": every joint of both arms goes from its start to its goal";
+    EXPECT_FALSE(query(db, "SELECT 1 FROM safeplan_profile WHERE run = " + id).empty()) << "run " << id;
+    // Simulated to the goal of both arms, the awareness the worst of the two grippers'.
+    ASSERT_TRUE(row[2]) << "run " << id << " was not simulated";
+    const json sim = json::parse(*row[2]);
+    EXPECT_EQ(*row[4], "1") << "run " << id;
+    const json& per_tip = sim.at("max_awareness_deviation_per_tip");
+    ASSERT_EQ(per_tip.size(), 2u);
+    EXPECT_NEAR(std::stod(*row[3]), std::max(per_tip.at("right_gripper").get<double>(), per_tip.at("left_gripper").get<double>()),
+                1e-12);
+    if (*row[6] == "1") {
+      ASSERT_TRUE(row[5]) << "run " << id << " (sample 1) was not rendered";
+      EXPECT_TRUE(fs::exists(out + "/" + *row[5] + "/frame_00000.png")) << *row[5];
+    }
+  }
+  EXPECT_GT(fs::file_size(out + "/results.log"), 0u);
+}
+
 TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninterruptedBatch) {
   TempDir dir("kill");
   const std::string batch = writeBatch(dir, "kill", 12, "", 150);

@@ -5,7 +5,8 @@ temporary folder, then plot-batch on it, and checks:
   one colour, drawn pixels beyond the background);
 - report.html is self-contained (no http: or https:, every src= a data: URI, no <link>,
   no url());
-- report.md names every configuration of the database;
+- report.md names every configuration of the database, and the end effectors its runs'
+  PLAN.json names (`tips`; both arms: both grippers);
 - a second run writes the same report.md and the same PNGs (seeded bootstrap);
 - bad input (missing folder, a results.db that is not a database, a database of another
   schema) exits 2 with one line on stderr naming the file, no traceback.
@@ -13,6 +14,7 @@ temporary folder, then plot-batch on it, and checks:
   test_plot_batch.py --safeplan BIN --batch BATCH.yaml --plot-batch TOOL [--expect fig12,fig13,...]
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -104,6 +106,14 @@ def main():
         check(bool(names), f"the database has configurations ({len(names)})")
         for n in sorted(names):
             check(re.search(r"\|\s*" + re.escape(n) + r"\s*\|", md) is not None, f"report.md lists configuration {n}")
+        con = sqlite3.connect(os.path.join(d, "results.db"))
+        tips = set()
+        for (plan,) in con.execute("SELECT plan FROM safeplan_runs WHERE plan IS NOT NULL"):
+            tips.add(", ".join(json.loads(plan).get("tips") or []))
+        con.close()
+        for t in sorted(x for x in tips if x):
+            check(re.search(r"\|\s*end effectors[^|]*\|\s*" + re.escape(t) + r"\s*\|", md) is not None,
+                  f"report.md names the end effectors {t}")
 
         again = os.path.join(work, "again")
         r2 = plot(a.plot_batch, d, "--out", again)

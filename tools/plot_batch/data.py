@@ -146,6 +146,7 @@ class Batch:
         self.experiment = dict(zip(names, row)) if row else {}
 
         self._read_configurations(con)
+        self._read_tips(con)
         self._read_runs(con)
         self._read_progress(con)
         self._read_profile(con)
@@ -186,6 +187,35 @@ class Batch:
             if c.get("threads") is None:
                 c["threads"] = used.get(c["name"], {}).get("threads", batch_threads)
         self.configurations = confs
+
+    def _read_tips(self, con):
+        """Per scenario label, the end effectors (the robot group's tips) its runs' PLAN.json
+        names (`tips`; both arms: two); empty for databases written before PLAN.json had it."""
+        self.tips = {}
+        if "plan" not in self.columns["safeplan_runs"]:
+            return
+        labels = [s.get("label") for s in (self.resolved.get("scenarios") or []) if isinstance(s, dict)]
+        rows = []
+        try:  # SQLite's JSON functions, so that no path is read into Python
+            rows = list(con.execute("SELECT scenario, json_extract(plan, '$.tips') FROM safeplan_runs WHERE run IN "
+                                    "(SELECT MIN(run) FROM safeplan_runs WHERE plan IS NOT NULL GROUP BY scenario)"))
+        except sqlite3.OperationalError:
+            for scenario, plan in con.execute("SELECT scenario, plan FROM safeplan_runs WHERE run IN (SELECT MIN(run) "
+                                              "FROM safeplan_runs WHERE plan IS NOT NULL GROUP BY scenario)"):
+                try:
+                    rows.append((scenario, json.dumps(json.loads(plan).get("tips"))))
+                except (ValueError, AttributeError):
+                    continue
+        for scenario, tips in rows:
+            try:
+                names = json.loads(tips) if tips else None
+            except ValueError:
+                continue
+            if not isinstance(names, list) or not names:
+                continue
+            i = int(scenario) if isinstance(scenario, int) or str(scenario).isdigit() else None
+            label = labels[i] if i is not None and 0 <= i < len(labels) and labels[i] else f"scenario {scenario}"
+            self.tips[str(label)] = [str(n) for n in names]
 
     def _used_settings(self, con):
         """Per configuration, the planner settings its first planned run used (PLAN.json's

@@ -417,8 +417,9 @@ def fig16(ctx):
     parts = "; ".join(f"{n}: run {run} (F {stats.fmt(f)})" for n, run, f in typical)
     return Figure(key, "fig16-profile.png", title,
                   "Weighted clearance and awareness deviation along the final path (end-effector travel normalised to "
-                  "0..1) with layer 2 on and off: the run of median final F of each configuration and the spread of "
-                  f"all runs; typical runs {parts}.")
+                  "0..1; with several end effectors, as with both arms, the travel of whichever moved farthest from "
+                  "sample to sample, and the deviation the worst over them) with layer 2 on and off: the run of median "
+                  f"final F of each configuration and the spread of all runs; typical runs {parts}.")
 
 
 # -- Fig. 17 -------------------------------------------------------------------------------

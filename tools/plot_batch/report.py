@@ -94,6 +94,8 @@ def blocks(ctx, figures, argv_dir):
         ("started", b.meta.get("started", b.experiment.get("date", "?"))),
         ("batch hash", b.meta.get("hash", "?")),
     ]
+    for label, tips in sorted(b.tips.items()):
+        info.append((f"end effectors ({label})" if len(b.tips) > 1 else "end effectors", ", ".join(tips)))
     if b.experiment.get("totaltime") is not None:
         info.append(("total time (experiments.totaltime)", f"{b.experiment['totaltime']} s"))
     out.append(("table", ["", ""], [[k, str(v)] for k, v in info]))
@@ -131,7 +133,10 @@ def blocks(ctx, figures, argv_dir):
     out.append(("h", 2, "Results per configuration"))
     out.append(("p", "Median, mean and bootstrap 95 % confidence interval of the mean "
                      f"({stats.BOOTSTRAP} resamples, seeded) per configuration. Costs and times are over the solved runs, "
-                     "sim metrics over the simulated runs, rates over all runs (failed ones count as 0)."))
+                     "sim metrics over the simulated runs, rates over all runs (failed ones count as 0)."
+                     + (" Awareness deviations, planned and simulated, are the worst over the people and over the "
+                        "end effectors (" + "; ".join(sorted({", ".join(t) for t in b.tips.values()})) + "): with "
+                        "both arms, the worse-seen gripper's." if any(len(t) > 1 for t in b.tips.values()) else "")))
     for column, label, unit, over in METRICS:
         if column not in b.run_columns:
             continue
