@@ -1,7 +1,9 @@
 // Google Benchmark programs for the hot path of the planner: forward kinematics of
 // Baxter's 7-joint right arm, and link-obstacle distances with the sphere model and with
-// exact FCL distances on the same geometry (20 random boxes); segment clearance on the
-// balloons scenario; moving 24 obstacles with setObstaclePoses() against a new engine.
+// exact FCL distances on the same geometry (20 random boxes); the same for both arms as one
+// 14-joint group (issue 12: the 20 boxes and their mirror images, so that each arm has the
+// right arm's scene); segment clearance on the balloons scenario; moving 24 obstacles with
+// setObstaclePoses() against a new engine.
 //
 // Every benchmark iteration is one configuration, taken in turn from a pre-generated ring
 // of random configurations within the joint limits, so "Time" is the time per
@@ -46,6 +48,9 @@ const char* const kFkName = "BM_ForwardKinematics/right_arm";
 const char* const kSpheresName = "BM_ObstacleDistances/spheres";
 const char* const kExactName = "BM_ObstacleDistances/exact";
 const char* const kSpheresPortableName = "BM_ObstacleDistances/spheres_portable_loop";
+const char* const kFkBothName = "BM_ForwardKinematics/both_arms";
+const char* const kSpheresBothName = "BM_ObstacleDistances/both_arms_spheres";
+const char* const kExactBothName = "BM_ObstacleDistances/both_arms_exact";
 const char* const kClearanceSpheresName = "BM_SegmentClearance/spheres";
 const char* const kClearanceExactName = "BM_SegmentClearance/exact";
 const char* const kClearanceExactAllName = "BM_SegmentClearance/exact_every_pair";
@@ -76,6 +81,38 @@ std::vector<Obstacle> randomBoxes() {
   return boxes;
 }
 
+// The boxes and their mirror images in the robot's plane of symmetry (y -> -y): the left
+// arm's region gets the right arm's scene. A reflection M = diag(1, -1, 1) maps a pose (R, p)
+// to (M R M, M p), again a rotation.
+std::vector<Obstacle> mirroredBoxes() {
+  std::vector<Obstacle> boxes = randomBoxes();
+  const std::size_t n = boxes.size();
+  const Eigen::Matrix3d m = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  for (std::size_t i = 0; i < n; ++i) {
+    Obstacle o = boxes[i];
+    o.name = "mirror_" + o.name;
+    o.root_T_obstacle.linear() = m * boxes[i].root_T_obstacle.linear() * m;
+    o.root_T_obstacle.translation() = m * boxes[i].root_T_obstacle.translation();
+    boxes.push_back(std::move(o));
+  }
+  return boxes;
+}
+
+// A ring of kRing random configurations of `group` within its limits, row after row.
+std::vector<double> randomRing(const JointGroup& group) {
+  std::mt19937_64 rng(kConfigSeed);
+  const std::size_t dof = group.dof();
+  std::vector<double> ring(kRing * dof);
+  for (std::size_t k = 0; k < kRing; ++k) {
+    for (std::size_t j = 0; j < dof; ++j) {
+      const auto e = static_cast<Eigen::Index>(j);
+      std::uniform_real_distribution<double> u(group.lowerLimits()[e], group.upperLimits()[e]);
+      ring[k * dof + j] = u(rng);
+    }
+  }
+  return ring;
+}
+
 // Everything shared by the benchmarks, built once.
 struct Setup {
   RobotModel model = RobotModel::fromUrdfFile(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.urdf");
@@ -92,21 +129,15 @@ struct Setup {
     o.allow_avx512 = avx512;
     return o;
   }
-  std::vector<double> ring;  // kRing configurations of group.dof() values, row after row
+  std::vector<double> ring = randomRing(group);  // kRing configurations of group.dof() values, row after row
+  // Both arms as one group (tips right_gripper, left_gripper: 14 joints), among the boxes and
+  // their mirror images (40), tolerance 1 cm; the link-obstacle pairs of both arms.
+  JointGroup both{model, "base", {"right_gripper", "left_gripper"}};
+  DistanceEngine engine_both{model, both, mirroredBoxes(), adjacentLinkExemptions(model)};
+  std::vector<double> ring_both = randomRing(both);
 
-  Setup() {
-    std::mt19937_64 rng(kConfigSeed);
-    const std::size_t dof = group.dof();
-    ring.resize(kRing * dof);
-    for (std::size_t k = 0; k < kRing; ++k) {
-      for (std::size_t j = 0; j < dof; ++j) {
-        const auto e = static_cast<Eigen::Index>(j);
-        std::uniform_real_distribution<double> u(group.lowerLimits()[e], group.upperLimits()[e]);
-        ring[k * dof + j] = u(rng);
-      }
-    }
-  }
   const double* config(std::size_t k) const { return ring.data() + (k & (kRing - 1)) * group.dof(); }
+  const double* configBoth(std::size_t k) const { return ring_both.data() + (k & (kRing - 1)) * both.dof(); }
 };
 
 const Setup& setup() {
@@ -173,30 +204,34 @@ void BM_SegmentClearance(benchmark::State& state, DistanceModel model, bool rank
   state.counters["pairs"] = static_cast<double>(s.engine.linkSlots().size() * s.engine.obstacles().size());
 }
 
-void BM_ForwardKinematics(benchmark::State& state) {
+// `both`: the both-arms group and its ring; otherwise the right arm.
+void BM_ForwardKinematics(benchmark::State& state, bool both) {
   const Setup& s = setup();
-  GroupKinematics kin(s.model, s.group);
-  const int tip = s.group.tipLinkIndices().front();
+  const JointGroup& group = both ? s.both : s.group;
+  GroupKinematics kin(s.model, group);
+  const std::vector<int>& tips = group.tipLinkIndices();
   std::size_t k = 0;
   for (auto _ : state) {
-    kin.setConfiguration(s.config(k++));
-    benchmark::DoNotOptimize(kin.rootTLink(tip).translation().data());
+    kin.setConfiguration(both ? s.configBoth(k++) : s.config(k++));
+    for (const int tip : tips) benchmark::DoNotOptimize(kin.rootTLink(tip).translation().data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["dof"] = static_cast<double>(s.group.dof());
-  state.counters["moving_links"] = static_cast<double>(s.group.movingLinks().size());
+  state.counters["dof"] = static_cast<double>(group.dof());
+  state.counters["moving_links"] = static_cast<double>(group.movingLinks().size());
 }
 
 void BM_ObstacleDistancesWith(benchmark::State& state, const DistanceEngine& engine, DistanceModel model) {
   const Setup& s = setup();
+  const bool both = &engine.group() == &s.both;
+  const auto config = [&](std::size_t k) { return both ? s.configBoth(k) : s.config(k); };
   auto ws = engine.makeWorkspace();
   DistanceReport report;
-  engine.obstacleDistances(s.config(0), model, *ws, report);  // size the report once
+  engine.obstacleDistances(config(0), model, *ws, report);  // size the report once
   std::size_t k = 0;
   std::size_t contacts = 0;
   for (auto _ : state) {
-    engine.obstacleDistances(s.config(k++), model, *ws, report);
+    engine.obstacleDistances(config(k++), model, *ws, report);
     benchmark::DoNotOptimize(report.min_distance);
     contacts += report.in_collision ? 1 : 0;
   }
@@ -210,6 +245,9 @@ void BM_ObstacleDistancesWith(benchmark::State& state, const DistanceEngine& eng
 
 void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
   BM_ObstacleDistancesWith(state, setup().engine, model);
+}
+void BM_ObstacleDistancesBothArms(benchmark::State& state, DistanceModel model) {
+  BM_ObstacleDistancesWith(state, setup().engine_both, model);
 }
 void BM_ObstacleDistancesPortable(benchmark::State& state) {
   BM_ObstacleDistancesWith(state, setup().engine_portable, DistanceModel::Spheres);
@@ -346,6 +384,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
     if (set_poses > 0 && new_engine > 0) {
       out << "ratio new engine/setObstaclePoses = " << format("%.0f", new_engine / set_poses) << "\n";
     }
+    const double fk_both = mean(kFkBothName), spheres_both = mean(kSpheresBothName), exact_both = mean(kExactBothName);
+    if (fk_both > 0) out << "  forward kinematics, both arms: " << format("%.1f", fk_both * 1e9) << " ns\n";
+    if (spheres_both > 0) out << "  obstacle distances, both arms, spheres: " << format("%.3f", spheres_both * 1e6) << " us\n";
+    if (exact_both > 0) out << "  obstacle distances, both arms, exact:   " << format("%.3f", exact_both * 1e6) << " us\n";
+    out << "  both arms: spheres in the model: " << setup().engine_both.sphereCount()
+        << ", link slots: " << setup().engine_both.linkSlots().size()
+        << ", obstacles: " << setup().engine_both.obstacles().size() << "\n";
+    if (spheres_both > 0 && exact_both > 0) {
+      out << "ratio both arms exact/spheres = " << format("%.2f", exact_both / spheres_both) << "\n";
+    }
+    if (spheres > 0 && spheres_both > 0) {
+      out << "ratio both arms/right arm, spheres (twice the links, twice the boxes) = "
+          << format("%.2f", spheres_both / spheres) << "\n";
+    }
     if (spheres > 0 && exact > 0) {
       out << "ratio exact/spheres = " << format("%.2f", exact / spheres) << "\n";
       out << "ratio exact/spheres (CPU time) = "
@@ -379,7 +431,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::RegisterBenchmark(kFkName, BM_ForwardKinematics)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark(kFkName, BM_ForwardKinematics, false)->Unit(benchmark::kNanosecond);
   benchmark::RegisterBenchmark(kSpheresName, BM_ObstacleDistances, DistanceModel::Spheres)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kExactName, BM_ObstacleDistances, DistanceModel::Exact)->Unit(benchmark::kMicrosecond);
@@ -395,6 +447,13 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
+      ->Unit(benchmark::kMicrosecond);
+
+  // Both arms, one 14-joint group (issue 12).
+  benchmark::RegisterBenchmark(kFkBothName, BM_ForwardKinematics, true)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark(kSpheresBothName, BM_ObstacleDistancesBothArms, DistanceModel::Spheres)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(kExactBothName, BM_ObstacleDistancesBothArms, DistanceModel::Exact)
       ->Unit(benchmark::kMicrosecond);
 
   benchmark::RegisterBenchmark(kSetPosesName, BM_SetObstaclePoses)->Unit(benchmark::kMicrosecond);
