@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <vector>
 
 namespace safeplan {
 namespace {
@@ -59,6 +60,14 @@ std::optional<Eigen::VectorXd> solveIk(const PoseGoal& goal, GroupKinematics& fk
   const Eigen::VectorXd lo = group.lowerLimits(), hi = group.upperLimits();
   std::mt19937_64 rng(options.seed);
   const bool position_only = goal.orientation_tolerance >= 3.14159265358979;
+  // The joints that move the tip: the others have zero Jacobian columns, so the search keeps
+  // whatever value they start with.
+  std::vector<bool> moves_tip(group.dof(), false);
+  const RobotModel& model = fk.model();
+  for (std::size_t i = 0; i < group.dof(); ++i) {
+    const int child = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[i])].child_link;
+    for (int l = goal.tip_link; l >= 0 && !moves_tip[i]; l = model.links()[static_cast<std::size_t>(l)].parent) moves_tip[i] = l == child;
+  }
   Eigen::VectorXd q(n);
   for (int start = 0; start <= options.restarts; ++start) {
     if (start == 0 && seed_q) {
@@ -67,7 +76,12 @@ std::optional<Eigen::VectorXd> solveIk(const PoseGoal& goal, GroupKinematics& fk
       for (Eigen::Index i = 0; i < n; ++i) {
         // Continuous joints have infinite limits: start them within one turn.
         const double a = std::isfinite(lo[i]) ? lo[i] : -3.14159265358979, b = std::isfinite(hi[i]) ? hi[i] : 3.14159265358979;
-        q[i] = std::uniform_real_distribution<double>(a, b)(rng);
+        q[i] = std::uniform_real_distribution<double>(a, b)(rng);  // drawn for every joint: the same draws with or without `hold`
+      }
+    }
+    if (options.hold) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (!moves_tip[static_cast<std::size_t>(i)]) q[i] = options.hold[i];
       }
     }
     for (int it = 0; it < options.iterations; ++it) {

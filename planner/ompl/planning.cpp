@@ -112,6 +112,7 @@ std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const 
     IkOptions ik;
     ik.seed = seed * 7919 + static_cast<std::uint64_t>(attempt);
     ik.restarts = 10;
+    ik.hold = scenario.start.data();  // with several tips (both arms), the joints that do not move the goal's tip stay at the start
     // The first search starts from the start configuration: the nearest solution, usually.
     const auto q = solveIk(scenario.goal.pose, fk, attempt == 0 ? scenario.start.data() : nullptr, ik);
     if (!q) continue;

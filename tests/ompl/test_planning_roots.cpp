@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -16,6 +17,7 @@
 #include "safeplan/base/error.hpp"
 #include "safeplan/collision/distance_engine.hpp"
 #include "safeplan/model/inverse_kinematics.hpp"
+#include "safeplan/model/kinematics.hpp"
 #include "safeplan/ompl/planning.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "test_support.hpp"
@@ -24,6 +26,11 @@ namespace safeplan::test {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string slurpFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 const char* kStart =
     "start: {right_s0: 0.187764, right_s1: -0.974003, right_e0: 0.799217, right_e1: 2.16558, right_w0: -2.17295, "
@@ -205,6 +212,43 @@ TEST(PlanRoots, PoseGoalsGetFreeConfigurationsThatReachThem) {
       EXPECT_FALSE(r.self_collision) << name;
     }
   }
+}
+
+// Both arms with a pose goal for one gripper (the other has none): every goal configuration
+// reaches the pose with the right arm and leaves the left arm where it starts. Without
+// IkOptions::hold the random restarts of the IK sent the left arm anywhere.
+TEST(PlanRoots, BothArmsPoseGoalOfOneGripperKeepsTheOtherArmAtItsStart) {
+  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "both_arms_pose.yaml").string();
+  {
+    std::string text = slurpFile(sourcePath("scenarios/both_arms.yaml"));
+    const std::size_t goal = text.find("\ngoal:"), end = text.find("\nobstacles:");
+    ASSERT_TRUE(goal != std::string::npos && end != std::string::npos);
+    text = text.substr(0, goal + 1) +
+           "goal: {pose: {link: right_gripper, position: [0.45, -1.0, 0.45], rpy: [0, 0, 0], orientation_tolerance: 3.2, "
+           "position_tolerance: 0.02}}\n" +
+           text.substr(end + 1);
+    const std::string relative = "urdf: robots/";
+    text.replace(text.find(relative), relative.size(), "urdf: " + sourcePath("scenarios/robots/"));
+    std::ofstream(path) << text;
+  }
+  const Scenario s = loadScenario(path);
+  ASSERT_EQ(s.scene.group->dof(), 14u);
+  const auto goals = goalConfigurations(s, *makeSafetyModel(s, 0.7), 8, s.planner.seed);
+  ASSERT_GE(goals.size(), 2u) << "want several IK solutions, restarts among them";
+  GroupKinematics fk(*s.scene.robot, *s.scene.group, s.reference);
+  for (const Eigen::VectorXd& g : goals) {
+    EXPECT_LE(poseError(s.goal.pose, g.data(), fk).first, s.goal.pose.position_tolerance);
+    EXPECT_EQ(g.tail(7), s.start.tail(7)) << "the left arm moved";
+    EXPECT_GT((g.head(7) - s.start.head(7)).norm(), 0.1);
+  }
+  PlanRequest r;
+  r.iterations = 150;
+  r.threads = 1;
+  const PlanOutcome out = plan(s, r);
+  ASSERT_TRUE(out.solved);
+  EXPECT_EQ(out.path.back().tail(7), s.start.tail(7));
 }
 
 }  // namespace

@@ -26,6 +26,11 @@ struct IkOptions {
   double damping = 0.05;      ///< lambda of (J J^T + lambda^2 I)
   double max_step = 0.2;      ///< [rad] largest joint change per step
   std::uint64_t seed = 1;     ///< for the random starts
+  /// A group configuration (group.dof() values) whose values the joints that do not move the
+  /// goal's tip keep at every start, random ones included: with several tips (both arms),
+  /// the other arm stays where `hold` has it. Null: those joints start like the others (the
+  /// seed, then random), and the search never moves them. A group of one tip has no such joint.
+  const double* hold = nullptr;
 };
 
 /// Position error [m] and rotation angle [rad] between the tip's pose at q and the goal.

@@ -131,7 +131,9 @@ std::shared_ptr<SafetyModel> makeSafetyModel(const Scenario& scenario, double al
 
 /// The goal configurations, all valid for `model`: a joint goal's configuration; for a pose
 /// goal up to `count` distinct inverse-kinematics solutions (seeded by `seed`, the first
-/// search started from the start configuration). The one place where a pose goal's IK is
+/// search started from the start configuration). With several tips (both arms) a pose goal
+/// sets one link's pose: the joints that do not move it keep their start values in every
+/// solution (IkOptions::hold), so the other arm stays where it starts. The one place where a pose goal's IK is
 /// solved. Throws InputError at the scenario's goal_location when there is none: a joint
 /// goal the model finds invalid, or a pose no valid configuration reaches.
 std::vector<Eigen::VectorXd> goalConfigurations(const Scenario& scenario, const SafetyModel& model, int count,
