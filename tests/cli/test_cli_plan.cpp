@@ -150,6 +150,7 @@ TEST(CliPlan, BothArmsPlanMovesAllFourteenJointsFromStartToGoal) {
 
   const auto c = run("cost " + both + " --path " + out.string());
   ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["tips"], nlohmann::json({"right_gripper", "left_gripper"}));
   const auto recomputed = nlohmann::json::parse(c.out)["cost"];
   for (const char* key : {"weighted_clearance", "awareness"}) {
     EXPECT_DOUBLE_EQ(recomputed[key].get<double>(), j["cost"][key].get<double>()) << key;

@@ -47,6 +47,7 @@ Runner addCost(CLI::App& app) {
       segments.push_back(seg);
     }
     json out = {{"valid", c.valid}, {"states", states}, {"segments", segments}, {"epsilon", epsilon}};
+    out["tips"] = group.tipLinks();  // the end effectors: every awareness here is the worst over them
     out["cost"] = pathCostJson(c, engine);
     if (!c.valid) out["first_invalid_segment"] = c.first_invalid_segment;
     std::cout << out.dump(2) << "\n";
