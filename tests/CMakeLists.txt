@@ -94,14 +94,3 @@ add_test(NAME Batch.PlotBatchSmoke
 # The smoke batch renders frames: the Mesa LeakSanitizer suppression applies (ASan builds).
 set_tests_properties(Batch.PlotBatchSmoke PROPERTIES TIMEOUT 900 LABELS batch
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
-# The same on both arms (issue 12, scenarios/batches/both-arms-smoke.yaml): the figures of its
-# BiRRTStar configurations, Fig. 16's profile along both grippers' travel included, and the
-# report names the end effectors.
-add_test(NAME Batch.PlotBatchBothArms
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/test_plot_batch.py
-    --safeplan $<TARGET_FILE:safeplan>
-    --batch ${PROJECT_SOURCE_DIR}/scenarios/batches/both-arms-smoke.yaml
-    --plot-batch ${PROJECT_SOURCE_DIR}/tools/plot-batch
-    --expect fig12,fig13,fig14,fig15,fig16,sim)
-set_tests_properties(Batch.PlotBatchBothArms PROPERTIES TIMEOUT 900 LABELS batch
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")

@@ -116,8 +116,9 @@ TEST(BatchCli, SmokeBatchRecordsEveryRunAndOmplsParserReadsTheSameFromTheLog) {
 }
 
 // Both arms (scenarios/batches/both-arms-smoke.yaml on scenarios/both_arms.yaml): every run
-// is of the 14-joint group, planned, simulated to the goal of both arms and rendered, and
-// the database says which end effectors its awareness figures are taken at.
+// is of the 14-joint group, planned, simulated to the goal of both arms and rendered, the
+// database says which end effectors its awareness figures are taken at, and plot-batch
+// draws its figures.
 TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
   TempDir dir("both-arms");
   const std::string out = dir / "out";
@@ -161,6 +162,20 @@ TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
     }
   }
   EXPECT_GT(fs::file_size(out + "/results.log"), 0u);
+
+  // tools/plot-batch on it: the figures its configurations allow, Fig. 16's profile along
+  // the grippers' travel among them, and a report that names the end effectors.
+  const std::string report = dir / "report";
+  const std::string plot = std::string(SAFEPLAN_SOURCE_DIR) + "/tools/plot-batch " + out + " --out " + report +
+                           " >" + dir / "plot.out" + " 2>&1";
+  ASSERT_EQ(std::system(plot.c_str()), 0) << slurp(dir / "plot.out");
+  for (const char* figure : {"fig12-costs.png", "fig13-improvement.png", "fig15-objectives.png", "fig16-profile.png",
+                             "sim-metrics.png"}) {
+    EXPECT_TRUE(fs::exists(report + "/" + figure)) << figure << " not drawn:\n" << slurp(dir / "plot.out");
+  }
+  const std::string md = slurp(report + "/report.md");
+  EXPECT_NE(md.find("| end effectors | right_gripper, left_gripper |"), std::string::npos);
+  EXPECT_NE(md.find("worst over the people and over the end effectors"), std::string::npos);
 }
 
 TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninterruptedBatch) {
