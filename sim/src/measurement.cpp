@@ -82,6 +82,11 @@ void Measurement::measure(const PhysicsWorld& world, StepMeasurement& out) const
     if (d < cat.distance) cat = {d, link, static_cast<int>(o)};
     if (ob.weight * d < out.weighted.distance) out.weighted = {ob.weight * d, link, static_cast<int>(o)};
   }
+  // Self-contacts at the simulated joint positions (the links' poses are the kinematic
+  // model's at them); the pairs themselves only when there is one (that allocates).
+  const Eigen::VectorXd q = world.groupPositions();
+  out.self_contacts.clear();
+  if (engine_->selfCollision(q.data(), *ws_)) out.self_contacts = engine_->selfCollidingPairs(q.data(), *ws_);
   // Awareness: each person's current gaze against every tip of the group.
   const auto& people = world.humans();
   const std::vector<int>& tips = scenario_.scene.group->tipLinkIndices();

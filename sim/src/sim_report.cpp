@@ -52,6 +52,10 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
                         {"total_impulse", c.total_impulse},
                         {"steps", c.steps}});
   }
+  json self_contacts = json::array();
+  for (const SelfContactSummary& c : s.self_contacts) {
+    self_contacts.push_back({{"link", c.link}, {"other", c.other}, {"first_t", c.first_time}, {"last_t", c.last_time}, {"steps", c.steps}});
+  }
   json balloons = json::array();
   for (const BalloonSummary& b : s.balloons) {
     balloons.push_back({{"name", b.name}, {"max_displacement", b.max_displacement}, {"final_displacement", b.final_displacement}});
@@ -65,6 +69,8 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
           {"proximity_threshold", sim.options().proximity_threshold},
           {"contact_count", s.contacts.size()},
           {"contacts", contacts},
+          {"self_contact_count", s.self_contacts.size()},
+          {"self_contacts", self_contacts},
           {"balloons", balloons},
           {"tracking_rms", s.tracking_rms},
           {"tracking_max", s.tracking_max},
@@ -117,7 +123,8 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
   const auto& tips = sc.scene.group->tipLinks();
   json awareness_per_tip = json::object();
   for (const auto& tip : tips) awareness_per_tip[tip] = json::array();
-  json contacts = json::array();
+  json contacts = json::array(), self_contacts = json::array();
+  const auto& links = sc.scene.robot->links();
   for (const StepRecord& r : sim.steps()) {
     t.push_back(r.time);
     q.push_back(vector(r.q));
@@ -129,6 +136,10 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
     for (std::size_t t = 0; t < tips.size(); ++t) awareness_per_tip[tips[t]].push_back(r.measurement.tip_awareness[t]);
     for (const ContactRecord& c : r.contacts) {
       contacts.push_back({{"t", c.time}, {"link", c.link}, {"part", c.other}, {"impulse", c.impulse}});
+    }
+    for (const auto& [a, b] : r.measurement.self_contacts) {
+      self_contacts.push_back(
+          {{"t", r.time}, {"link", links[static_cast<std::size_t>(a)].name}, {"other", links[static_cast<std::size_t>(b)].name}});
     }
   }
   json names = json::array();
@@ -147,7 +158,8 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
             {"weighted_clearance", weighted},
             {"awareness", awareness},
             {"awareness_per_tip", awareness_per_tip},
-            {"contacts", contacts}}},
+            {"contacts", contacts},
+            {"self_contacts", self_contacts}}},
           {"summary", summaryJson(sim, sim.summary())}};
 }
 

@@ -106,6 +106,8 @@ SimulationSummary Simulation::summary() const {
   s.max_awareness_per_human.assign(scenario_.humans.size(), 0.0);
   s.max_awareness_per_tip.assign(scenario_.scene.group->tipLinks().size(), 0.0);
   std::map<std::pair<std::string, std::string>, ContactSummary> contacts;
+  std::map<std::pair<int, int>, SelfContactSummary> self_contacts;
+  const auto& links = scenario_.scene.robot->links();
   double squared = 0.0;
   std::size_t terms = 0;
   for (std::size_t k = 0; k < steps_.size(); ++k) {
@@ -143,12 +145,24 @@ SimulationSummary Simulation::summary() const {
       cs.total_impulse += c.impulse;
       ++cs.steps;
     }
+    for (const auto& [a, b] : m.self_contacts) {
+      auto [it, fresh] = self_contacts.try_emplace({a, b});
+      SelfContactSummary& sc = it->second;
+      if (fresh) {
+        sc.link = links[static_cast<std::size_t>(a)].name;
+        sc.other = links[static_cast<std::size_t>(b)].name;
+        sc.first_time = r.time;
+      }
+      sc.last_time = r.time;
+      ++sc.steps;
+    }
     squared += (r.q - r.q_desired).squaredNorm();
     terms += static_cast<std::size_t>(r.q.size());
     s.tracking_max = std::max(s.tracking_max, r.tracking_error);
   }
   s.tracking_rms = terms ? std::sqrt(squared / static_cast<double>(terms)) : 0.0;
   for (auto& [key, cs] : contacts) s.contacts.push_back(cs);
+  for (auto& [key, sc] : self_contacts) s.self_contacts.push_back(sc);
   for (std::size_t b = 0; b < max_balloon_displacement_.size(); ++b) {
     s.balloons.push_back({scenario_.scene.obstacles[scenario_.simulation.balloons[b].balloon].name, max_balloon_displacement_[b],
                           (world_.balloonCentre(b) - world_.balloonRestCentre(b)).norm()});

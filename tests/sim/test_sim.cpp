@@ -162,6 +162,42 @@ TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
   }
 }
 
+// Both arms: Bullet does not collide the robot with itself, so the measurement checks the
+// self-collision pairs at the simulated configuration. The left gripper driven to where the
+// (still) right hand is: a self-contact between the arms, recorded with its times, and none
+// at the start.
+TEST(Sim, BothArmsTouchingEachOtherIsASelfContact) {
+  const Scenario sc = loadScenario(test::sourcePath("scenarios/both_arms.yaml"));
+  const JointGroup& group = *sc.scene.group;
+  const JointGroup left(*sc.scene.robot, "base", {"left_gripper"});
+  GroupKinematics fk_both(*sc.scene.robot, group, sc.reference), fk(*sc.scene.robot, left, sc.reference);
+  fk_both.setConfiguration(sc.start);
+  PoseGoal goal;
+  goal.tip_link = sc.scene.robot->linkIndex("left_gripper");
+  goal.root_T_tip.translation() = fk_both.rootTLink(sc.scene.robot->linkIndex("right_hand")).translation();
+  goal.position_tolerance = 0.01;
+  goal.orientation_tolerance = 4.0;
+  Eigen::VectorXd into = sc.start;
+  const auto q = solveIk(goal, fk, sc.start.tail(7).eval().data());
+  ASSERT_TRUE(q.has_value());
+  for (std::size_t j = 0; j < 7; ++j) into[group.indexOf(left.jointNames()[j])] = (*q)[static_cast<Eigen::Index>(j)];
+  SimulationOptions options;
+  options.duration = 6.0;
+  Simulation sim(sc, planOf({sc.start, into, sc.start}), options);
+  sim.run();
+  const SimulationSummary s = sim.summary();
+  bool arms = false;
+  for (const SelfContactSummary& c : s.self_contacts) {
+    const bool l = c.link.rfind("left_", 0) == 0 || c.other.rfind("left_", 0) == 0;
+    const bool r = c.link.rfind("right_", 0) == 0 || c.other.rfind("right_", 0) == 0;
+    arms |= l && r && c.steps > 0 && c.first_time > 0.0;
+  }
+  EXPECT_TRUE(arms) << "no contact between the arms recorded (" << s.self_contacts.size() << " self-contacts)";
+  EXPECT_TRUE(sim.steps().front().measurement.self_contacts.empty()) << "the start is free";
+  const nlohmann::json summary = summaryJson(sim, s);
+  EXPECT_EQ(summary["self_contact_count"], s.self_contacts.size());
+}
+
 TEST(Sim, APathThatKeepsClearRecordsNoContact) {
   const Scenario& sc = balloons();
   // Raise the shoulder, away from the balloons below the hand: verified clear by the engine.
@@ -183,6 +219,7 @@ TEST(Sim, APathThatKeepsClearRecordsNoContact) {
   sim.run();
   const SimulationSummary s = sim.summary();
   EXPECT_TRUE(s.contacts.empty()) << s.contacts.front().link << " / " << s.contacts.front().other;
+  EXPECT_TRUE(s.self_contacts.empty()) << s.self_contacts.front().link << " / " << s.self_contacts.front().other;
   for (const BalloonSummary& b : s.balloons) EXPECT_LT(b.max_displacement, 1e-4) << b.name;
   EXPECT_GT(s.min_clearance[0].distance, 0.0);
   EXPECT_FALSE(s.goal_reached);  // it came back to the start, which is not the goal

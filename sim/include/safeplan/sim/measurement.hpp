@@ -1,8 +1,8 @@
 #pragma once
 // What the simulation measures at every control step (issue 5): the distance of every robot
 // link to every obstacle and human part, the minimum per category (object, limb, torso, head)
-// and weighted (paper §4.2), and each person's awareness deviation from their current gaze
-// (paper §4.3).
+// and weighted (paper §4.2), each person's awareness deviation from their current gaze
+// (paper §4.3), and the robot's self-contacts (both arms: one arm touching the other).
 //
 // Distance source: the scenario's own distance engine (Scenario::engine, the one its loading
 // checks and the planner used), Exact (FCL) by default, at the links' simulated poses and
@@ -14,6 +14,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "safeplan/collision/distance_engine.hpp"
@@ -42,6 +43,10 @@ struct StepMeasurement {
   /// left_gripper): the worst deviation [rad] over the people at that tip. The maximum of
   /// these is the maximum of `awareness`.
   std::vector<double> tip_awareness;
+  /// The checked self-collision pairs (URDF link indices, DistanceEngine::selfCollisionPairs())
+  /// in contact at the simulated configuration, decided exactly: Bullet does not collide the
+  /// robot with itself, so this is where one arm touching the other (or the body) is seen.
+  std::vector<std::pair<int, int>> self_contacts;
 };
 
 class Measurement {

@@ -11,8 +11,10 @@
 //               "weighted_clearance": [...],
 //               "awareness": {PERSON: [...], ...}      (the worst over the tips),
 //               "awareness_per_tip": {TIP: [...], ...} (the worst over the people),
-//               "contacts": [{"t", "link", "part", "impulse"}, ...]},
-//    "summary": {..., "max_awareness_deviation" (over people, tips and time),
+//               "contacts": [{"t", "link", "part", "impulse"}, ...],
+//               "self_contacts": [{"t", "link", "other"}, ...]  (the robot touching itself)},
+//    "summary": {..., "contacts": [...], "self_contacts": [{link, other, first_t, last_t, steps}],
+//                "max_awareness_deviation" (over people, tips and time),
 //                "max_awareness_deviation_per_human": {PERSON: ...}, "max_awareness_deviation_per_tip": {TIP: ...}}}
 // Distances in metres (null where there is no obstacle of a category), angles in radians,
 // times in seconds, impulses in N s; "video" is null when no video was made.

@@ -61,6 +61,14 @@ struct ContactSummary {
   std::size_t steps = 0;                     ///< control steps with this contact
 };
 
+/// A self-contact of the robot (a checked self-collision pair in contact, measured exactly at
+/// the simulated configuration; Bullet does not collide the robot with itself).
+struct SelfContactSummary {
+  std::string link, other;
+  double first_time = 0.0, last_time = 0.0;  ///< [s]
+  std::size_t steps = 0;                     ///< control steps in contact
+};
+
 struct BalloonSummary {
   std::string name;
   double max_displacement = 0.0;    ///< [m] of the centre from its rest position
@@ -77,6 +85,7 @@ struct SimulationSummary {
   std::vector<double> max_awareness_per_tip;   ///< [rad] over people and time, JointGroup::tipLinks() order
   double time_near_humans = 0.0;               ///< [s] with any human part nearer than the threshold
   std::vector<ContactSummary> contacts;
+  std::vector<SelfContactSummary> self_contacts;
   std::vector<BalloonSummary> balloons;
   double tracking_rms = 0.0;                   ///< [rad] over steps and joints
   double tracking_max = 0.0;                   ///< [rad]
