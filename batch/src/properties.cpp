@@ -62,6 +62,7 @@ const std::vector<Property>& runProperties() {
         {"sim time near humans", "REAL"},
         {"sim contacts", "INTEGER"},
         {"sim contact impulse", "REAL"},
+        {"sim self contacts", "INTEGER"},
         {"sim max balloon displacement", "REAL"},
         {"sim tracking rms", "REAL"},
         {"sim tracking max", "REAL"},

@@ -179,6 +179,7 @@ void recordSimulation(json& r, const sim::Simulation& simulation) {
                              {"steps", c.steps}});
   }
   p["sim contact impulse"] = impulse;
+  p["sim self contacts"] = s.self_contacts.size();
   double displacement = 0.0;
   for (const sim::BalloonSummary& b : s.balloons) displacement = std::max(displacement, b.max_displacement);
   p["sim max balloon displacement"] = s.balloons.empty() ? json(nullptr) : json(displacement);

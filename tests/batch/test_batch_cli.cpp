@@ -129,7 +129,8 @@ TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
   // 2 samples x 3 configurations, each once, each a result (solved or not).
   EXPECT_EQ(*query(db, "SELECT count(*), count(DISTINCT run) FROM safeplan_runs")[0][0], "6");
   EXPECT_EQ(*query(db, "SELECT count(*) FROM safeplan_runs WHERE status NOT IN ('solved', 'unsolved')")[0][0], "0");
-  const Rows solved = query(db, "SELECT s.run, s.plan, s.sim, r.sim_max_awareness, r.sim_goal_reached, s.frames, s.sample "
+  const Rows solved = query(db, "SELECT s.run, s.plan, s.sim, r.sim_max_awareness, r.sim_goal_reached, s.frames, s.sample, "
+                                "r.sim_self_contacts "
                                 "FROM safeplan_runs s JOIN runs r ON r.id = s.run WHERE r.solved = 1");
   ASSERT_GE(solved.size(), 3u) << "at most half of the runs unsolved";
   const std::vector<std::string> tips = {"right_gripper", "left_gripper"};
@@ -152,6 +153,8 @@ TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
     ASSERT_TRUE(row[2]) << "run " << id << " was not simulated";
     const json sim = json::parse(*row[2]);
     EXPECT_EQ(*row[4], "1") << "run " << id;
+    ASSERT_TRUE(row[7]) << "run " << id << ": no self-contact count";  // one arm against the other
+    EXPECT_EQ(std::stoul(*row[7]), sim.at("self_contacts").size()) << "run " << id;
     const json& per_tip = sim.at("max_awareness_deviation_per_tip");
     ASSERT_EQ(per_tip.size(), 2u);
     EXPECT_NEAR(std::stod(*row[3]), std::max(per_tip.at("right_gripper").get<double>(), per_tip.at("left_gripper").get<double>()),

@@ -33,6 +33,7 @@ METRICS = [
     ("sim_time_near_humans", "sim: time near people", "s", "sim"),
     ("sim_contacts", "sim: contacts", "", "sim"),
     ("sim_contact_impulse", "sim: contact impulse", "N s", "sim"),
+    ("sim_self_contacts", "sim: self-contacts (the robot touching itself)", "", "sim"),
     ("sim_tracking_rms", "sim: tracking RMS", "rad", "sim"),
 ]
 
