@@ -179,6 +179,7 @@ void recordSimulation(json& r, const sim::Simulation& simulation) {
                              {"steps", c.steps}});
   }
   p["sim contact impulse"] = impulse;
+  p["sim self contacts"] = s.self_contacts.size();
   double displacement = 0.0;
   for (const sim::BalloonSummary& b : s.balloons) displacement = std::max(displacement, b.max_displacement);
   p["sim max balloon displacement"] = s.balloons.empty() ? json(nullptr) : json(displacement);
@@ -266,7 +267,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
       const std::string folder = replay ? std::string("frames") : framesFolder(batch, key);
       sim::FrameRecorder recorder((std::filesystem::path(replay ? replay->dir : results_dir) / folder).string(),
                                   sim::FrameOptions{spec.fps, spec.width, spec.height, false},
-                                  sim::plannedPath(*scenario, outcome->path));
+                                  sim::plannedPaths(*scenario, outcome->path));
       recording = recorder.record(simulation);
       r["frames"] = folder;
     } else {
