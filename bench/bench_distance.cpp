@@ -136,6 +136,13 @@ struct Setup {
   DistanceEngine engine_both{model, both, mirroredBoxes(), adjacentLinkExemptions(model)};
   std::vector<double> ring_both = randomRing(both);
 
+  // Self-collision with the model's own exemptions (baxter.self_collision.yaml), no obstacle:
+  // the torso, pedestal and head pieces against the arm, and for both arms arm against arm.
+  std::vector<SelfCollisionExemption> exemptions =
+      loadSelfCollisionExemptions(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter.self_collision.yaml", model);
+  DistanceEngine engine_self{model, group, {}, exemptions};
+  DistanceEngine engine_self_both{model, both, {}, exemptions};
+
   const double* config(std::size_t k) const { return ring.data() + (k & (kRing - 1)) * group.dof(); }
   const double* configBoth(std::size_t k) const { return ring_both.data() + (k & (kRing - 1)) * both.dof(); }
 };
@@ -254,6 +261,25 @@ void BM_ObstacleDistancesPortable(benchmark::State& state) {
 }
 void BM_ObstacleDistancesTolerance(benchmark::State& state, int centimetres) {
   BM_ObstacleDistancesWith(state, centimetres == 2 ? setup().engine_2cm : setup().engine_3cm, DistanceModel::Spheres);
+}
+
+// Self-collision per configuration (the planner's state check decides it exactly: the sphere
+// model screens, FCL confirms), right arm and both arms, over the same rings of uniform
+// configurations; contact_frac is the share found in contact.
+void BM_SelfCollision(benchmark::State& state, bool both) {
+  const Setup& s = setup();
+  const DistanceEngine& engine = both ? s.engine_self_both : s.engine_self;
+  auto ws = engine.makeWorkspace();
+  std::size_t k = 0, contacts = 0;
+  for (auto _ : state) {
+    const bool c = engine.selfCollision(both ? s.configBoth(k) : s.config(k), *ws);
+    ++k;
+    benchmark::DoNotOptimize(c);
+    contacts += c ? 1 : 0;
+  }
+  state.counters["pairs"] = static_cast<double>(engine.selfCollisionPairs().size());
+  state.counters["contact_frac"] =
+      state.iterations() > 0 ? static_cast<double>(contacts) / static_cast<double>(state.iterations()) : 0.0;
 }
 
 // Moving obstacles (the simulation's people and balloons, every control step): 24 obstacles,
@@ -455,6 +481,9 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kExactBothName, BM_ObstacleDistancesBothArms, DistanceModel::Exact)
       ->Unit(benchmark::kMicrosecond);
+
+  benchmark::RegisterBenchmark("BM_SelfCollision/right_arm", BM_SelfCollision, false)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_SelfCollision/both_arms", BM_SelfCollision, true)->Unit(benchmark::kMicrosecond);
 
   benchmark::RegisterBenchmark(kSetPosesName, BM_SetObstaclePoses)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kNewEngineName, BM_NewEngine, false)->Unit(benchmark::kMicrosecond);

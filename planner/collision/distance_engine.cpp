@@ -181,6 +181,7 @@ struct DistanceEngine::Impl {
     Eigen::Isometry3d link_T_shape;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
     double bounding_radius;
+    const ConvexPolytope* polytope;  // a convex piece's own (owned by the link's shape), else null
   };
   std::vector<Primitive> primitives;
   std::vector<std::size_t> link_prim_begin, link_prim_end;  // per link index
@@ -476,7 +477,8 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     im.link_prim_begin[li] = im.primitives.size();
     for (const CollisionPrimitive& prim : links[li].collisions) {
       im.primitives.push_back({static_cast<int>(li), prim.link_T_shape, makeFclGeometry(prim.shape),
-                               prim.shape.boundingRadius()});
+                               prim.shape.boundingRadius(),
+                               prim.shape.type == ShapeType::Convex ? prim.shape.polytope.get() : nullptr});
     }
     im.link_prim_end[li] = im.primitives.size();
   }
@@ -764,6 +766,18 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.in_collision = report.min_distance <= 0.0;
 }
 
+namespace {
+// True when primitive `other`'s bounding sphere lies beyond a face plane of primitive `convex`
+// (a convex piece; false for any other shape): then the two cannot touch.
+bool apartByPlanes(const DistanceEngine::Impl& im, const DistanceWorkspace::Data& d, std::size_t convex, std::size_t other) {
+  const ConvexPolytope* polytope = im.primitives[convex].polytope;
+  if (polytope == nullptr) return false;
+  const fcl::Transform3d& pose = d.primitives[convex].getTransform();
+  const Eigen::Vector3d local = pose.linear().transpose() * (d.primitive_centre[other] - pose.translation());
+  return polytope->planeDistance(local) > im.primitives[other].bounding_radius;
+}
+}  // namespace
+
 template <class OnContact>
 void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
   const Impl& im = *impl_;
@@ -781,6 +795,10 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
         // Bounding spheres screen out the far pairs; FCL decides the rest exactly.
         const double reach = im.primitives[pa].bounding_radius + im.primitives[pb].bounding_radius;
         if ((d.primitive_centre[pa] - d.primitive_centre[pb]).squaredNorm() > reach * reach) continue;
+        // A convex piece (the torso's trunk reaches 0.6 m from its origin, so the spheres screen
+        // little): the other primitive's bounding sphere against its face planes, a lower bound
+        // of their distance, before GJK.
+        if (apartByPlanes(im, d, pa, pb) || apartByPlanes(im, d, pb, pa)) continue;
         contact = fclCollide(d.primitives[pa], d.primitives[pb]);
       }
     }
