@@ -30,6 +30,7 @@ safeplan_test(model/test_meshes safeplan_model)  # STL files, convex hulls, URDF
 safeplan_test(collision/test_sphere_cover safeplan_collision)
 safeplan_test(collision/test_distance safeplan_collision fcl)  # FCL: the mesh test's self-collision check
 safeplan_test(collision/test_self_collision safeplan_collision fcl)
+safeplan_test(collision/test_baxter_pieces safeplan_collision)
 
 safeplan_test(safety/test_cost safeplan_safety)
 safeplan_test(safety/test_clearance safeplan_safety)
