@@ -3,7 +3,7 @@
 # with two people standing in the workspace. The rods are obstacles too.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter.urdf
+  urdf: robots/baxter/baxter_primitive.urdf
   base: base
   tips: [right_gripper]
 

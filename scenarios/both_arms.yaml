@@ -7,7 +7,7 @@
 # she sees worse.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter.urdf
+  urdf: robots/baxter/baxter_primitive.urdf
   base: base
   tips: [right_gripper, left_gripper]
 

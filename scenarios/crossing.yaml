@@ -6,7 +6,7 @@
 # scenarios/batches/walking.yaml varies where and when she walks.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter.urdf
+  urdf: robots/baxter/baxter_primitive.urdf
   base: base
   tips: [right_gripper]
 

@@ -6,7 +6,7 @@
 # the way, and a path's weighted clearance is set by how it goes around it (0.21 m in 1 s).
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter.urdf
+  urdf: robots/baxter/baxter_primitive.urdf
   base: base
   tips: [right_gripper]
 

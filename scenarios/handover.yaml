@@ -3,7 +3,7 @@
 # it. The goal is a pose, so the planner gets its goal configurations from inverse
 # kinematics. Root frame `base` (x forward, y left, z up), floor at z = -0.92.
 robot:
-  urdf: robots/baxter/baxter.urdf
+  urdf: robots/baxter/baxter_primitive.urdf
   base: base
   tips: [right_gripper]
 

@@ -135,12 +135,14 @@ TEST(Cli, AwarenessGridWritesOneColumnPerPersonAndTheWorst) {
 TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   const std::string urdf = safeplan::test::baxterUrdf();
   const std::string scene = safeplan::test::sourcePath("scenarios/default.yaml");
+  // The scene's own robot (the primitive model, until the scenarios move to the complete one).
+  const std::string scene_urdf = safeplan::test::sourcePath("scenarios/robots/baxter/baxter_primitive.urdf");
   expectBadInput("fk " + urdf + " --q right_s9=0.1", urdf, "unknown joint 'right_s9'");
   expectBadInput("fk " + urdf + " --q right_s0=2.5", urdf, "outside its limits");
   expectBadInput("fk " + urdf + " --q torso_t0=0.1", urdf, "is fixed and takes no value");
   expectBadInput("fk " + urdf + " --q right_s0=abc", urdf, "expected a number");
   expectBadInput("fk /nonexistent.urdf", "/nonexistent.urdf", "cannot open");
-  expectBadInput("distance " + scene + " --q right_e1=-1", urdf, "outside its limits");
+  expectBadInput("distance " + scene + " --q right_e1=-1", scene_urdf, "outside its limits");
   expectBadInput("distance /nonexistent.yaml", "/nonexistent.yaml", "cannot open");
 
   const fs::path dir = fs::temp_directory_path() / ("safeplan-cli-bad-" + std::to_string(::getpid()));
@@ -155,7 +157,7 @@ TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   fs::remove_all(dir);
 
   expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=0.1 --epsilon 0", scene, "--epsilon");
-  expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=9", urdf, "outside its limits");
+  expectBadInput("clearance " + scene + " --from right_s0=0 --to right_s0=9", scene_urdf, "outside its limits");
   expectBadInput("clearance " + scene + " --from left_s0=0.1 --to right_s0=0.1", scene, "not in the group");
 
   const std::string balloons = safeplan::test::sourcePath("scenarios/balloons.yaml");

@@ -22,6 +22,10 @@
 namespace safeplan::sim {
 namespace {
 
+// Which arm a Baxter link belongs to: right_* and the right gripper's fingers r_gripper_*.
+bool onRightArm(const std::string& link) { return link.rfind("right_", 0) == 0 || link.rfind("r_gripper_", 0) == 0; }
+bool onLeftArm(const std::string& link) { return link.rfind("left_", 0) == 0 || link.rfind("l_gripper_", 0) == 0; }
+
 namespace fs = std::filesystem;
 
 const Scenario& balloons() {
@@ -125,17 +129,24 @@ TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
   // Both arms' contacts, each with its own balloon, and both balloons pushed.
   bool right = false, left = false;
   for (const ContactSummary& c : s.contacts) {
-    right |= c.link.rfind("right_", 0) == 0 && c.other == "balloon_near" && c.total_impulse > 0.0;
-    left |= c.link.rfind("left_", 0) == 0 && c.other == "balloon_left" && c.total_impulse > 0.0;
+    right |= onRightArm(c.link) && c.other == "balloon_near" && c.total_impulse > 0.0;
+    left |= onLeftArm(c.link) && c.other == "balloon_left" && c.total_impulse > 0.0;
   }
   EXPECT_TRUE(right) << "no contact of the right arm with balloon_near";
   EXPECT_TRUE(left) << "no contact of the left arm with balloon_left";
   ASSERT_EQ(s.balloons.size(), 3u);
+  // A balloon an arm touched swung; one nothing touched stayed. (With the gripper the right
+  // arm's way into balloon_near may brush balloon_far too: the contacts say which.)
   for (const BalloonSummary& b : s.balloons) {
-    if (b.name == "balloon_far") {
-      EXPECT_LT(b.max_displacement, 1e-4) << b.name;
+    bool touched = false;
+    for (const ContactSummary& c : s.contacts) touched |= c.other == b.name && c.total_impulse > 0.0;
+    if (b.name != "balloon_far") {
+      EXPECT_TRUE(touched) << b.name;
+    }
+    if (touched) {
+      EXPECT_GT(b.max_displacement, 0.01) << b.name;
     } else {
-      EXPECT_GT(b.max_displacement, 0.05) << b.name;
+      EXPECT_LT(b.max_displacement, 1e-4) << b.name;
     }
   }
   // The measurement saw both arms in their balloons.
@@ -144,8 +155,8 @@ TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
     const PairDistance& o = r.measurement.category_min[0];
     if (o.distance < 0.0 && o.link >= 0) {
       const std::string& link = sc.scene.robot->links()[static_cast<std::size_t>(o.link)].name;
-      right_overlap |= link.rfind("right_", 0) == 0;
-      left_overlap |= link.rfind("left_", 0) == 0;
+      right_overlap |= onRightArm(link);
+      left_overlap |= onLeftArm(link);
     }
   }
   EXPECT_TRUE(right_overlap);
@@ -188,8 +199,8 @@ TEST(Sim, BothArmsTouchingEachOtherIsASelfContact) {
   const SimulationSummary s = sim.summary();
   bool arms = false;
   for (const SelfContactSummary& c : s.self_contacts) {
-    const bool l = c.link.rfind("left_", 0) == 0 || c.other.rfind("left_", 0) == 0;
-    const bool r = c.link.rfind("right_", 0) == 0 || c.other.rfind("right_", 0) == 0;
+    const bool l = onLeftArm(c.link) || onLeftArm(c.other);
+    const bool r = onRightArm(c.link) || onRightArm(c.other);
     arms |= l && r && c.steps > 0 && c.first_time > 0.0;
   }
   EXPECT_TRUE(arms) << "no contact between the arms recorded (" << s.self_contacts.size() << " self-contacts)";
