@@ -136,6 +136,11 @@ struct Setup {
   DistanceEngine engine_both{model, both, mirroredBoxes(), adjacentLinkExemptions(model)};
   std::vector<double> ring_both = randomRing(both);
 
+  // The primitive-only model (baxter_primitive.urdf: no gripper), the same boxes and 1 cm: what the
+  // gripper's spheres cost, in the same run.
+  RobotModel primitive = RobotModel::fromUrdfFile(SAFEPLAN_SOURCE_DIR "/scenarios/robots/baxter/baxter_primitive.urdf");
+  JointGroup primitive_group{primitive, "base", {"right_gripper"}};
+  DistanceEngine engine_primitive{primitive, primitive_group, randomBoxes(), adjacentLinkExemptions(primitive)};
   // Self-collision with the model's own exemptions (baxter.self_collision.yaml), no obstacle:
   // the torso, pedestal and head pieces against the arm, and for both arms arm against arm.
   std::vector<SelfCollisionExemption> exemptions =
@@ -255,6 +260,9 @@ void BM_ObstacleDistances(benchmark::State& state, DistanceModel model) {
 }
 void BM_ObstacleDistancesBothArms(benchmark::State& state, DistanceModel model) {
   BM_ObstacleDistancesWith(state, setup().engine_both, model);
+}
+void BM_ObstacleDistancesPrimitiveModel(benchmark::State& state) {
+  BM_ObstacleDistancesWith(state, setup().engine_primitive, DistanceModel::Spheres);
 }
 void BM_ObstacleDistancesPortable(benchmark::State& state) {
   BM_ObstacleDistancesWith(state, setup().engine_portable, DistanceModel::Spheres);
@@ -470,6 +478,8 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark(kClearanceExactAllName, BM_SegmentClearance, DistanceModel::Exact, false)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kSpheresPortableName, BM_ObstacleDistancesPortable)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_primitive_model", BM_ObstacleDistancesPrimitiveModel)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_3cm", BM_ObstacleDistancesTolerance, 3)
