@@ -582,6 +582,25 @@ double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const Obst
   return best;
 }
 
+// Calls f(p, r) for each distinct sphere of a slot (centre p in the polytope's frame, radius r)
+// with the best value so far, keeping the smallest f returns. A group's padding repeats its last
+// sphere: measured once.
+template <class PerSphere>
+double overConvexSpheres(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
+                         const DistanceWorkspace::Data& d, PerSphere f) {
+  double best = kInf;
+  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
+    const double r = im.group_radius[g];
+    const std::size_t begin = im.group_begin[g], end = im.group_begin[g + 1];
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i > begin && d.wx[i] == d.wx[i - 1] && d.wy[i] == d.wy[i - 1] && d.wz[i] == d.wz[i - 1]) continue;
+      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
+      best = std::min(best, f(Eigen::Vector3d(c.x, c.y, c.z), r, best));
+    }
+  }
+  return best;
+}
+
 // The distance of one slot's spheres to a convex polytope (an obstacle, or a fixed link's
 // mesh): per sphere (centre c, radius r), the polytope's signed distance of c minus r, exact
 // on both sides (ConvexPolytope::signedDistance: the nearest triangle outside, the nearest
@@ -593,20 +612,9 @@ double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const Obst
 double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                           const DistanceWorkspace::Data& d) {
   const ConvexPolytope& polytope = *k.polytope;
-  double best = kInf;
-  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
-    const double r = im.group_radius[g];
-    const std::size_t begin = im.group_begin[g], end = im.group_begin[g + 1];
-    for (std::size_t i = begin; i < end; ++i) {
-      // A group's padding repeats its last sphere: measured once.
-      if (i > begin && d.wx[i] == d.wx[i - 1] && d.wy[i] == d.wy[i - 1] && d.wz[i] == d.wz[i - 1]) continue;
-      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
-      const Eigen::Vector3d p(c.x, c.y, c.z);
-      if (polytope.planeDistance(p) - r >= best) continue;
-      best = std::min(best, polytope.signedDistance(p) - r);
-    }
-  }
-  return best;
+  return overConvexSpheres(im, slot, k, d, [&](const Eigen::Vector3d& p, double r, double best) {
+    return polytope.planeDistance(p) - r >= best ? best : polytope.signedDistance(p) - r;
+  });
 }
 
 // A lower bound of convexSlotDistance(): per sphere the polytope's plane distance (exact in
@@ -616,15 +624,8 @@ double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, cons
 double convexSlotLowerBound(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                             const DistanceWorkspace::Data& d) {
   const ConvexPolytope& polytope = *k.polytope;
-  double best = kInf;
-  for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
-    const double r = im.group_radius[g];
-    for (std::size_t i = im.group_begin[g]; i < im.group_begin[g + 1]; ++i) {
-      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
-      best = std::min(best, polytope.planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - r);
-    }
-  }
-  return best;
+  return overConvexSpheres(im, slot, k, d,
+                           [&](const Eigen::Vector3d& p, double r, double) { return polytope.planeDistance(p) - r; });
 }
 
 // The same for an obstacle of any shape.
