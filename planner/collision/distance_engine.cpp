@@ -628,6 +628,14 @@ double convexSlotLowerBound(const DistanceEngine::Impl& im, std::size_t slot, co
                            [&](const Eigen::Vector3d& p, double r, double) { return polytope.planeDistance(p) - r; });
 }
 
+// A lower bound of a whole slot's distance to a convex polytope: the face planes' distance of
+// the sphere (centre in the root frame, radius) that encloses all of the slot's spheres. One
+// plane pass for the slot, where the exact distance would search the triangles per sphere.
+double convexEnclosingBound(const ObstacleKernel& k, const Eigen::Vector3d& root_centre, double radius) {
+  const LocalPoint<double> c = toObstacleFrame<double>(k, root_centre.x(), root_centre.y(), root_centre.z());
+  return k.polytope->planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - radius;
+}
+
 // The same for an obstacle of any shape.
 double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
                     const DistanceWorkspace::Data& d) {
@@ -833,9 +841,8 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
         continue;
       }
       // A convex piece (the torso's, the pedestal's): the sphere enclosing all of the slot's
-      // spheres first, one plane pass for the slot; only when it reaches the piece, each sphere.
-      const LocalPoint<double> c = toObstacleFrame<double>(kernel, centre.x(), centre.y(), centre.z());
-      const double whole = kernel.polytope->planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - im.slot_bound_radius[s];
+      // spheres first; only when it reaches the piece, each sphere.
+      const double whole = convexEnclosingBound(kernel, centre, im.slot_bound_radius[s]);
       bound = std::min(bound, whole > 0.0 ? whole : convexSlotLowerBound(im, s, kernel, d));
     }
     if (bound > 0.0) return bound;
@@ -915,14 +922,11 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
     const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
-      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
-      if (k.type == ShapeType::Convex) {
-        // The face planes' bound, not the exact distance: still a lower bound of the enclosing
-        // sphere's distance (hence of every pair distance), and one dot product per face where
-        // the exact one would search the triangles; these bounds are meant to be cheap.
-        out[s * n_obs + o] = k.polytope->planeDistance(Eigen::Vector3d(p.x, p.y, p.z)) - im.slot_bound_radius[s];
+      if (k.type == ShapeType::Convex) {  // these bounds are meant to be cheap: the face planes'
+        out[s * n_obs + o] = convexEnclosingBound(k, c, im.slot_bound_radius[s]);
         continue;
       }
+      const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
       out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
         return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, im.slot_bound_radius[s], k.a, k.b, k.c);
       });

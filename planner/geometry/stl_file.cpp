@@ -147,10 +147,6 @@ std::vector<Eigen::Vector3d> readStlFile(const std::string& path) {
   return corners;
 }
 
-}  // namespace safeplan
-
-namespace safeplan {
-
 std::string stlText(const std::string& name, const std::vector<Eigen::Vector3d>& vertices,
                     const std::vector<std::array<int, 3>>& triangles) {
   std::ostringstream out;

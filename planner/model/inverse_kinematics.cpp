@@ -16,18 +16,29 @@ Eigen::Matrix<double, 6, 1> twistError(const PoseGoal& goal, const Eigen::Isomet
   return e;
 }
 
-// Geometric Jacobian of the tip's origin in the root frame, one column per group joint.
-Eigen::MatrixXd jacobian(const GroupKinematics& fk, int tip) {
+// For each group joint, whether it moves `tip` (the joint's child is the tip or one of its
+// ancestors). Computed once per search: the Jacobian's zero columns and the joints `hold` keeps.
+std::vector<bool> jointsMovingTip(const GroupKinematics& fk, int tip) {
+  const RobotModel& model = fk.model();
+  const JointGroup& group = fk.group();
+  std::vector<bool> moves(group.dof(), false);
+  for (std::size_t i = 0; i < group.dof(); ++i) {
+    const int child = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[i])].child_link;
+    for (int l = tip; l >= 0 && !moves[i]; l = model.links()[static_cast<std::size_t>(l)].parent) moves[i] = l == child;
+  }
+  return moves;
+}
+
+// Geometric Jacobian of the tip's origin in the root frame, one column per group joint (zero
+// for the joints that do not move it, `moves_tip`).
+Eigen::MatrixXd jacobian(const GroupKinematics& fk, int tip, const std::vector<bool>& moves_tip) {
   const RobotModel& model = fk.model();
   const JointGroup& group = fk.group();
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(group.dof()));
   const Eigen::Vector3d p = fk.rootTLink(tip).translation();
   for (std::size_t i = 0; i < group.dof(); ++i) {
+    if (!moves_tip[i]) continue;
     const Joint& joint = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[i])];
-    // Does the joint move the tip? Walk up from the tip.
-    bool above = false;
-    for (int l = tip; l >= 0 && !above; l = model.links()[static_cast<std::size_t>(l)].parent) above = l == joint.child_link;
-    if (!above) continue;
     const Eigen::Isometry3d& child = fk.rootTLink(joint.child_link);
     const Eigen::Vector3d w = child.linear() * model.links()[static_cast<std::size_t>(joint.child_link)].axis;
     const auto col = static_cast<Eigen::Index>(i);
@@ -62,12 +73,7 @@ std::optional<Eigen::VectorXd> solveIk(const PoseGoal& goal, GroupKinematics& fk
   const bool position_only = goal.orientation_tolerance >= 3.14159265358979;
   // The joints that move the tip: the others have zero Jacobian columns, so the search keeps
   // whatever value they start with.
-  std::vector<bool> moves_tip(group.dof(), false);
-  const RobotModel& model = fk.model();
-  for (std::size_t i = 0; i < group.dof(); ++i) {
-    const int child = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[i])].child_link;
-    for (int l = goal.tip_link; l >= 0 && !moves_tip[i]; l = model.links()[static_cast<std::size_t>(l)].parent) moves_tip[i] = l == child;
-  }
+  const std::vector<bool> moves_tip = jointsMovingTip(fk, goal.tip_link);
   Eigen::VectorXd q(n);
   for (int start = 0; start <= options.restarts; ++start) {
     if (start == 0 && seed_q) {
@@ -88,7 +94,7 @@ std::optional<Eigen::VectorXd> solveIk(const PoseGoal& goal, GroupKinematics& fk
       fk.setConfiguration(q.data());
       const auto e = twistError(goal, fk.rootTLink(goal.tip_link));
       if (meets(goal, e)) return q;
-      Eigen::MatrixXd j = jacobian(fk, goal.tip_link);
+      Eigen::MatrixXd j = jacobian(fk, goal.tip_link, moves_tip);
       Eigen::Matrix<double, 6, 1> target = e;
       if (position_only) {  // any orientation will do: do not steer it
         j.bottomRows<3>().setZero();

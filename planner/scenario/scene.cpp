@@ -7,6 +7,7 @@
 
 #include "scene_parsing.hpp"
 #include "safeplan/base/yaml_reader.hpp"
+#include "safeplan/geometry/rpy.hpp"
 
 namespace safeplan {
 
@@ -17,12 +18,7 @@ Eigen::Isometry3d readPose(const yaml::Field& item) {
     item.at("quaternion").fail("give either rpy or quaternion, not both");
   }
   if (item.has("rpy")) {
-    // URDF convention: R = Rz(yaw) * Ry(pitch) * Rx(roll), fixed axes.
-    const Eigen::Vector3d rpy = item.at("rpy").asVector3();
-    pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
+    pose.linear() = rotationFromRpy(item.at("rpy").asVector3());
   } else if (item.has("quaternion")) {
     const yaml::Field f = item.at("quaternion");
     const auto v = f.asDoubles(4);

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/geometry/rpy.hpp"
 #include "safeplan/model/configuration.hpp"
 #include "safeplan/model/inverse_kinematics.hpp"
 #include "safeplan/safety/clearance.hpp"
@@ -32,7 +33,7 @@ Runner addIk(CLI::App& app) {
   struct Args {
     std::string scene, link, q;
     std::vector<double> position, rpy;
-    double position_tolerance = 0.005, orientation_tolerance = 0.05;
+    double position_tolerance = PoseGoal{}.position_tolerance, orientation_tolerance = PoseGoal{}.orientation_tolerance;
     int attempts = 50, keep = 5;
     unsigned seed = 1;
   };
@@ -60,10 +61,7 @@ Runner addIk(CLI::App& app) {
     }
     goal.root_T_tip.translation() = threeNumbers(a->position, a->scene, "--position");
     if (!a->rpy.empty()) {
-      const Eigen::Vector3d rpy = threeNumbers(a->rpy, a->scene, "--rpy");
-      goal.root_T_tip.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+      goal.root_T_tip.linear() = rotationFromRpy(threeNumbers(a->rpy, a->scene, "--rpy"));
       goal.orientation_tolerance = a->orientation_tolerance;
     } else {
       goal.orientation_tolerance = M_PI;  // any orientation
