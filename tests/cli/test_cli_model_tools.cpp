@@ -23,7 +23,7 @@ using test::run;
 
 const std::string kReferencePiece = SAFEPLAN_SOURCE_DIR "/../shared/reference/baxter/vamp-model/meshes/torso/base_link_collision_1.stl";
 
-// The shipped piece is what `hull` makes of Rethink's: the same vertices, read back exactly.
+// The shipped piece is what `hull` makes of Rethink's: the same convex set.
 TEST(ModelTools, HullWritesTheShippedTorsoPieceFromRethinksMesh) {
   if (!std::filesystem::exists(kReferencePiece)) GTEST_SKIP() << "no " << kReferencePiece;
   test::TempDir dir;
@@ -33,8 +33,12 @@ TEST(ModelTools, HullWritesTheShippedTorsoPieceFromRethinksMesh) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["vertices"], 86);
   const auto written = ConvexPolytope::hullOf(readStlFile(out));
   const auto shipped = ConvexPolytope::hullOf(readStlFile(test::sourcePath("scenarios/robots/baxter/meshes/torso_piece_1.stl")));
+  // The same convex set: the same vertices (copied from the input, so exact), each inside the
+  // other's hull. Not the same bytes: the facet normals and the triangle order come from
+  // floating-point planes, which differ in the last bits between processors (-march=native).
   ASSERT_EQ(written->vertices().size(), shipped->vertices().size());
-  EXPECT_EQ(test::slurp(out), test::slurp(test::sourcePath("scenarios/robots/baxter/meshes/torso_piece_1.stl")));
+  for (const Eigen::Vector3d& v : shipped->vertices()) EXPECT_LE(written->planeDistance(v), 1e-9);
+  for (const Eigen::Vector3d& v : written->vertices()) EXPECT_LE(shipped->planeDistance(v), 1e-9);
   // Every input vertex is inside the hull (conservative).
   for (const Eigen::Vector3d& v : readStlFile(kReferencePiece)) EXPECT_LE(written->planeDistance(v), 1e-9);
   test::expectBadInput("hull " + kReferencePiece + " --scale -1 --out " + out, "--scale", "positive");
