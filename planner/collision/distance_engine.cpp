@@ -368,9 +368,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   for (int li : group.movingLinks()) {
     if (!links[static_cast<std::size_t>(li)].collisions.empty()) link_slots_.push_back(li);
   }
-  std::vector<bool> moves(links.size());
-  for (std::size_t i = 0; i < links.size(); ++i) moves[i] = group.moves(static_cast<int>(i));
-  self_pairs_ = safeplan::selfCollisionPairs(model, moves, exemptions);
+  self_pairs_ = safeplan::selfCollisionPairs(model, group, exemptions);
 
   for (const auto& [a, b] : self_pairs_) {
     auto slot_of = [&](int link) {
@@ -437,6 +435,22 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
         ++im.group_count;
       }
       first = last;
+    }
+  }
+  // Eq. 10 for a self pair, relative: a joint above both links moves them as one rigid
+  // body and leaves their distance; only the joints below their common ancestor count, each
+  // with the coefficient of the link it moves. So a hand and the wrist it turns on are
+  // bounded by w2 alone, not by every joint of the arm twice.
+  const std::size_t dof = group.dof();
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    const auto [a, b] = self_pairs_[p];
+    const auto [sa, sb] = self_pair_slots_[p];
+    for (std::size_t j = 0; j < dof; ++j) {
+      const bool above_a = group.jointMoves(j, a, model), above_b = group.jointMoves(j, b, model);
+      double c = 0.0;
+      if (sa >= 0 && above_a && !above_b) c += motion_coefficients_[static_cast<std::size_t>(sa) * dof + j];
+      if (sb >= 0 && above_b && !above_a) c += motion_coefficients_[static_cast<std::size_t>(sb) * dof + j];
+      self_pair_motion_coefficients_.push_back(c);
     }
   }
   im.slot_begin.push_back(im.lx.size());
@@ -863,9 +877,8 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
-  const auto [sa, sb] = self_pair_slots_[pair];
-  return (sa >= 0 ? motionBound(static_cast<std::size_t>(sa), qa, qb) : 0.0) +
-         (sb >= 0 ? motionBound(static_cast<std::size_t>(sb), qa, qb) : 0.0);
+  const std::size_t dof = group_.dof();
+  return safeplan::motionBound(self_pair_motion_coefficients_.data() + pair * dof, qa, qb, dof);
 }
 
 bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {

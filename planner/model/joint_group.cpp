@@ -50,13 +50,27 @@ JointGroup::JointGroup(const RobotModel& model, std::string base, std::vector<st
   std::vector<bool> in_group(model.joints().size(), false);
   for (int j : model_joints_) in_group[static_cast<std::size_t>(j)] = true;
   moving_mask_.assign(links.size(), false);
+  nearest_joint_.assign(links.size(), -1);
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Link& l = links[i];
     const bool own = l.joint >= 0 && in_group[static_cast<std::size_t>(l.joint)];
     const bool inherited = l.parent >= 0 && moving_mask_[static_cast<std::size_t>(l.parent)];
     moving_mask_[i] = own || inherited;
+    if (own) {
+      nearest_joint_[i] = static_cast<int>(std::find(model_joints_.begin(), model_joints_.end(), l.joint) - model_joints_.begin());
+    } else if (l.parent >= 0) {
+      nearest_joint_[i] = nearest_joint_[static_cast<std::size_t>(l.parent)];
+    }
     if (moving_mask_[i]) moving_links_.push_back(static_cast<int>(i));
   }
+}
+
+bool JointGroup::jointMoves(std::size_t joint, int link, const RobotModel& model) const {
+  const int model_joint = model_joints_[joint];
+  for (int k = link; k >= 0; k = model.links()[static_cast<std::size_t>(k)].parent) {
+    if (model.links()[static_cast<std::size_t>(k)].joint == model_joint) return true;
+  }
+  return false;
 }
 
 int JointGroup::indexOf(const std::string& joint_name) const {

@@ -46,7 +46,7 @@ std::vector<SelfCollisionExemption> adjacentLinkExemptions(const RobotModel& mod
   return exemptions;
 }
 
-std::vector<std::pair<int, int>> selfCollisionPairs(const RobotModel& model, const std::vector<bool>& moves,
+std::vector<std::pair<int, int>> selfCollisionPairs(const RobotModel& model, const JointGroup& group,
                                                     const std::vector<SelfCollisionExemption>& exemptions) {
   std::vector<std::pair<int, int>> exempt;
   for (const auto& e : exemptions) {
@@ -60,7 +60,12 @@ std::vector<std::pair<int, int>> selfCollisionPairs(const RobotModel& model, con
     if (links[a].collisions.empty()) continue;
     for (std::size_t b = a + 1; b < links.size(); ++b) {
       if (links[b].collisions.empty()) continue;
-      if (!moves[a] && !moves[b]) continue;  // their relative pose never changes
+      // No group joint between them (both static, or both moved by the same joint and the
+      // ones above it only: a hand and its fingers): their relative pose never changes, so
+      // they are in contact in every configuration or in none, and checking them cannot tell
+      // configurations apart. MoveIt's setup assistant disables such "always" and "never"
+      // pairs too; here it needs no sampling.
+      if (group.nearestJointAbove(static_cast<int>(a)) == group.nearestJointAbove(static_cast<int>(b))) continue;
       const std::pair<int, int> p(static_cast<int>(a), static_cast<int>(b));
       if (std::binary_search(exempt.begin(), exempt.end(), p)) continue;
       pairs.push_back(p);

@@ -55,11 +55,16 @@ TEST(ModelTools, SelfPairsSeparatesTheExemptPairsFromAFoldedForearm) {
     forearm_in_torso |= c[0] == "torso" && (c[1] == "right_wrist" || c[1] == "right_hand");
   }
   EXPECT_TRUE(forearm_in_torso) << j["contacts_at_q"].dump();
-  bool adjacent_always = false;
+  // A pair joined by a joint (w2: the lower forearm and the wrist) touches everywhere; one
+  // with no joint between its links (the hand and its gripper) keeps one relative pose, so
+  // it is not a pair to check at all.
+  bool adjacent_always = false, rigid_listed = false;
   for (const auto& p : j["pairs"]) {
-    if (p["links"][0] == "right_hand" && p["links"][1] == "right_gripper_base") adjacent_always = p["contact_fraction"] == 1.0;
+    if (p["links"][0] == "right_lower_forearm" && p["links"][1] == "right_wrist") adjacent_always = p["contact_fraction"] == 1.0;
+    rigid_listed |= p["links"][0] == "right_hand" && p["links"][1] == "right_gripper_base";
   }
   EXPECT_TRUE(adjacent_always);
+  EXPECT_FALSE(rigid_listed);
 }
 
 // Every solution printed reaches the pose and is free, the best clearance first.

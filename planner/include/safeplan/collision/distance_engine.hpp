@@ -167,8 +167,9 @@ class DistanceEngine {
   /// self-collision check.
   double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double near = 0.05) const;
 
-  /// Eq. 10 for a self pair: the sum of both links' motion bounds (0 for a link that does
-  /// not move with the group).
+  /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
+  /// segment, from the joints below the two links' common ancestor only (a joint above both
+  /// moves them rigidly together), each joint's term from the link it moves.
   double selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const;
 
   /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
@@ -189,6 +190,7 @@ class DistanceEngine {
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<double> motion_coefficients_;  // R_j per (slot, group joint), row per slot
   std::vector<std::pair<int, int>> self_pair_slots_;  // slot of each self pair's links, -1 if static
+  std::vector<double> self_pair_motion_coefficients_;  // relative R_j per (self pair, group joint)
   std::unique_ptr<Impl> impl_;
 };
 

@@ -31,6 +31,13 @@ class JointGroup {
   const std::vector<int>& movingLinks() const { return moving_links_; }
   /// True when link `link` moves with the group.
   bool moves(int link) const { return moving_mask_[static_cast<std::size_t>(link)]; }
+  /// Group index of the group joint nearest above link `link` (its own joint or an
+  /// ancestor's), -1 when no group joint moves it. Two links with the same one keep their
+  /// relative pose whatever the group's configuration.
+  int nearestJointAbove(int link) const { return nearest_joint_[static_cast<std::size_t>(link)]; }
+  /// True when group joint `joint` (group index) is on the path from the root to `link` of
+  /// `model` (the model this group was made from).
+  bool jointMoves(std::size_t joint, int link, const RobotModel& model) const;
   /// Group index of a joint name, -1 when not in the group.
   int indexOf(const std::string& joint_name) const;
 
@@ -43,6 +50,7 @@ class JointGroup {
   Eigen::VectorXd lower_, upper_, velocity_;
   std::vector<int> moving_links_;
   std::vector<bool> moving_mask_;
+  std::vector<int> nearest_joint_;
 };
 
 }  // namespace safeplan

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "safeplan/model/robot_model.hpp"
+#include "safeplan/model/joint_group.hpp"
 
 namespace safeplan {
 
@@ -31,10 +32,11 @@ std::string defaultExemptionPath(const std::string& urdf_path);
 /// Exemptions used when no file exists: every pair joined by a joint.
 std::vector<SelfCollisionExemption> adjacentLinkExemptions(const RobotModel& model);
 
-/// The pairs (link index a < b) to check: both links have collision geometry, at least
-/// one moves with the group (`moves[link]`), and the pair is not exempt.
+/// The pairs (link index a < b) to check: both links have collision geometry, a group
+/// joint moves one relative to the other (JointGroup::nearestJointAbove() differs), and the
+/// pair is not exempt.
 std::vector<std::pair<int, int>> selfCollisionPairs(
-    const RobotModel& model, const std::vector<bool>& moves,
+    const RobotModel& model, const JointGroup& group,
     const std::vector<SelfCollisionExemption>& exemptions);
 
 }  // namespace safeplan
