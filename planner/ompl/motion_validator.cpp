@@ -16,7 +16,7 @@ ClearanceMotionValidator::ClearanceMotionValidator(const ompl::base::SpaceInform
 bool ClearanceMotionValidator::free(const double* qa, const double* qb) const {
   auto ws = pool_.lease();
   const SegmentClearance& c = model_->clearance();
-  return !c.evaluate(qa, qb, *ws).collision && c.selfCollisionFree(qa, qb, *ws);
+  return c.obstacleFree(qa, qb, *ws) && c.selfCollisionFree(qa, qb, *ws);
 }
 
 bool ClearanceMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {

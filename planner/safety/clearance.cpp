@@ -12,6 +12,7 @@ namespace safeplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSmallestMotion = 1e-6;  // [m] give up proving a segment free below this motion bound
 
 // One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
 struct Entry {
@@ -90,6 +91,14 @@ std::unique_ptr<ClearanceWorkspace> SegmentClearance::makeWorkspace() const {
 }
 
 ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  return bisect(qa, qb, ws, Stop::AtEpsilon);
+}
+
+bool SegmentClearance::obstacleFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  return !bisect(qa, qb, ws, Stop::AtProof).collision;
+}
+
+ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, ClearanceWorkspace& ws, Stop stop) const {
   ClearanceWorkspace::Data& d = ws.data();
   const std::size_t n_obs = engine_.obstacles().size();
   const std::size_t n_slots = engine_.linkSlots().size();
@@ -157,8 +166,31 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
   }
   std::make_heap(d.heap.begin(), d.heap.end(), heapLess);
 
-  // Second loop: bisect the most dangerous entry until its bound is below epsilon.
-  while (!d.heap.front().exact || d.heap.front().lambda > options_.epsilon) {
+  // Second loop: bisect the most dangerous entry until its bound is below epsilon (the
+  // clearance, Eq. 12) or, for validity alone, until Eq. 10 proves every entry free: the top
+  // is the most dangerous, so a positive estimate there is a positive one everywhere, bounds
+  // included (they only under-estimate). A proof stops, conservatively, as a collision when
+  // the top's motion bound falls below a micrometre, as the self-collision check does.
+  auto refine = [&](const Entry& top) {
+    if (stop == Stop::AtEpsilon) return !top.exact || top.lambda > options_.epsilon;
+    return top.delta <= 0.0 && (!top.exact || top.lambda >= kSmallestMotion);
+  };
+  // At epsilon, an estimate <= 0 says only that the pair's clearance is at most epsilon / 2
+  // (Eq. 12), not that it touches: the segment is refined on until it is proven free or a
+  // contact is found, so that the clearance and the validity checks agree on every segment
+  // (a baseline's path, proven free, is never scored as a collision). A segment proven free
+  // that way gets clearance 0, the floor Eq. 12 allows.
+  bool near_contact = false;
+  Entry nearest{};
+  auto more = [&] {
+    if (refine(d.heap.front())) return true;
+    if (stop == Stop::AtProof || d.heap.front().delta > 0.0) return false;
+    near_contact = true;
+    nearest = d.heap.front();
+    stop = Stop::AtProof;
+    return refine(d.heap.front());
+  };
+  while (more()) {
     std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
     const Entry e = d.heap.back();
     d.heap.pop_back();
@@ -186,6 +218,13 @@ ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, C
 
   const Entry& top = d.heap.front();
   if (top.delta <= 0.0) return collide(static_cast<std::size_t>(top.slot), static_cast<std::size_t>(top.obstacle));
+  if (near_contact) {
+    result.clearance = result.weighted_clearance = 0.0;
+    result.weight = nearest.weight;
+    result.link_slot = LinkSlot{nearest.slot};
+    result.obstacle = nearest.obstacle;
+    return result;
+  }
   result.clearance = top.delta;
   result.weight = top.weight;
   result.weighted_clearance = top.delta * top.weight;
@@ -198,7 +237,6 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   ClearanceWorkspace::Data& d = ws.data();
   const std::size_t dof = engine_.group().dof();
   const std::size_t pairs = engine_.selfCollisionPairs().size();
-  constexpr double kSmallest = 1e-6;  // [m] give up proving below this motion bound
   auto& pool = d.self_pool;
   pool.clear();
   d.self_stack.clear();
@@ -226,7 +264,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
     interpolate(qa, qb, tm, dof, d.q.data());
     d.self_eta_m.resize(iv.end - iv.begin);
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
-      if (pool[i].lambda < kSmallest) return false;
+      if (pool[i].lambda < kSmallestMotion) return false;
       const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance);
       if (eta_m <= 0.0) return false;
       d.self_eta_m[i - iv.begin] = eta_m;

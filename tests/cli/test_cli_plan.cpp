@@ -167,7 +167,10 @@ TEST(CliPlan, EveryBaselineWritesAScoredPlan) {
     const auto j = nlohmann::json::parse(slurp(out));
     EXPECT_EQ(j["planner"], planner);
     EXPECT_FALSE(j["settings"].contains("features"));
-    EXPECT_GT(j["cost"]["weighted_clearance"].get<double>(), 0.0);
+    // Scored: the pair nearest to the path named. Its clearance may be 0: a baseline's
+    // validator proves segments free without keeping epsilon / 2 away (Eq. 12's floor).
+    EXPECT_GE(j["cost"]["weighted_clearance"].get<double>(), 0.0);
+    EXPECT_FALSE(j["cost"]["obstacle"].get<std::string>().empty());
     fs::remove(out);
   }
 }

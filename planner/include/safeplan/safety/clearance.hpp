@@ -23,6 +23,9 @@ struct ClearanceOptions {
 };
 
 struct ClearanceResult {
+  /// A contact of the distance model on the segment, or no proof of freedom once the motion
+  /// bound is below 1e-6 m. Not an estimate <= 0: a segment whose estimate is <= 0 is
+  /// bisected on until it is proven free (then clearance 0) or a contact is found.
   bool collision = false;
   /// Estimated clearance delta of the most dangerous pair (Eq. 11) [m]; +inf without
   /// obstacles. Eq. 12: delta_exact - epsilon/2 <= delta <= delta_exact, delta_exact being
@@ -50,6 +53,11 @@ class SegmentClearance {
   /// used on a segment as large.
   ClearanceResult evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const;
 
+  /// Validity only: true when Eq. 10 proves every (link, obstacle) pair free on the whole
+  /// segment, bisecting only until the proof holds (no epsilon: a segment whose clearance is
+  /// below epsilon is still free if it is). False at a contact of the distance model, or when
+  /// a sub-segment's motion bound falls below 1e-6 m without a proof (conservative).
+  bool obstacleFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const;
   /// The same bisection guarding the checked self-collision pairs, for validity only (no
   /// clearance): true when the segment is proven free of self-contact (Eq. 10 holds on
   /// every sub-segment), false at a contact or when a sub-segment's motion bound falls below
@@ -60,6 +68,8 @@ class SegmentClearance {
   const DistanceEngine& engine() const { return engine_; }
 
  private:
+  enum class Stop { AtEpsilon, AtProof };
+  ClearanceResult bisect(const double* qa, const double* qb, ClearanceWorkspace& ws, Stop stop) const;
   const DistanceEngine& engine_;
   ClearanceOptions options_;
 };
