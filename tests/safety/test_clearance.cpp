@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <tuple>
 
@@ -77,6 +78,67 @@ TEST(MotionBound, BoundsTheDisplacementOfEveryPointOfEveryLink) {
   EXPECT_GT(tightest, 0.3);  // the bound is not uselessly loose
 }
 
+// A self pair's bound is on their relative motion: no distance between a point of one link
+// and a point of the other changes by more than t * lambda along the segment, though both
+// links may move far more; joints above both links do not count, and links with no group
+// joint between them (the hand, its gripper and fingers) are no pair at all.
+TEST(MotionBound, ASelfPairsBoundIsOnTheRelativeMotionOfItsLinks) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup group(model, "base", {"right_gripper", "left_gripper"});
+  const DistanceEngine engine(model, group, {}, loadSelfCollisionExemptions(test::baxterExemptions(), model));
+  GroupKinematics fk(model, group);
+  const auto& pairs = engine.selfCollisionPairs();
+  const int hand = model.linkIndex("right_hand"), gripper = model.linkIndex("right_gripper_base");
+  const int finger = model.linkIndex("r_gripper_l_finger"), forearm = model.linkIndex("right_lower_forearm");
+  const int wrist = model.linkIndex("right_wrist");
+  auto index_of = [&](int a, int b) {
+    const auto it = std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(a, b), std::max(a, b)));
+    return it == pairs.end() ? -1 : static_cast<int>(it - pairs.begin());
+  };
+  EXPECT_EQ(index_of(hand, gripper), -1);
+  EXPECT_EQ(index_of(hand, finger), -1);
+  EXPECT_EQ(index_of(wrist, finger), -1);  // the hand is fixed to the wrist, w2 turns the wrist
+  const int forearm_finger = index_of(forearm, finger);
+  ASSERT_GE(forearm_finger, 0);
+  // Only right_s0 moves: the forearm and the finger turn together.
+  Eigen::VectorXd qa = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(group.dof())), qb = qa;
+  qb[group.indexOf("right_s0")] = 1.0;
+  EXPECT_EQ(engine.selfPairMotionBound(static_cast<std::size_t>(forearm_finger), qa.data(), qb.data()), 0.0);
+  qb[group.indexOf("right_w2")] = 0.5;
+  EXPECT_GT(engine.selfPairMotionBound(static_cast<std::size_t>(forearm_finger), qa.data(), qb.data()), 0.0);
+
+  std::mt19937_64 rng(21);
+  std::vector<std::vector<Eigen::Vector3d>> points(model.links().size());  // link frame
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    for (const auto& p : model.links()[l].collisions)
+      for (int k = 0; k < 6; ++k) points[l].push_back(p.link_T_shape * randomPointOf(p.shape, rng));
+  }
+  double tightest = 0.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto [qa2, qb2] = randomSegment(group, rng, trial % 2 == 0 ? 1.0 : 0.1);
+    fk.setConfiguration(qa2);
+    std::vector<Eigen::Isometry3d> at_a;
+    for (std::size_t l = 0; l < model.links().size(); ++l) at_a.push_back(fk.rootTLink(static_cast<int>(l)));
+    for (int step = 1; step <= 8; ++step) {
+      const double t = step / 8.0;
+      fk.setConfiguration(Eigen::VectorXd(qa2 + t * (qb2 - qa2)));
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        const double lambda = engine.selfPairMotionBound(p, qa2.data(), qb2.data());
+        const auto [a, b] = pairs[p];
+        for (const auto& pa : points[static_cast<std::size_t>(a)]) {
+          for (const auto& pb : points[static_cast<std::size_t>(b)]) {
+            const double before = (at_a[static_cast<std::size_t>(a)] * pa - at_a[static_cast<std::size_t>(b)] * pb).norm();
+            const double after = (fk.rootTLink(a) * pa - fk.rootTLink(b) * pb).norm();
+            ASSERT_LE(std::abs(after - before), t * lambda + 1e-12) << "pair " << p << " trial " << trial;
+            if (lambda > 0) tightest = std::max(tightest, std::abs(after - before) / (t * lambda));
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(tightest, 0.2);  // the bound is not uselessly loose
+}
+
 // The weighted minimum of the distance model over the segment, by dense sampling, and the
 // most any link moves between two samples (for the sampling gap).
 struct Sampled {
@@ -120,7 +182,7 @@ TEST(SegmentClearance, Equation12HoldsAgainstDenseSamplingOn10000Segments) {
   const RightArm b;
   std::mt19937_64 rng(12);
   const double epsilon = 0.01;
-  int free_segments = 0, collisions = 0, close = 0;
+  int free_segments = 0, collisions = 0, close = 0, proven_near_contact = 0;
   constexpr int kScenes = 50, kSegmentsPerScene = 200, kSamples = 64;
   for (int scene = 0; scene < kScenes; ++scene) {
     const DistanceEngine engine(b.model, b.group, randomScene(rng, 4), b.exemptions);
@@ -130,13 +192,17 @@ TEST(SegmentClearance, Equation12HoldsAgainstDenseSamplingOn10000Segments) {
       const auto [qa, qb] = randomSegment(b.group, rng, 0.2);
       const ClearanceResult r = clearance.evaluate(qa.data(), qb.data(), *ws);
       const Sampled s = sample(engine, DistanceModel::Spheres, qa, qb, kSamples);
+      // The validity-only check agrees with the clearance's verdict on every segment.
+      ASSERT_EQ(clearance.obstacleFree(qa.data(), qb.data(), *ws), !r.collision) << "scene " << scene << " segment " << k;
       if (r.collision) {
         ++collisions;
-        // A collision verdict is never far off: some pair comes within epsilon/2 (Eq. 12).
-        ASSERT_LE(s.raw_min, 0.5 * epsilon + s.gap + 1e-9) << "scene " << scene << " segment " << k;
+        // A collision verdict is a contact of the model, not an estimate <= 0: the sampled
+        // minimum is within the sampling gap of 0.
+        ASSERT_LE(s.raw_min, s.gap + 1e-9) << "scene " << scene << " segment " << k;
         continue;
       }
       ++free_segments;
+      if (r.clearance == 0.0) ++proven_near_contact;
       if (r.weighted_clearance < 0.05) ++close;
       ASSERT_LE(r.weighted_clearance, s.weighted_min + 1e-9) << "scene " << scene << " segment " << k;
       ASSERT_GE(r.weighted_clearance, s.weighted_min - 0.5 * epsilon - s.gap - 1e-9)
@@ -144,7 +210,9 @@ TEST(SegmentClearance, Equation12HoldsAgainstDenseSamplingOn10000Segments) {
       ASSERT_DOUBLE_EQ(r.weighted_clearance, r.clearance * r.weight);
     }
   }
-  std::printf("free %d, collision %d, free within 5 cm %d\n", free_segments, collisions, close);
+  std::printf("free %d, collision %d, free within 5 cm %d, proven free within epsilon / 2 %d\n", free_segments,
+              collisions, close, proven_near_contact);
+  EXPECT_GT(proven_near_contact, 0);  // estimates <= 0 on free segments: refined to a proof
   EXPECT_GT(free_segments, 2000);
   EXPECT_GT(collisions, 200);
   EXPECT_GT(close, 200);
