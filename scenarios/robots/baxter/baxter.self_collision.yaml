@@ -1,7 +1,11 @@
 # baxter.self_collision.yaml - the complete list of link pairs of baxter.urdf (the
 # complete model: grippers, the torso and pedestal pieces, one head sphere) that the
-# self-collision check skips. Nothing is exempted automatically: every pair not
-# listed here is checked, and the order inside a pair does not matter.
+# self-collision check skips. The only pairs skipped without being listed are those
+# with no joint of the group between them (the hand, its gripper base and fingers):
+# their relative pose never changes, so checking them cannot tell configurations
+# apart (safeplan::selfCollisionPairs). Every other pair not listed here is checked,
+# and the order inside a pair does not matter. The hand / gripper / finger pairs
+# below are kept as a record of why they may not be checked.
 #
 # Only links with collision geometry appear: torso, pedestal, head, and per arm
 # upper_shoulder, lower_shoulder, upper_elbow, upper_elbow_visual, lower_elbow,

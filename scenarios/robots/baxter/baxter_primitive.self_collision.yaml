@@ -1,6 +1,8 @@
 # baxter_primitive.self_collision.yaml - the complete list of link pairs of baxter_primitive.urdf that
-# the self-collision check skips. Nothing is exempted automatically: every pair
-# not listed here is checked, and the order inside a pair does not matter.
+# the self-collision check skips. The only pairs skipped without being listed are
+# those with no joint of the group between them (their relative pose never changes:
+# safeplan::selfCollisionPairs). Every other pair not listed here is checked, and the
+# order inside a pair does not matter.
 #
 # Only links with collision geometry appear: torso, pedestal, the two head
 # spheres (collision_head_link_1/2), and per arm upper_shoulder, lower_shoulder,
