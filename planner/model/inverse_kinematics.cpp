@@ -19,13 +19,8 @@ Eigen::Matrix<double, 6, 1> twistError(const PoseGoal& goal, const Eigen::Isomet
 // For each group joint, whether it moves `tip` (the joint's child is the tip or one of its
 // ancestors). Computed once per search: the Jacobian's zero columns and the joints `hold` keeps.
 std::vector<bool> jointsMovingTip(const GroupKinematics& fk, int tip) {
-  const RobotModel& model = fk.model();
-  const JointGroup& group = fk.group();
-  std::vector<bool> moves(group.dof(), false);
-  for (std::size_t i = 0; i < group.dof(); ++i) {
-    const int child = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[i])].child_link;
-    for (int l = tip; l >= 0 && !moves[i]; l = model.links()[static_cast<std::size_t>(l)].parent) moves[i] = l == child;
-  }
+  std::vector<bool> moves(fk.group().dof(), false);
+  for (std::size_t i = 0; i < moves.size(); ++i) moves[i] = fk.group().jointMoves(i, tip, fk.model());
   return moves;
 }
 

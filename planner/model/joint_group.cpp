@@ -45,23 +45,20 @@ JointGroup::JointGroup(const RobotModel& model, std::string base, std::vector<st
     velocity_[static_cast<Eigen::Index>(i)] = joint.limits.velocity;
   }
 
-  // A link moves with the group when its own joint or an ancestor's is a group joint;
-  // the topological order lets one forward pass decide it.
+  // The group joint nearest above each link: its own joint if that is a group joint, else
+  // its parent's; -1 (the link does not move with the group) when there is none. The
+  // topological order lets one forward pass decide it.
   std::vector<bool> in_group(model.joints().size(), false);
   for (int j : model_joints_) in_group[static_cast<std::size_t>(j)] = true;
-  moving_mask_.assign(links.size(), false);
   nearest_joint_.assign(links.size(), -1);
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Link& l = links[i];
-    const bool own = l.joint >= 0 && in_group[static_cast<std::size_t>(l.joint)];
-    const bool inherited = l.parent >= 0 && moving_mask_[static_cast<std::size_t>(l.parent)];
-    moving_mask_[i] = own || inherited;
-    if (own) {
+    if (l.joint >= 0 && in_group[static_cast<std::size_t>(l.joint)]) {
       nearest_joint_[i] = static_cast<int>(std::find(model_joints_.begin(), model_joints_.end(), l.joint) - model_joints_.begin());
     } else if (l.parent >= 0) {
       nearest_joint_[i] = nearest_joint_[static_cast<std::size_t>(l.parent)];
     }
-    if (moving_mask_[i]) moving_links_.push_back(static_cast<int>(i));
+    if (nearest_joint_[i] >= 0) moving_links_.push_back(static_cast<int>(i));
   }
 }
 

@@ -30,7 +30,7 @@ class JointGroup {
   /// Links whose pose depends on a group joint, in topological order.
   const std::vector<int>& movingLinks() const { return moving_links_; }
   /// True when link `link` moves with the group.
-  bool moves(int link) const { return moving_mask_[static_cast<std::size_t>(link)]; }
+  bool moves(int link) const { return nearestJointAbove(link) >= 0; }
   /// Group index of the group joint nearest above link `link` (its own joint or an
   /// ancestor's), -1 when no group joint moves it. Two links with the same one keep their
   /// relative pose whatever the group's configuration.
@@ -49,7 +49,6 @@ class JointGroup {
   std::vector<int> model_joints_;
   Eigen::VectorXd lower_, upper_, velocity_;
   std::vector<int> moving_links_;
-  std::vector<bool> moving_mask_;
   std::vector<int> nearest_joint_;
 };
 
