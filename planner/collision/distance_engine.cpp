@@ -306,6 +306,19 @@ void layoutLanes(const RobotModel& model, const std::vector<int>& link_slots, co
 // loop serves it), the margin, and the FCL objects of the exact model. Both the constructor
 // and setObstaclePoses() place the obstacles with this function, so that a moved engine and
 // one built at the new poses hold the same numbers. No allocation.
+// The smallest half-extent of a primitive: how thin it is (a convex piece: +inf, it keeps the
+// engine's tolerance).
+double halfThickness(const Shape& shape) {
+  switch (shape.type) {
+    case ShapeType::Box: return 0.5 * shape.size.minCoeff();
+    case ShapeType::Sphere:
+    case ShapeType::Capsule: return shape.radius;
+    case ShapeType::Cylinder: return std::min(shape.radius, 0.5 * shape.length);
+    case ShapeType::Convex: break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 void placeObstacles(const std::vector<Obstacle>& obstacles, DistanceEngine::Impl& im) {
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     im.kernels[o] = makeKernel(obstacles[o]);
@@ -364,6 +377,9 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   if (!(options_.sphere_tolerance > 0.0) || !std::isfinite(options_.sphere_tolerance)) {
     throw std::invalid_argument("sphere tolerance must be a positive number of metres");
   }
+  if (!(options_.thin_part_tolerance > 0.0) || !std::isfinite(options_.thin_part_tolerance)) {
+    throw std::invalid_argument("thin-part tolerance must be a positive number of metres");
+  }
   const auto& links = model.links();
   for (int li : group.movingLinks()) {
     if (!links[static_cast<std::size_t>(li)].collisions.empty()) link_slots_.push_back(li);
@@ -382,13 +398,17 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   // The covers keep a little of the tolerance for the rounding of the single-precision loop
   // (placeObstacles()), so that its results too are at most the tolerance below the exact ones.
   const double cover_tolerance = options_.sphere_tolerance - floatAllowance(options_.sphere_tolerance);
+  const double thin_cover_tolerance = options_.thin_part_tolerance - floatAllowance(options_.thin_part_tolerance);
   for (int li : link_slots_) {
     im.slot_begin.push_back(im.lx.size());
     im.slot_group_begin.push_back(im.group_count);
     im.lanes.slot_run_begin.push_back(static_cast<std::uint32_t>(im.lanes.run_radius.size()));
     std::vector<LocalSphere> spheres;  // this link's spheres, link frame
     for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(li)].collisions) {
-      for (const LocalSphere& s : coverWithSpheres(prim.shape, cover_tolerance)) {
+      const double tolerance = halfThickness(prim.shape) < options_.sphere_tolerance
+                                   ? std::min(cover_tolerance, thin_cover_tolerance)
+                                   : cover_tolerance;
+      for (const LocalSphere& s : coverWithSpheres(prim.shape, tolerance)) {
         spheres.push_back({prim.link_T_shape * s.center, s.radius});
       }
     }

@@ -160,6 +160,7 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
     throw SettingError("alpha", "expected two weights A1,A2 in [0, 1] that sum to 1");
   }
   s.epsilon = scenario.planner.epsilon;
+  s.sphere_tolerance = scenario.planner.sphere_tolerance;
   s.seed = request.seed.value_or(scenario.planner.seed);
   if (!(request.range > 0.0)) throw SettingError("range", "expected a positive joint-space distance [rad]");
   s.range = request.range;

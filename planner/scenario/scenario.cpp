@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "safeplan/model/configuration.hpp"
 #include "safeplan/collision/distance_engine.hpp"
@@ -203,8 +205,25 @@ std::vector<Viewer> Scenario::viewers() const {
 void rebuildEngine(Scenario& scenario) {
   DistanceEngineOptions options;
   options.reference = scenario.reference;
+  options.sphere_tolerance = scenario.planner.sphere_tolerance;
   scenario.engine = std::make_shared<DistanceEngine>(*scenario.scene.robot, *scenario.scene.group, scenario.allObstacles(),
                                                      scenario.scene.self_collision_exemptions, options);
+}
+
+namespace {
+std::string sphereToleranceExpected() {
+  std::ostringstream out;
+  out << "expected a covering tolerance from " << kMinSphereTolerance << " to " << kMaxSphereTolerance << " m";
+  return out.str();
+}
+}  // namespace
+
+void setSphereTolerance(Scenario& scenario, double tolerance) {
+  if (!(tolerance >= kMinSphereTolerance && tolerance <= kMaxSphereTolerance)) {
+    throw SettingError("sphere_tolerance", sphereToleranceExpected());
+  }
+  scenario.planner.sphere_tolerance = tolerance;
+  rebuildEngine(scenario);
 }
 
 const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario) {
@@ -212,6 +231,7 @@ const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario) {
     throw std::logic_error("Scenario::engine " + what + ": call rebuildEngine() after editing a scenario's obstacles or people");
   };
   if (!scenario.engine) fail("is not built");
+  if (scenario.engine->sphereTolerance() != scenario.planner.sphere_tolerance) fail("has another sphere tolerance");
   const std::vector<Obstacle> expected = scenario.allObstacles();
   const std::vector<Obstacle>& built = scenario.engine->obstacles();
   if (built.size() != expected.size()) fail("has another number of obstacles");
@@ -240,7 +260,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
 
   if (root.has("planner")) {
     const yaml::Field f = root.at("planner");
-    f.requireMap({"alpha", "epsilon", "time", "threads", "seed", "snapshot_time"});
+    f.requireMap({"alpha", "epsilon", "sphere_tolerance", "time", "threads", "seed", "snapshot_time"});
     if (f.has("alpha")) {
       const auto a = f.at("alpha").asDoubles(2);
       if (a[0] < 0 || a[1] < 0 || std::abs(a[0] + a[1] - 1.0) > 1e-9) {
@@ -250,6 +270,11 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
       sc.planner.alpha_awareness = a[1];
     }
     if (f.has("epsilon")) sc.planner.epsilon = readPositive(f.at("epsilon"));
+    if (f.has("sphere_tolerance")) {
+      const double t = f.at("sphere_tolerance").asDouble();
+      if (!(t >= kMinSphereTolerance && t <= kMaxSphereTolerance)) f.at("sphere_tolerance").fail(sphereToleranceExpected());
+      sc.planner.sphere_tolerance = t;
+    }
     if (f.has("time")) sc.planner.time = readPositive(f.at("time"));
     if (f.has("threads")) {
       const long long t = f.at("threads").asInteger();

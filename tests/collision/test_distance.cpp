@@ -74,6 +74,66 @@ TEST(DistanceEngine, SphereModelIsConservativeAndWithinToleranceOnRandomScenes) 
               near, worst_excess, worst_gap);
 }
 
+// The gripper's fingers are 6.5-13.5 mm thick: covered at the engine's 1 cm they would be
+// three times as thick. Primitives thinner than twice the tolerance get thin_part_tolerance:
+// their links' distances are within it of the exact ones, the other links' within the
+// tolerance. Asserted on the links made of thin boxes only (the fingers), over 4,000
+// random configurations among random obstacles in the arm's workspace.
+TEST(DistanceEngine, ThinPartsAreCoveredWithinTheThinPartTolerance) {
+  const Baxter b;
+  std::mt19937_64 rng(20261215);
+  DistanceEngineOptions options;
+  options.sphere_tolerance = 0.01;
+  options.thin_part_tolerance = 0.003;
+  std::size_t near = 0;
+  double worst_gap = 0.0;
+  for (int scene = 0; scene < 8; ++scene) {
+    const DistanceEngine engine(b.model, b.right_arm, test::randomObstacles(rng, 8), b.exemptions, options);
+    const auto ws = engine.makeWorkspace();
+    std::vector<std::size_t> finger_slots;
+    for (std::size_t l = 0; l < engine.linkSlots().size(); ++l) {
+      if (engine.linkName(LinkSlot{static_cast<int>(l)}).find("finger") != std::string::npos) finger_slots.push_back(l);
+    }
+    ASSERT_EQ(finger_slots.size(), 2u);
+    DistanceReport fast, exact;
+    for (int c = 0; c < 500; ++c) {
+      const Eigen::VectorXd q = test::randomConfiguration(b.right_arm, rng);
+      engine.obstacleDistances(q.data(), DistanceModel::Spheres, *ws, fast);
+      engine.obstacleDistances(q.data(), DistanceModel::Exact, *ws, exact);
+      for (const std::size_t l : finger_slots) {
+        for (std::size_t o = 0; o < exact.obstacle_count; ++o) {
+          const double f = fast.distance(l, o), e = exact.distance(l, o);
+          if (e <= 0.0) {
+            ASSERT_LE(f, 0.0);
+            continue;
+          }
+          if (e < 0.05) ++near;
+          worst_gap = std::max(worst_gap, e - f);
+          ASSERT_LE(f, e + 1e-9);
+          ASSERT_LE(e - f, options.thin_part_tolerance + 1e-9)
+              << engine.linkName(LinkSlot{static_cast<int>(l)}) << ", scene " << scene << " configuration " << c;
+        }
+      }
+    }
+  }
+  EXPECT_GT(near, 100u);  // the fingers must come near the obstacles, or this proves little
+  std::printf("finger pairs within 5 cm %zu, max(exact-fast) %.4f m\n", near, worst_gap);
+  // And the tolerance is what sets it: with thin parts at the engine's tolerance the fingers
+  // have fewer spheres.
+  DistanceEngineOptions coarse = options;
+  coarse.thin_part_tolerance = coarse.sphere_tolerance;
+  const DistanceEngine fine_engine(b.model, b.right_arm, {}, b.exemptions, options);
+  const DistanceEngine coarse_engine(b.model, b.right_arm, {}, b.exemptions, coarse);
+  EXPECT_GT(fine_engine.sphereCount(), coarse_engine.sphereCount());
+}
+
+TEST(DistanceEngine, RejectsANonPositiveThinPartTolerance) {
+  const Baxter b;
+  DistanceEngineOptions options;
+  options.thin_part_tolerance = 0.0;
+  EXPECT_THROW(DistanceEngine(b.model, b.right_arm, {}, b.exemptions, options), std::invalid_argument);
+}
+
 // obstacleDistances() computes most Spheres pairs in single precision (sphere_lanes.hpp) and
 // subtracts an error bound; pairDistance() stays in double precision. Both loops (AVX-512
 // where the processor has it, and the portable one) must keep every documented relation,

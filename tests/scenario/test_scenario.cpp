@@ -53,6 +53,21 @@ TEST(Scenario, OneDistanceEngineMatchesItsObstaclesUntilEditedAndRebuilt) {
             s.scene.obstacles[0].root_T_obstacle.translation().x());
 }
 
+TEST(Scenario, TheSphereToleranceIsTheEnginesAndCanBeChanged) {
+  Scenario s = loadScenario(test::sourcePath("scenarios/balloons.yaml"));
+  EXPECT_DOUBLE_EQ(s.planner.sphere_tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(s.engine->sphereTolerance(), 0.01);
+  const std::size_t coarse = s.engine->sphereCount();
+  setSphereTolerance(s, 0.005);
+  EXPECT_DOUBLE_EQ(checkedEngine(s)->sphereTolerance(), 0.005);
+  EXPECT_GT(s.engine->sphereCount(), coarse);
+  EXPECT_THROW(setSphereTolerance(s, 0.0005), SettingError);
+  EXPECT_THROW(setSphereTolerance(s, 0.2), SettingError);
+  EXPECT_DOUBLE_EQ(s.planner.sphere_tolerance, 0.005);  // a refused value changes nothing
+  s.planner.sphere_tolerance = 0.02;  // edited by hand, the engine not rebuilt
+  EXPECT_THROW(checkedEngine(s), std::logic_error);
+}
+
 TEST(Scenario, PoseGoalsAreLeftToThePlanner) {
   // The IK of a pose goal is solved once, by plan() (tests/ompl/test_planning_roots.cpp).
   for (const char* name : {"scenarios/handover.yaml", "scenarios/cluttered.yaml"}) {
@@ -131,6 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "goal.joints", 3, "not free"},
         BadCase{"alpha_sum", (kBoth + "planner: {alpha: [0.7, 0.4]}\n"), "planner.alpha", 4, "add up to 1"},
         BadCase{"threads_type", (kBoth + "planner: {threads: many}\n"), "planner.threads", 4, "whole number"},
+        BadCase{"sphere_tolerance", (kBoth + "planner: {sphere_tolerance: 0}\n"), "planner.sphere_tolerance", 4,
+                "from 0.001 to 0.05 m"},
         BadCase{"human_height", (kBoth + "humans:\n  - {name: eve, height: 3.0, feet: [1.5, 0.0]}\n"),
                 "humans[0]", 5, "height"},
         BadCase{"human_unknown_key", (kBoth + "humans:\n  - {name: eve, hat: red}\n"), "humans[0].hat", 5,

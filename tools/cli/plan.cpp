@@ -61,7 +61,7 @@ std::pair<double, double> parseAlpha(const std::string& text) {
 Runner addPlan(CLI::App& app) {
   struct Args {
     std::string scenario, out, planner = "birrtstar", alpha, disable, reference;
-    double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0;
+    double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
     std::uint64_t iterations = 0, seed = 0;
     int threads = -1;
   };
@@ -91,10 +91,13 @@ Runner addPlan(CLI::App& app) {
   cmd->add_option("--reference", a->reference,
                   "fixed reference cost CLEARANCE,AWARENESS [m],[rad] of the timeline's g-score (Eq. 2; "
                   "default: the first solution's cost)");
+  auto* tolerance = cmd->add_option("--sphere-tolerance", a->sphere_tolerance,
+                                    "covering tolerance [m] of the planner's sphere model (default: the scenario's, else 0.01)");
   cmd->add_option("--out", a->out, "PLAN.json to write")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
-    const Scenario scenario = loadScenario(a->scenario);
+    Scenario scenario = loadScenario(a->scenario);
+    if (*tolerance) setSphereTolerance(scenario, a->sphere_tolerance);
     PlanRequest request;
     request.planner = a->planner;
     if (*time) request.time = a->time;

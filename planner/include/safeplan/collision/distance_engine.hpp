@@ -35,6 +35,11 @@ const char* distanceModelName(DistanceModel model);
 
 struct DistanceEngineOptions {
   double sphere_tolerance = 0.01;  ///< [m] covering tolerance of the Spheres model
+  /// [m] A primitive thinner than twice sphere_tolerance (its smallest half-extent below it)
+  /// is covered at this tolerance when it is finer. At 1 cm a gripper's 1 cm fingers would be
+  /// covered three times as thick and close a grasp's gap that the real fingers leave
+  /// (MotionBenchMaker's goals keep 1-2 cm round a can). Convex pieces keep sphere_tolerance.
+  double thin_part_tolerance = 0.003;
   Eigen::VectorXd reference;       ///< values of the joints outside the group (empty: 0)
   /// obstacleDistances() with the Spheres model runs its single-precision loop with
   /// AVX-512 when the processor has it (false: the portable loop, for comparisons).

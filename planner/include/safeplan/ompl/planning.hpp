@@ -75,6 +75,7 @@ struct PlanSettings {
   unsigned int threads = 1;
   double alpha_clearance = 0.7, alpha_awareness = 0.3;
   double epsilon = 0.01;
+  double sphere_tolerance = 0.01;  ///< [m] of the scenario's engine
   std::uint64_t seed = 1;
   double range = 0.4;
   omplx::BiRRTStarFeatures features;  ///< birrtstar only

@@ -25,7 +25,8 @@
 //       parts: [{name: ..., category: head|torso|limb, shape: ..., ...}]
 //       head_pose: {position: [x, y, z], rpy: [r, p, y]}
 //   awareness: {threshold: 2.0, resolution: 0.02}
-//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 0, seed: 1, snapshot_time: 0}
+//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, sphere_tolerance: 0.01, time: 1.0, threads: 0,
+//             seed: 1, snapshot_time: 0}
 //   simulation: {duration: 0, camera: {position: [x, y, z], target: [x, y, z], fov: 0.9}}
 //     balloons: [{balloon: OBSTACLE, rod: OBSTACLE, mass: 0.02, stiffness: 1.0, damping: 0.05}]
 //                                           # a sphere held by a cylinder; dynamic in the simulation
@@ -64,6 +65,10 @@ struct PlannerSettings {
   double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
   double alpha_awareness = 0.3;  ///< alpha_2, alpha_1 + alpha_2 = 1
   double epsilon = 0.01;         ///< [m] clearance accuracy (Algorithm 4)
+  /// [m] covering tolerance of the planner's sphere model (the scenario's engine): the spheres
+  /// reach at most this far outside the links. Finer tolerances cost spheres (time per check);
+  /// coarser ones close gaps that the exact model leaves open, such as a grasp's.
+  double sphere_tolerance = 0.01;
   double time = 1.0;             ///< [s] planning time
   int threads = 0;               ///< 0: one per core
   std::uint64_t seed = 1;
@@ -131,8 +136,16 @@ Scenario loadScenario(const std::string& path);
 /// name `source`, and relative paths in it (robot.urdf) are taken from source's folder.
 Scenario parseScenario(const std::string& text, const std::string& source);
 
-/// (Re)builds scenario.engine from its current objects, people and reference configuration.
+/// (Re)builds scenario.engine from its current objects, people, reference configuration and
+/// planner.sphere_tolerance.
 void rebuildEngine(Scenario& scenario);
+/// Sets planner.sphere_tolerance and rebuilds the engine. Throws SettingError (setting
+/// "sphere_tolerance"), changing nothing, unless tolerance is within
+/// [kMinSphereTolerance, kMaxSphereTolerance].
+void setSphereTolerance(Scenario& scenario, double tolerance);
+/// [m] The sphere tolerances a scenario may ask for: below 1 mm a Baxter link needs tens of
+/// thousands of spheres; above 5 cm the model closes the gaps every shipped scenario leaves.
+inline constexpr double kMinSphereTolerance = 0.001, kMaxSphereTolerance = 0.05;
 /// scenario.engine after checking the precondition that it matches allObstacles() (names,
 /// shapes, poses, weights); throws std::logic_error when the scenario was edited without
 /// rebuildEngine().
