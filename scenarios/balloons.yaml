@@ -2,25 +2,41 @@
 # joint configurations on the sides of two balloons tethered to the floor by thin rods,
 # with two people standing in the workspace. The rods are obstacles too.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
+#
+# balloon_near (the start's side) floats at shoulder height in front of the arm, balloon_far
+# (the goal's side) high up in front of the right shoulder on a 1.66 m rod, so that the ways
+# in front of the robot, over the balloons or between them and the robot, keep little room;
+# the start keeps 0.398 m and the goal 0.362 m of weighted clearance (people included, the
+# planner's model). Not every way is narrow: the arm can reach down in front of the pedestal
+# and swing round behind the robot, which no balloon in the workspace bars. The numbers, and
+# what they do and do not show: scenarios/README.md, "How the endpoints were chosen".
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 
-# The gripper starts left of the near balloon (at about (0.72, -0.32, 0.22)) and ends right
-# of the far one (about (0.60, -1.10, 0.30)); both configurations were found by inverse
-# kinematics as the free ones with the largest clearance.
-start: {right_s0: 0.187764, right_s1: -0.974003, right_e0: 0.799217, right_e1: 2.16558,
-        right_w0: -2.17295, right_w1: 0.749765, right_w2: -1.38327}
+# Endpoints: at each gripper position the free inverse-kinematics solution with the largest
+# weighted clearance (people included) among those with every joint at least 0.1 rad inside
+# its limits (the solutions ranked above it each have a joint at a limit):
+#   start: gripper at (0.75, 0.13, 0.15), 0.60 m left of balloon_near, 0.21 m below its centre:
+#     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.75,0.13,0.15 \
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 4th, weighted clearance 0.4055 m
+#   goal: gripper at (0.20, -0.95, 0.30), right of balloon_far's rod, below the balloon:
+#     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.2,-0.95,0.3 \
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3692 m
+#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.362.)
+start: {right_s0: 1.26349, right_s1: -0.822441, right_e0: 0.556396, right_e1: 1.64909,
+        right_w0: 1.61447, right_w1: -1.14227, right_w2: -2.20516}
 goal:
-  joints: {right_s0: -0.482604, right_s1: 0.110577, right_e0: 2.32471, right_e1: 0.0406302,
-           right_w0: -1.06678, right_w1: 0.868917, right_w2: 0.74015}
+  joints: {right_s0: -1.5067, right_s1: -0.849792, right_e0: 0.541774, right_e1: 2.28597,
+           right_w0: -1.03664, right_w1: -1.20698, right_w2: -2.37745}
 
 obstacles:
-  - {name: balloon_near, category: object, shape: sphere, radius: 0.12, position: [0.75, -0.55, 0.20]}
-  - {name: rod_near, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.75, -0.55, -0.42]}
-  - {name: balloon_far, category: object, shape: sphere, radius: 0.12, position: [0.75, -0.95, 0.20]}
-  - {name: rod_far, category: object, shape: cylinder, radius: 0.005, length: 1.00, position: [0.75, -0.95, -0.42]}
+  # Each rod stands on the floor and reaches the balloon's lowest point.
+  - {name: balloon_near, category: object, shape: sphere, radius: 0.13, position: [0.75, -0.47, 0.36]}
+  - {name: rod_near, category: object, shape: cylinder, radius: 0.005, length: 1.15, position: [0.75, -0.47, -0.345]}
+  - {name: balloon_far, category: object, shape: sphere, radius: 0.13, position: [0.51, -0.65, 0.87]}
+  - {name: rod_far, category: object, shape: cylinder, radius: 0.005, length: 1.66, position: [0.51, -0.65, -0.09]}
 
 floor_z: -0.92
 humans:

@@ -7,7 +7,7 @@
 # she sees worse.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper, left_gripper]
 

@@ -3,7 +3,7 @@
 # dominate here the way it does in open space: the awareness term and the layer-2 values
 # decide between paths. Root frame `base` (x forward, y left, z up), floor at z = -0.92.
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 

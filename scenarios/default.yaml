@@ -2,7 +2,7 @@
 # All poses are in the robot's root frame `base` (x forward, y left, z up), metres, radians.
 # The floor is about 0.92 m below `base` (FACTS §0); the table top is at z = -0.20.
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 

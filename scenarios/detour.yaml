@@ -1,22 +1,28 @@
-# A scenario with room to optimise (issue 11): the balloons scenario's start, goal and
-# people, with one balloon on its rod standing between the start and the goal instead of
-# two beside them. On balloons.yaml the start and the goal alone cap every path's cost
-# (the weighted clearance of any path is at most the smaller of theirs, 0.0875 m, and the
-# best found is 0.085 m); here the ends keep 0.248 m and 0.269 m, the balloon sits across
-# the way, and a path's weighted clearance is set by how it goes around it (0.21 m in 1 s).
+# A scenario with room to optimise (issue 11): the paper's people (alice, bob) and one
+# balloon on its rod standing across the straight way from the start to the goal, where the
+# old balloons.yaml had its two. The ends keep 0.242 m and 0.280 m (weighted clearance, the
+# planner's model); in the file's 1 s a path's cost is set by how it goes round the balloon
+# (0.03-0.11 m over seeds 1-5), and only given 20 s does it reach the start's 0.24 m.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 
-# The gripper starts at about (0.72, -0.32, 0.22) and ends at about (0.60, -1.10, 0.30), as
-# in balloons.yaml.
-start: {right_s0: 0.187764, right_s1: -0.974003, right_e0: 0.799217, right_e1: 2.16558,
-        right_w0: -2.17295, right_w1: 0.749765, right_w2: -1.38327}
+# Endpoints: at each gripper position the free inverse-kinematics solution with the largest
+# weighted clearance (people included) among those with every joint at least 0.1 rad inside
+# its limits (as in balloons.yaml; these are the positions the old balloons.yaml used):
+#   start: gripper at (0.72, -0.32, 0.22):
+#     safeplan ik scenarios/detour.yaml --link right_gripper --position 0.72,-0.32,0.22 \
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 6th, weighted clearance 0.2506 m
+#   goal: gripper at (0.60, -1.10, 0.30):
+#     safeplan ik scenarios/detour.yaml --link right_gripper --position 0.6,-1.1,0.3 \
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 1st, weighted clearance 0.2897 m
+start: {right_s0: -0.0886811, right_s1: -1.06236, right_e0: 1.30782, right_e1: 1.93083,
+        right_w0: 1.9987, right_w1: -1.03762, right_w2: 2.05765}
 goal:
-  joints: {right_s0: -0.482604, right_s1: 0.110577, right_e0: 2.32471, right_e1: 0.0406302,
-           right_w0: -1.06678, right_w1: 0.868917, right_w2: 0.74015}
+  joints: {right_s0: -0.0937756, right_s1: -0.730358, right_e0: -0.60784, right_e1: 1.15495,
+           right_w0: -1.5599, right_w1: -0.890083, right_w2: -0.286073}
 
 obstacles:
   # Across the straight way from the start to the goal, 0.39 m from each end of the gripper's path.

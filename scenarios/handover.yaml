@@ -3,14 +3,23 @@
 # it. The goal is a pose, so the planner gets its goal configurations from inverse
 # kinematics. Root frame `base` (x forward, y left, z up), floor at z = -0.92.
 robot:
-  urdf: robots/baxter/baxter_primitive.urdf
+  urdf: robots/baxter/baxter.urdf
   base: base
   tips: [right_gripper]
 
 start: {right_s0: 0.0, right_s1: -0.55, right_e0: 0.0, right_e1: 0.75, right_w0: 0.0, right_w1: 1.26, right_w2: 0.0}
 goal:
-  # 13 cm short of carol's fingertips (at about (0.71, -0.28, 0.30)), gripper z along +x.
-  pose: {link: right_gripper, position: [0.58, -0.28, 0.32], rpy: [0.0, 1.5708, 0.0],
+  # The gripper's tool point (between its fingertips) 13 cm short of carol's right fingertip,
+  # which is at (0.708, -0.281, 0.303), the gripper's z axis pointing at it. Straight ahead
+  # (z along +x, the position 0.578, -0.281, 0.303) is out of reach since the tool point sits
+  # 0.158 m past the hand: directly in front of the right shoulder the wrist would have to
+  # come within 0.3 m of it, and `safeplan ik` finds no configuration there even with no
+  # obstacles at all (nor pitched 15 degrees down). Turned 15 degrees about z, so that the
+  # gripper comes in a little from the robot's right, it is reachable and free (30 of 100 IK
+  # searches; weighted clearance 0.109 m, to carol's forearm):
+  #   safeplan ik scenarios/handover.yaml --link right_gripper --position 0.582,-0.315,0.303 \
+  #     --rpy 0,1.5708,0.2618 --orientation-tolerance 0.3 --position-tolerance 0.02 --attempts 100
+  pose: {link: right_gripper, position: [0.582, -0.315, 0.303], rpy: [0.0, 1.5708, 0.2618],
          position_tolerance: 0.02, orientation_tolerance: 0.3}
 
 floor_z: -0.92

@@ -1,8 +1,11 @@
 # The paper's §6.3 configurations (paper.yaml) on a scenario with room (issue 11):
 # scenarios/detour.yaml, where one balloon stands between the start and the goal and the
-# ends do not cap the path's cost. On balloons.yaml the start's and the goal's own costs
-# bound every path's, so most feature effects cannot show there; this batch tells the
-# scenario's part from the planner's. 30 runs per configuration (paper.yaml has 200).
+# ends do not cap the path's cost in 1 s. (It was made when the old balloons.yaml's start and
+# goal bounded every path's cost there; the new balloons.yaml's ends no longer do, but its
+# narrow passage leaves few solutions to some configurations in 1 s, all-off among them.)
+# This batch tells the scenario's part from the planner's. 30 runs per configuration (paper.yaml has 200). The
+# reference cost is about the all-off median on detour.yaml in 1 s (0.084 m, 0.70 rad over
+# seeds 1-7).
 name: paper-6.3-detour
 scenarios: [../detour.yaml]
 runs: 30
@@ -10,7 +13,7 @@ seed: 1
 budget: {time: 1.0}
 threads: 2
 simulate: false
-reference: [0.2, 0.6]
+reference: [0.085, 0.70]
 configurations:
   - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
   - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}

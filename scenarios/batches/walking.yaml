@@ -7,7 +7,10 @@ name: walking
 scenarios: [../crossing.yaml]
 runs: 50
 seed: 1
-budget: {time: 0.5}
+# 2 s: on the balloons task (balloons.yaml's start, goal and balloons) BiRRTStar's first
+# solution takes 0.2-0.5 s on this VM and OMPL's RRT* solved 2 of 4 seeds in 2 s; with 0.5 s
+# most runs went unsolved.
+budget: {time: 2.0}
 threads: 2
 simulate: true
 frames: {runs: [1], fps: 10, size: 320x240}
