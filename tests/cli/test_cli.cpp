@@ -82,9 +82,11 @@ std::string writePath(const std::string& rows) {
                       "\"right_w1\",\"right_w2\"], \"path\": " << rows << "}";
   return p.string();
 }
+// balloons.yaml's start and goal and, between them, a waypoint of one of the planner's paths
+// (plan --seed 2 --time 2) that keeps both segments free of the balloons in front.
 const std::string kBalloonsPath =
-    "[[0.187764,-0.974003,0.799217,2.16558,-2.17295,0.749765,-1.38327],[0.0,-0.6,1.2,1.5,-1.6,0.8,-0.3],"
-    "[-0.482604,0.110577,2.32471,0.0406302,-1.06678,0.868917,0.74015]]";
+    "[[1.26349,-0.822441,0.556396,1.64909,1.61447,-1.14227,-2.20516],[0.1838,-0.3689,-0.1911,2.0646,0.0837,0.3968,-1.169],"
+    "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]]";
 
 TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
   const std::string path = writePath(kBalloonsPath);
@@ -135,8 +137,8 @@ TEST(Cli, AwarenessGridWritesOneColumnPerPersonAndTheWorst) {
 TEST(Cli, BadInputExitsWithStatus2AndOneLine) {
   const std::string urdf = safeplan::test::baxterUrdf();
   const std::string scene = safeplan::test::sourcePath("scenarios/default.yaml");
-  // The scene's own robot (the primitive model, until the scenarios move to the complete one).
-  const std::string scene_urdf = safeplan::test::sourcePath("scenarios/robots/baxter/baxter_primitive.urdf");
+  // The scene's own robot, the complete model.
+  const std::string scene_urdf = safeplan::test::sourcePath("scenarios/robots/baxter/baxter.urdf");
   expectBadInput("fk " + urdf + " --q right_s9=0.1", urdf, "unknown joint 'right_s9'");
   expectBadInput("fk " + urdf + " --q right_s0=2.5", urdf, "outside its limits");
   expectBadInput("fk " + urdf + " --q torso_t0=0.1", urdf, "is fixed and takes no value");

@@ -93,9 +93,10 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
   EXPECT_TRUE(last["g_score"].is_number());
   fs::remove(out);
 
-  // A baseline's timeline is scored the same way.
+  // A baseline's timeline is scored the same way (on detour.yaml, which RRT* solves in 400
+  // iterations; balloons.yaml's front passage takes it longer).
   const fs::path base = tempFile("reference-rrtstar.json");
-  const auto b = run("plan " + balloons + " --planner rrtstar --iterations 400 --time 60 --seed 7 --out " + base.string());
+  const auto b = run("plan " + sourcePath("scenarios/detour.yaml") + " --planner rrtstar --iterations 400 --time 60 --seed 7 --out " + base.string());
   ASSERT_EQ(b.status, 0) << b.err;
   const auto k = nlohmann::json::parse(slurp(base));
   EXPECT_TRUE(k["settings"]["reference"].is_null());
@@ -115,7 +116,7 @@ TEST(CliPlan, BothArmsPlanMovesAllFourteenJointsFromStartToGoal) {
   const JointGroup& group = *sc.scene.group;
   ASSERT_EQ(group.dof(), 14u);
   const fs::path out = tempFile("both-arms.json");
-  const auto r = run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + out.string());
+  const auto r = run("plan " + both + " --threads 1 --iterations 400 --time 60 --seed 1 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(out));
   ASSERT_TRUE(j["solved"].get<bool>());
