@@ -32,6 +32,11 @@ const Scenario& balloons() {
   return sc;
 }
 
+const Scenario& detour() {
+  static const Scenario sc = loadScenario(sourcePath("scenarios/detour.yaml"));
+  return sc;
+}
+
 TEST(PlanCounters, FastEstimationSkipsOnlyWhenOn) {
   for (const bool fast : {false, true}) {
     PlanRequest r = counted("birrtstar", 250);
@@ -80,12 +85,12 @@ TEST(PlanTimeline, BiRRTStarSamplesCarryTheBestCostAndTheGScoreAgainstTheReferen
 
 class BaselineTimeline : public ::testing::TestWithParam<std::string> {};
 
-// On cluttered: a pose goal, so several goal states, and a wall to go round.
+// On handover: a pose goal, so several goal states (four IK solutions with seed 4), and
+// carol's arm to keep clear of. (cluttered's window takes RRT* more than 1500 iterations
+// with the complete gripper; this test is about the timeline, not the solve rate.)
 TEST_P(BaselineTimeline, EverySolvedSampleIsScoredAndTheLastIsThePathReturned) {
-  static const Scenario cluttered = loadScenario(sourcePath("scenarios/cluttered.yaml"));
-  // Seed 4: RRT* reaches cluttered's goal region within 1500 iterations with it (with seeds
-  // 1-3 it does not; this test is about the timeline, not the solve rate).
-  const PlanOutcome out = plan(cluttered, counted(GetParam(), 1500, 4));
+  static const Scenario handover = loadScenario(sourcePath("scenarios/handover.yaml"));
+  const PlanOutcome out = plan(handover, counted(GetParam(), 1500, 4));
   ASSERT_TRUE(out.solved);
   ASSERT_GE(out.timeline.size(), 2u);
   const CostWeights& w = out.model->weights();
@@ -151,7 +156,7 @@ TEST(PlanOutcome, CostFromTheGoalProfileAndCpuTime) {
 // A batch runs many plans in one process; a plan must not depend on those before it.
 class OmplReproducible : public ::testing::TestWithParam<std::string> {};
 
-// Budgets that solve balloons with seeds 7 and 70 (RRTstar on the clearance objective is slow
+// Budgets that solve detour.yaml with seeds 7 and 70 (RRTstar on the clearance objective is slow
 // per iteration: it tests hundreds of rewirings of each new state).
 std::uint64_t reproducibleBudget(const std::string& planner) {
   if (planner == "rrtstar-clearance") return 120;
@@ -162,15 +167,15 @@ std::uint64_t reproducibleBudget(const std::string& planner) {
 TEST_P(OmplReproducible, TheSameSeedGivesTheSamePathAfterOtherPlans) {
   const std::uint64_t budget = reproducibleBudget(GetParam());
   const PlanRequest r = counted(GetParam(), budget, 7);
-  const PlanOutcome a = plan(balloons(), r);
-  plan(balloons(), counted("rrtstar", 100, 8));  // draws from OMPL's generators in between
-  plan(balloons(), counted(GetParam(), 50, 9));
-  const PlanOutcome b = plan(balloons(), r);
+  const PlanOutcome a = plan(detour(), r);
+  plan(detour(), counted("rrtstar", 100, 8));  // draws from OMPL's generators in between
+  plan(detour(), counted(GetParam(), 50, 9));
+  const PlanOutcome b = plan(detour(), r);
   ASSERT_TRUE(a.solved) << GetParam();
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << "waypoint " << i;
   EXPECT_EQ(a.counters, b.counters);
-  const PlanOutcome c = plan(balloons(), counted(GetParam(), budget, 70));
+  const PlanOutcome c = plan(detour(), counted(GetParam(), budget, 70));
   bool differs = c.path.size() != a.path.size();
   for (std::size_t i = 0; !differs && i < a.path.size(); ++i) differs = c.path[i] != a.path[i];
   EXPECT_TRUE(differs) << "another seed should give another search";
