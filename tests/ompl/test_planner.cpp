@@ -136,11 +136,11 @@ void expectNeverWorse(const PlanOutcome& r, const CostWeights& w) {
 
 class WithoutFeature : public ::testing::TestWithParam<std::string> {};
 
-// detour.yaml, where every feature switched off still solves in 200 iterations (balloons.yaml's
+// detour.yaml, where every feature switched off still solves in 100 iterations (balloons.yaml's
 // narrow front passage takes RRT-Connect without the anytime search about 800).
 TEST_P(WithoutFeature, StillSolvesTheDetourScenarioAndNeverGetsWorse) {
   const Scenario sc = loadScenario(sourcePath("scenarios/detour.yaml"));
-  PlanRequest r = counted(200);
+  PlanRequest r = counted(100);
   r.disabled = {GetParam()};
   if (GetParam() == "cforest") r.threads = 2;  // off: two independent instances
   const PlanOutcome out = plan(sc, r);
