@@ -121,12 +121,16 @@ struct Setup {
   // Coarser coverings of the same geometry, to show what the tolerance costs.
   DistanceEngine engine_2cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.02)};
   DistanceEngine engine_3cm{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.03)};
+  // Every primitive at 1 cm, the fingers too (the model before thin parts were covered at
+  // 3 mm), to show what the thin-part tolerance costs.
+  DistanceEngine engine_uniform{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.01, true, 0.01)};
   // The portable single-precision loop (what a processor without AVX-512 runs), 1 cm.
   DistanceEngine engine_portable{model, group, randomBoxes(), adjacentLinkExemptions(model), options(0.01, false)};
-  static DistanceEngineOptions options(double tolerance, bool avx512 = true) {
+  static DistanceEngineOptions options(double tolerance, bool avx512 = true, double thin_part_tolerance = 0.003) {
     DistanceEngineOptions o;
     o.sphere_tolerance = tolerance;
     o.allow_avx512 = avx512;
+    o.thin_part_tolerance = thin_part_tolerance;
     return o;
   }
   std::vector<double> ring = randomRing(group);  // kRing configurations of group.dof() values, row after row
@@ -267,6 +271,10 @@ void BM_ObstacleDistancesPrimitiveModel(benchmark::State& state) {
 void BM_ObstacleDistancesPortable(benchmark::State& state) {
   BM_ObstacleDistancesWith(state, setup().engine_portable, DistanceModel::Spheres);
 }
+void BM_ObstacleDistancesUniform(benchmark::State& state) {
+  BM_ObstacleDistancesWith(state, setup().engine_uniform, DistanceModel::Spheres);
+}
+
 void BM_ObstacleDistancesTolerance(benchmark::State& state, int centimetres) {
   BM_ObstacleDistancesWith(state, centimetres == 2 ? setup().engine_2cm : setup().engine_3cm, DistanceModel::Spheres);
 }
@@ -479,6 +487,8 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark(kSpheresPortableName, BM_ObstacleDistancesPortable)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_primitive_model", BM_ObstacleDistancesPrimitiveModel)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_uniform_1cm", BM_ObstacleDistancesUniform)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_ObstacleDistances/spheres_tolerance_2cm", BM_ObstacleDistancesTolerance, 2)
       ->Unit(benchmark::kMicrosecond);
