@@ -6,7 +6,7 @@
 # balloon_near (the start's side) floats at shoulder height in front of the arm, balloon_far
 # (the goal's side) high up in front of the right shoulder on a 1.66 m rod, so that the ways
 # in front of the robot, over the balloons or between them and the robot, keep little room;
-# the start keeps 0.398 m and the goal 0.362 m of weighted clearance (people included, the
+# the start keeps 0.398 m and the goal 0.368 m of weighted clearance (people included, the
 # planner's model). Not every way is narrow: the arm can reach down in front of the pedestal
 # and swing round behind the robot, which no balloon in the workspace bars. The numbers, and
 # what they do and do not show: scenarios/README.md, "How the endpoints were chosen".
@@ -24,7 +24,7 @@ robot:
 #   goal: gripper at (0.20, -0.95, 0.30), right of balloon_far's rod, below the balloon:
 #     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.2,-0.95,0.3 \
 #       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3692 m
-#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.362.)
+#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.368.)
 start: {right_s0: 1.26349, right_s1: -0.822441, right_e0: 0.556396, right_e1: 1.64909,
         right_w0: 1.61447, right_w1: -1.14227, right_w2: -2.20516}
 goal:

@@ -11,7 +11,7 @@ robot:
   tips: [right_gripper]
 
 # Start, goal and balloons as in balloons.yaml, chosen there (with bob in the scene instead of
-# carol); here too they keep 0.398 m and 0.362 m (planner's model; carol is 2 m away at t = 0).
+# carol); here too they keep 0.398 m and 0.368 m (planner's model; carol is 2 m away at t = 0).
 # Endpoints: at each gripper position the free inverse-kinematics solution with the largest
 # weighted clearance (people included) among those with every joint at least 0.1 rad inside
 # its limits (the solutions ranked above it each have a joint at a limit):
@@ -21,7 +21,7 @@ robot:
 #   goal: gripper at (0.20, -0.95, 0.30), right of balloon_far's rod, below the balloon:
 #     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.2,-0.95,0.3 \
 #       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3692 m
-#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.362.)
+#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.368.)
 start: {right_s0: 1.26349, right_s1: -0.822441, right_e0: 0.556396, right_e1: 1.64909,
         right_w0: 1.61447, right_w1: -1.14227, right_w2: -2.20516}
 goal:

@@ -1,6 +1,6 @@
 # A scenario with room to optimise (issue 11): the paper's people (alice, bob) and one
 # balloon on its rod standing across the straight way from the start to the goal, where the
-# old balloons.yaml had its two. The ends keep 0.242 m and 0.280 m (weighted clearance, the
+# old balloons.yaml had its two. The ends keep 0.249 m and 0.287 m (weighted clearance, the
 # planner's model); in the file's 1 s a path's cost is set by how it goes round the balloon
 # (0.03-0.11 m over seeds 1-5), and only given 20 s does it reach the start's 0.24 m.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
