@@ -211,9 +211,11 @@ TEST(Sim, BothArmsTouchingEachOtherIsASelfContact) {
 
 TEST(Sim, APathThatKeepsClearRecordsNoContact) {
   const Scenario& sc = balloons();
-  // Raise the shoulder, away from the balloons below the hand: verified clear by the engine.
+  // Straighten the elbow: the gripper, in front of the torso 0.60 m left of balloon_near,
+  // goes 0.15 m further forward and 0.21 m up, away from the balloons on its right; verified
+  // clear by the engine. (Raising the shoulder from this start brings the elbow into the head.)
   Eigen::VectorXd away = sc.start;
-  away[1] -= 0.4;  // right_s1: negative lifts the arm
+  away[3] -= 0.5;  // right_e1: negative straightens the elbow
   DistanceEngineOptions options;
   options.reference = sc.reference;
   const DistanceEngine engine(*sc.scene.robot, *sc.scene.group, sc.allObstacles(), sc.scene.self_collision_exemptions,
