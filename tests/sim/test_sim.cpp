@@ -86,7 +86,10 @@ TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
 
 // Both arms (scenarios/both_arms.yaml, 14 joints): the simulation drives every joint of the
 // group along the plan and measures both arms. Each gripper is driven into its own balloon
-// at once (the right one into balloon_near, the left one into balloon_left) and back.
+// at once (the right one into balloon_near, the left one into balloon_left) and back: to
+// half the balloon's radius deep on the side it comes from. (Driven to the centre, the
+// complete gripper pushed balloon_near 0.17 m aside, into balloon_far 0.16 m beyond it,
+// which then swung with no contact of the robot's; half as deep it pushes it 0.12 m.)
 TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
   const Scenario sc = loadScenario(test::sourcePath("scenarios/both_arms.yaml"));
   const JointGroup& group = *sc.scene.group;
@@ -98,11 +101,15 @@ TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
     PoseGoal goal;
     goal.tip_link = sc.scene.robot->linkIndex(std::string(side) + "_gripper");
     const std::string balloon = std::string(side) == "right" ? "balloon_near" : "balloon_left";
-    goal.root_T_tip.translation() = sc.allObstacles()[obstacleIndex(sc, balloon)].root_T_obstacle.translation();
-    goal.position_tolerance = 0.01;
-    goal.orientation_tolerance = 4.0;  // any orientation
     Eigen::VectorXd seed(7);
     for (std::size_t j = 0; j < 7; ++j) seed[static_cast<Eigen::Index>(j)] = sc.start[group.indexOf(arm.jointNames()[j])];
+    const Obstacle& ball = sc.allObstacles()[obstacleIndex(sc, balloon)];
+    const Eigen::Vector3d centre = ball.root_T_obstacle.translation();
+    fk.setConfiguration(seed);
+    const Eigen::Vector3d from = fk.rootTLink(goal.tip_link).translation();
+    goal.root_T_tip.translation() = centre + 0.5 * ball.shape.radius * (from - centre).normalized();
+    goal.position_tolerance = 0.01;
+    goal.orientation_tolerance = 4.0;  // any orientation
     const auto q = solveIk(goal, fk, seed.data());
     ASSERT_TRUE(q.has_value()) << side;
     for (std::size_t j = 0; j < 7; ++j) into[group.indexOf(arm.jointNames()[j])] = (*q)[static_cast<Eigen::Index>(j)];
