@@ -71,8 +71,10 @@ class SimCli : public ::testing::Test {
 };
 
 const std::string kNames = R"(["right_s0","right_s1","right_e0","right_e1","right_w0","right_w1","right_w2"])";
-const std::string kStart = "[0.187764,-0.974003,0.799217,2.16558,-2.17295,0.749765,-1.38327]";
-const std::string kGoal = "[-0.482604,0.110577,2.32471,0.0406302,-1.06678,0.868917,0.74015]";
+// scenarios/balloons.yaml's start and goal (simulate refuses a path whose first row is not
+// the scenario's start).
+const std::string kStart = "[1.26349,-0.822441,0.556396,1.64909,1.61447,-1.14227,-2.20516]";
+const std::string kGoal = "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]";
 
 TEST_F(SimCli, WritesTheSeriesAndTheSummary) {
   const std::string plan = writePlan("plan.json", R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart + "," + kGoal + "]}");
@@ -297,7 +299,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a list of 7 joint values"},
         BadPlan{"out_of_limits",
                 R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart +
-                    ", [0.187764,-0.974003,0.799217,2.9,-2.17295,0.749765,-1.38327]]}",
+                    ", [1.26349,-0.822441,0.556396,2.9,1.61447,-1.14227,-2.20516]]}",
                 "path[1][3]", "outside its limits"},
         BadPlan{"missing_path", R"({"joint_names": )" + kNames + "}", "path", "missing"},
         BadPlan{"not_the_start", R"({"joint_names": )" + kNames + R"(, "path": [)" + kGoal + "]}", "path[0]",
