@@ -225,7 +225,10 @@ TEST_F(SimCli, BothArmsContactsAreEachRecorded) {
     std::set<std::string> seen;  // "right/balloon_near", ...
     for (const auto& c : contacts) {
       const std::string link = c["link"].get<std::string>(), other = c[other_key].get<std::string>();
-      seen.insert(link.substr(0, link.find('_')) + "/" + other);
+      // The arm's links are right_* and left_*, its gripper's fingers r_gripper_* and l_gripper_*.
+      const bool right = link.rfind("right_", 0) == 0 || link.rfind("r_gripper_", 0) == 0;
+      const bool left = link.rfind("left_", 0) == 0 || link.rfind("l_gripper_", 0) == 0;
+      seen.insert(std::string(right ? "right" : left ? "left" : link) + "/" + other);
     }
     return seen;
   };
