@@ -149,13 +149,15 @@ TEST_F(SimCli, RendersOneFrame) {
 
 // Both arms (scenarios/both_arms.yaml): `safeplan plan`'s PLAN.json simulated by `safeplan
 // simulate`: every one of the 14 joints driven from the start to the goal, recorded in the
-// series, and the awareness reported per gripper as well as the worst.
+// series, and the awareness reported per gripper as well as the worst. The straight path
+// goes through balloon_near and balloon_left (0.11 m deep); with seed 1 the first solution
+// comes at iteration 383, so 600 iterations (about 1.2 s).
 TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const safeplan::Scenario sc = safeplan::loadScenario(both);
   ASSERT_EQ(sc.scene.group->dof(), 14u);
   const std::string plan = (dir_ / "plan.json").string();
-  const RunResult p = run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan);
+  const RunResult p = run("plan " + both + " --threads 1 --iterations 600 --time 60 --seed 1 --out " + plan);
   ASSERT_EQ(p.status, 0) << p.err;
   const std::string out = (dir_ / "SIM.json").string();
   const RunResult r = run("simulate " + both + " --plan " + plan + " --out " + out);
@@ -240,11 +242,11 @@ TEST_F(SimCli, BothArmsContactsAreEachRecorded) {
 }
 
 // Both arms rendered by `safeplan render` at two times of the plan: frames written, and the
-// arms have moved between them.
+// arms have moved between them. (600 iterations, as in BothArmsPlanIsExecutedWithEveryJointAndBothGrippers.)
 TEST_F(SimCli, BothArmsRenderWritesFramesThatShowTheArmsMoving) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const std::string plan = (dir_ / "plan.json").string();
-  ASSERT_EQ(run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan).status, 0);
+  ASSERT_EQ(run("plan " + both + " --threads 1 --iterations 600 --time 60 --seed 1 --out " + plan).status, 0);
   std::vector<std::string> frames;
   for (const char* t : {"0", "4"}) {
     const std::string png = (dir_ / (std::string("frame-") + t + ".png")).string();
