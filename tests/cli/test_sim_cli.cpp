@@ -71,8 +71,10 @@ class SimCli : public ::testing::Test {
 };
 
 const std::string kNames = R"(["right_s0","right_s1","right_e0","right_e1","right_w0","right_w1","right_w2"])";
-const std::string kStart = "[0.187764,-0.974003,0.799217,2.16558,-2.17295,0.749765,-1.38327]";
-const std::string kGoal = "[-0.482604,0.110577,2.32471,0.0406302,-1.06678,0.868917,0.74015]";
+// scenarios/balloons.yaml's start and goal (simulate refuses a path whose first row is not
+// the scenario's start).
+const std::string kStart = "[1.26349,-0.822441,0.556396,1.64909,1.61447,-1.14227,-2.20516]";
+const std::string kGoal = "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]";
 
 TEST_F(SimCli, WritesTheSeriesAndTheSummary) {
   const std::string plan = writePlan("plan.json", R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart + "," + kGoal + "]}");
@@ -147,13 +149,15 @@ TEST_F(SimCli, RendersOneFrame) {
 
 // Both arms (scenarios/both_arms.yaml): `safeplan plan`'s PLAN.json simulated by `safeplan
 // simulate`: every one of the 14 joints driven from the start to the goal, recorded in the
-// series, and the awareness reported per gripper as well as the worst.
+// series, and the awareness reported per gripper as well as the worst. The straight path
+// goes through balloon_near and balloon_left (0.11 m deep); with seed 1 the first solution
+// comes at iteration 383, so 600 iterations (about 1.2 s).
 TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const safeplan::Scenario sc = safeplan::loadScenario(both);
   ASSERT_EQ(sc.scene.group->dof(), 14u);
   const std::string plan = (dir_ / "plan.json").string();
-  const RunResult p = run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan);
+  const RunResult p = run("plan " + both + " --threads 1 --iterations 600 --time 60 --seed 1 --out " + plan);
   ASSERT_EQ(p.status, 0) << p.err;
   const std::string out = (dir_ / "SIM.json").string();
   const RunResult r = run("simulate " + both + " --plan " + plan + " --out " + out);
@@ -223,7 +227,10 @@ TEST_F(SimCli, BothArmsContactsAreEachRecorded) {
     std::set<std::string> seen;  // "right/balloon_near", ...
     for (const auto& c : contacts) {
       const std::string link = c["link"].get<std::string>(), other = c[other_key].get<std::string>();
-      seen.insert(link.substr(0, link.find('_')) + "/" + other);
+      // The arm's links are right_* and left_*, its gripper's fingers r_gripper_* and l_gripper_*.
+      const bool right = link.rfind("right_", 0) == 0 || link.rfind("r_gripper_", 0) == 0;
+      const bool left = link.rfind("left_", 0) == 0 || link.rfind("l_gripper_", 0) == 0;
+      seen.insert(std::string(right ? "right" : left ? "left" : link) + "/" + other);
     }
     return seen;
   };
@@ -235,11 +242,11 @@ TEST_F(SimCli, BothArmsContactsAreEachRecorded) {
 }
 
 // Both arms rendered by `safeplan render` at two times of the plan: frames written, and the
-// arms have moved between them.
+// arms have moved between them. (600 iterations, as in BothArmsPlanIsExecutedWithEveryJointAndBothGrippers.)
 TEST_F(SimCli, BothArmsRenderWritesFramesThatShowTheArmsMoving) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const std::string plan = (dir_ / "plan.json").string();
-  ASSERT_EQ(run("plan " + both + " --threads 1 --iterations 150 --time 60 --seed 1 --out " + plan).status, 0);
+  ASSERT_EQ(run("plan " + both + " --threads 1 --iterations 600 --time 60 --seed 1 --out " + plan).status, 0);
   std::vector<std::string> frames;
   for (const char* t : {"0", "4"}) {
     const std::string png = (dir_ / (std::string("frame-") + t + ".png")).string();
@@ -297,7 +304,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a list of 7 joint values"},
         BadPlan{"out_of_limits",
                 R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart +
-                    ", [0.187764,-0.974003,0.799217,2.9,-2.17295,0.749765,-1.38327]]}",
+                    ", [1.26349,-0.822441,0.556396,2.9,1.61447,-1.14227,-2.20516]]}",
                 "path[1][3]", "outside its limits"},
         BadPlan{"missing_path", R"({"joint_names": )" + kNames + "}", "path", "missing"},
         BadPlan{"not_the_start", R"({"joint_names": )" + kNames + R"(, "path": [)" + kGoal + "]}", "path[0]",
