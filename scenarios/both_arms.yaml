@@ -13,10 +13,12 @@ robot:
 
 # Start and goal were found by inverse kinematics, the grippers pointing down (right start,
 # left goal: at (0.68, -+0.15, 0.30)) or out and down (right goal at (0.45, -1.00, 0.45), left
-# start at (0.55, 0.90, 0.45)), as the free ones with the most clearance: every link of the
-# arms at least 0.25 m from the obstacles and the people, and a point 0.16 m beyond each hand
-# at least 0.24 m (room for longer grippers). Alice sees the left gripper worse than the
-# right one at both ends (1.09 and 0.82 rad against 0.58 and 0.43).
+# start at (0.55, 0.90, 0.45)), as the free ones with the most clearance for the primitive
+# model (every link at least 0.25 m from the obstacles and the people, and a point 0.16 m
+# beyond each hand at least 0.24 m, room for the gripper). With the complete model's gripper
+# the nearest link is a finger: 0.222 m from balloon_near at the start, 0.195 m from
+# balloon_far at the goal (exact model; `safeplan distance --model exact`). Alice sees the left
+# gripper worse than the right one at both ends (1.09 and 0.82 rad against 0.58 and 0.43).
 start: {right_s0: 0.253952, right_s1: -0.777732, right_e0: 1.17886, right_e1: 1.46106,
         right_w0: -0.736289, right_w1: 1.37591, right_w2: -2.46047,
         left_s0: -0.352109, left_s1: -1.02755, left_e0: 0.523041, left_e1: 1.20923,
