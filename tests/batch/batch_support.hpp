@@ -35,14 +35,19 @@ struct TempDir {
 };
 
 inline std::string balloonsPath() { return std::string(SAFEPLAN_SOURCE_DIR) + "/scenarios/balloons.yaml"; }
+/// detour.yaml: alice and bob as in balloons.yaml, one balloon (`balloon` on `rod`); BiRRTStar
+/// with one thread solves it within 60 iterations, where balloons.yaml's narrow front passage
+/// takes a few hundred. For the tests that need solved runs (plans, simulations, frames).
+inline std::string detourPath() { return std::string(SAFEPLAN_SOURCE_DIR) + "/scenarios/detour.yaml"; }
 
-/// A batch file on balloons.yaml: BiRRTStar (two alpha sets) on iteration budgets, one
-/// thread, so that every run is reproducible; `extra` is appended (more keys).
+/// A batch file on `scenario` (balloons.yaml unless given; its vary has alice, whom both
+/// scenarios have): BiRRTStar (two alpha sets) on iteration budgets, one thread, so that
+/// every run is reproducible; `extra` is appended (more keys).
 inline std::string writeBatch(const TempDir& dir, const std::string& name, int runs, const std::string& extra = "",
-                              int iterations = 60) {
+                              int iterations = 60, const std::string& scenario = balloonsPath()) {
   const std::string path = dir / (name + ".yaml");
   std::ofstream(path) << "name: " << name << "\n"
-                      << "scenarios: [" << balloonsPath() << "]\n"
+                      << "scenarios: [" << scenario << "]\n"
                       << "runs: " << runs << "\n"
                       << "seed: 5\n"
                       << "budget: {iterations: " << iterations << "}\n"

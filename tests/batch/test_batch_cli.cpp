@@ -183,7 +183,9 @@ TEST(BatchCli, BothArmsBatchRecordsFourteenJointRunsSimulatedAndRendered) {
 
 TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninterruptedBatch) {
   TempDir dir("kill");
-  const std::string batch = writeBatch(dir, "kill", 12, "", 150);
+  // detour.yaml: every run solved, each 0.4-1.1 s (150 iterations after its first solution),
+  // so that the batch outlasts the kills.
+  const std::string batch = writeBatch(dir, "kill", 12, "", 150, detourPath());
   const std::string reference = dir / "reference";
   ASSERT_EQ(run("batch " + batch + " --out " + reference + " --quiet").status, 0);
 
@@ -217,9 +219,10 @@ TEST(BatchCli, KilledAtRandomMomentsAndRestartedEndsWithExactlyTheRunsOfAnUninte
 
 TEST(BatchCli, SameResultsWithAnyWorkersAndShardsAndInSafeplanPlan) {
   TempDir dir("determinism");
-  // Sample 1 simulated and rendered (one frame a second, small).
+  // Sample 1 simulated and rendered (one frame a second, small); on detour.yaml, where every
+  // run solves in 60 iterations (a plan to compare, frames to merge).
   const std::string batch =
-      writeBatch(dir, "det", 3, "simulate: true\nframes: {runs: [1], fps: 1, size: 64x48}\n");
+      writeBatch(dir, "det", 3, "simulate: true\nframes: {runs: [1], fps: 1, size: 64x48}\n", 60, detourPath());
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "w1" + " --workers 1 --quiet").status, 0);
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "w2" + " --workers 2 --quiet").status, 0);
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "s1" + " --shard 1/2 --quiet").status, 0);
@@ -241,6 +244,8 @@ TEST(BatchCli, SameResultsWithAnyWorkersAndShardsAndInSafeplanPlan) {
   // Run 4 (sample 2, alpha2) planned by `safeplan plan` on the scenario it used.
   const Rows row = query(dir / "w1/results.db", "SELECT scenario_yaml, plan FROM safeplan_runs WHERE run = 4");
   ASSERT_EQ(row.size(), 1u);
+  ASSERT_TRUE(row[0][0]) << "run 4 keeps no scenario";
+  ASSERT_TRUE(row[0][1]) << "run 4 has no plan";
   std::ofstream(dir / "run4.yaml") << *row[0][0];
   const auto plan = run("plan " + dir / "run4.yaml" + " --iterations 60 --threads 1 --alpha 0.3,0.7 --out " +
                         dir / "PLAN.json");
@@ -324,12 +329,18 @@ TEST(BatchCli, ARunPastItsTimeoutIsKilledAndFails) {
 
 TEST(BatchCli, ReplayWritesTheRunsScenarioPlanAndSimulationAgain) {
   TempDir dir("replay");
-  const std::string batch = writeBatch(dir, "replay", 1, "simulate: true\n");
+  // detour.yaml: run 2 solves in 60 iterations, so it has a plan and a simulation to replay.
+  const std::string batch = writeBatch(dir, "replay", 1, "simulate: true\n", 60, detourPath());
   ASSERT_EQ(run("batch " + batch + " --out " + dir / "out" + " --quiet").status, 0);
   const auto r = run("batch replay " + dir / "out" + " 2 --out " + dir / "run2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("the same outcome"), std::string::npos) << r.out;
-  const Rows row = query(dir / "out/results.db", "SELECT scenario_yaml, plan, sim FROM safeplan_runs WHERE run = 2");
+  const Rows row =
+      query(dir / "out/results.db", "SELECT scenario_yaml, plan, sim, status FROM safeplan_runs WHERE run = 2");
+  ASSERT_EQ(row.size(), 1u);
+  ASSERT_TRUE(row[0][0]) << "run 2 keeps no scenario";
+  ASSERT_TRUE(row[0][1]) << "run 2 has no plan (status " << row[0][3].value_or("NULL") << ")";
+  ASSERT_TRUE(row[0][2]) << "run 2 was not simulated (status " << row[0][3].value_or("NULL") << ")";
   EXPECT_EQ(slurp(dir / "run2/scenario.yaml"), *row[0][0]);
   EXPECT_EQ(json::parse(slurp(dir / "run2/PLAN.json")).at("path"), json::parse(*row[0][1]).at("path"));
   EXPECT_EQ(json::parse(slurp(dir / "run2/SIM.json")).at("summary"), json::parse(*row[0][2]));
