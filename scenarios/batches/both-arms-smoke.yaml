@@ -4,11 +4,13 @@
 # simulated (both arms driven and measured), the first sample of each configuration
 # rendered. As smoke.yaml: one thread and iteration budgets, so a run depends only on
 # (scenario, configuration, seed).
+# 300 iterations: with the complete Baxter model (grippers with fingers) none of the 6 runs
+# solved in 150; in 300 all 6 do (first solutions by iteration ~160 and ~270), 10 s in all.
 name: both-arms-smoke
 scenarios: [../both_arms.yaml]
 runs: 2
 seed: 3
-budget: {iterations: 150}
+budget: {iterations: 300}
 threads: 1
 simulate: true
 frames: {runs: [1], fps: 1, size: 120x90}
