@@ -3,9 +3,11 @@
 # ends do not cap the path's cost in 1 s. (It was made when the old balloons.yaml's start and
 # goal bounded every path's cost there; the new balloons.yaml's ends no longer do, but its
 # narrow passage leaves few solutions to some configurations in 1 s, all-off among them.)
-# This batch tells the scenario's part from the planner's. 30 runs per configuration (paper.yaml has 200). The
-# reference cost is about the all-off median on detour.yaml in 1 s (0.084 m, 0.70 rad over
-# seeds 1-7).
+# This batch tells the scenario's part from the planner's. 30 runs per configuration
+# (paper.yaml has 200). The reference cost was about the all-off median on detour.yaml in 1 s
+# (0.084 m, 0.70 rad over seeds 1-7) before the fingers were covered at 3 mm; all-off now
+# averages 0.133 m and 0.844 rad (this batch, results/batches/paper/claims.md). Any fixed
+# reference serves F2/F1, a ratio of g-scores against the same reference.
 name: paper-6.3-detour
 scenarios: [../detour.yaml]
 runs: 30
