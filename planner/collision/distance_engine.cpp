@@ -300,12 +300,6 @@ void layoutLanes(const RobotModel& model, const std::vector<int>& link_slots, co
   if (!ln.kernel) ln.kernel = &lanes::portableKernel;
 }
 
-// Everything derived from the obstacle poses: the obstacles' kernels (the double-precision
-// loop, the recheck and the bounds), their lanes (an obstacle is served by its lane only
-// while its margin stays within the budget; otherwise its lane holds padding and the double
-// loop serves it), the margin, and the FCL objects of the exact model. Both the constructor
-// and setObstaclePoses() place the obstacles with this function, so that a moved engine and
-// one built at the new poses hold the same numbers. No allocation.
 // The smallest half-extent of a primitive: how thin it is (a convex piece: +inf, it keeps the
 // engine's tolerance).
 double halfThickness(const Shape& shape) {
@@ -319,6 +313,12 @@ double halfThickness(const Shape& shape) {
   return std::numeric_limits<double>::infinity();
 }
 
+// Everything derived from the obstacle poses: the obstacles' kernels (the double-precision
+// loop, the recheck and the bounds), their lanes (an obstacle is served by its lane only
+// while its margin stays within the budget; otherwise its lane holds padding and the double
+// loop serves it), the margin, and the FCL objects of the exact model. Both the constructor
+// and setObstaclePoses() place the obstacles with this function, so that a moved engine and
+// one built at the new poses hold the same numbers. No allocation.
 void placeObstacles(const std::vector<Obstacle>& obstacles, DistanceEngine::Impl& im) {
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     im.kernels[o] = makeKernel(obstacles[o]);

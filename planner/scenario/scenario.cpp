@@ -211,6 +211,8 @@ void rebuildEngine(Scenario& scenario) {
 }
 
 namespace {
+bool allowedSphereTolerance(double t) { return t >= kMinSphereTolerance && t <= kMaxSphereTolerance; }
+
 std::string sphereToleranceExpected() {
   std::ostringstream out;
   out << "expected a covering tolerance from " << kMinSphereTolerance << " to " << kMaxSphereTolerance << " m";
@@ -219,7 +221,7 @@ std::string sphereToleranceExpected() {
 }  // namespace
 
 void setSphereTolerance(Scenario& scenario, double tolerance) {
-  if (!(tolerance >= kMinSphereTolerance && tolerance <= kMaxSphereTolerance)) {
+  if (!allowedSphereTolerance(tolerance)) {
     throw SettingError("sphere_tolerance", sphereToleranceExpected());
   }
   scenario.planner.sphere_tolerance = tolerance;
@@ -272,7 +274,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
     if (f.has("epsilon")) sc.planner.epsilon = readPositive(f.at("epsilon"));
     if (f.has("sphere_tolerance")) {
       const double t = f.at("sphere_tolerance").asDouble();
-      if (!(t >= kMinSphereTolerance && t <= kMaxSphereTolerance)) f.at("sphere_tolerance").fail(sphereToleranceExpected());
+      if (!allowedSphereTolerance(t)) f.at("sphere_tolerance").fail(sphereToleranceExpected());
       sc.planner.sphere_tolerance = t;
     }
     if (f.has("time")) sc.planner.time = readPositive(f.at("time"));
