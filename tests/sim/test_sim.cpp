@@ -103,7 +103,7 @@ TEST(Sim, BothArmsAreDrivenAndEachArmsContactIsRecorded) {
     const std::string balloon = std::string(side) == "right" ? "balloon_near" : "balloon_left";
     Eigen::VectorXd seed(7);
     for (std::size_t j = 0; j < 7; ++j) seed[static_cast<Eigen::Index>(j)] = sc.start[group.indexOf(arm.jointNames()[j])];
-    const Obstacle& ball = sc.allObstacles()[obstacleIndex(sc, balloon)];
+    const Obstacle ball = sc.allObstacles()[obstacleIndex(sc, balloon)];
     const Eigen::Vector3d centre = ball.root_T_obstacle.translation();
     fk.setConfiguration(seed);
     const Eigen::Vector3d from = fk.rootTLink(goal.tip_link).translation();
