@@ -380,6 +380,9 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   if (!(options_.thin_part_tolerance > 0.0) || !std::isfinite(options_.thin_part_tolerance)) {
     throw std::invalid_argument("thin-part tolerance must be a positive number of metres");
   }
+  if (!(options_.exact_below >= 0.0) || !std::isfinite(options_.exact_below)) {
+    throw std::invalid_argument("the exact-below distance must be a non-negative number of metres");
+  }
   const auto& links = model.links();
   for (int li : group.movingLinks()) {
     if (!links[static_cast<std::size_t>(li)].collisions.empty()) link_slots_.push_back(li);
@@ -573,6 +576,19 @@ void placeSpheres(const DistanceEngine::Impl& im, const Eigen::Isometry3d& root_
     d.wy[i] = r(1, 0) * im.lx[i] + r(1, 1) * im.ly[i] + r(1, 2) * im.lz[i] + p.y();
     d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
   }
+}
+
+// The exact model's distance of one link (all its primitives, placed at root_T_link) to one
+// obstacle.
+double exactLinkDistance(const DistanceEngine::Impl& im, const Eigen::Isometry3d& root_T_link, int link,
+                         std::size_t obstacle, DistanceWorkspace::Data& d) {
+  const auto li = static_cast<std::size_t>(link);
+  double m = kInf;
+  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
+    d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
+    m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[obstacle]));
+  }
+  return m;
 }
 
 void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, DistanceWorkspace::Data& d, int link) {
@@ -776,6 +792,18 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
         sphereDistances<decltype(shape)>(im, n_slots, k, d, &report.pair_distance[o], n_obs);
       });
     }
+    // Near contact the exact model decides (DistanceEngineOptions::exact_below). A laned
+    // value is at most 2 x the margin below pairDistance()'s, so every pair pairDistance()
+    // refines is refined here too; one refined here alone has a sphere value above
+    // exact_below in double precision, so both are positive and agree that it is free.
+    if (options_.exact_below > 0.0) {
+      double* pd = report.pair_distance.data();
+      for (std::size_t i = 0; i < n_slots * n_obs; ++i) {
+        if (pd[i] >= options_.exact_below) continue;
+        const std::size_t s = i / n_obs;
+        pd[i] = exactLinkDistance(im, fk.rootTLink(link_slots_[s]), link_slots_[s], i % n_obs, d);
+      }
+    }
   } else {
     for (int li : link_slots_) placePrimitives(im, fk, d, li);
     for (std::size_t s = 0; s < n_slots; ++s) {
@@ -934,15 +962,10 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   if (model == DistanceModel::Spheres) {
     placeSpheres(im, root_T_link, slot, d);
     d.placed_version[slot] = 0;  // a pose given by the caller, not the kinematics'
-    return slotDistance(im, slot, im.kernels[obstacle], d);
+    const double spheres = slotDistance(im, slot, im.kernels[obstacle], d);
+    if (options_.exact_below == 0.0 || spheres >= options_.exact_below) return spheres;
   }
-  const auto li = static_cast<std::size_t>(link_slots_[slot]);
-  double m = kInf;
-  for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
-    d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
-    m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[obstacle]));
-  }
-  return m;
+  return exactLinkDistance(im, root_T_link, link_slots_[slot], obstacle, d);
 }
 
 void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const {

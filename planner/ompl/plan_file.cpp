@@ -136,7 +136,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
   const PlanSettings& s = r.settings;
   json settings = {{"time", s.time},         {"iterations", s.iterations},         {"threads", s.threads},
                    {"alpha", {s.alpha_clearance, s.alpha_awareness}},            {"epsilon", s.epsilon},
-                   {"sphere_tolerance", s.sphere_tolerance}, {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
+                   {"sphere_tolerance", s.sphere_tolerance}, {"exact_below", s.exact_below}, {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
                    {"awareness_resolution", scenario.awareness.resolution}};
   settings["reference"] = s.reference ? json({s.reference->first, s.reference->second}) : json(nullptr);
   if (s.planner == "birrtstar") {

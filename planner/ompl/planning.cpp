@@ -80,7 +80,8 @@ std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q)
     std::string what = "link '" + engine.linkName(r.closest_link_slot) + "' touches '" +
                        engine.obstacles()[obstacle].name + "' in the planner's " + distanceModelName(distance_model) +
                        " model";
-    if (distance_model == DistanceModel::Spheres) {
+    // With exact_below > 0 a pair in contact was measured exactly: no tolerance to keep.
+    if (distance_model == DistanceModel::Spheres && engine.options().exact_below == 0.0) {
       what += " (conservative by up to its tolerance, " + std::to_string(engine.sphereTolerance()) +
               " m); the exact distance is " + std::to_string(exact) + " m: keep it at least the tolerance clear";
     }
@@ -161,6 +162,7 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   }
   s.epsilon = scenario.planner.epsilon;
   s.sphere_tolerance = scenario.planner.sphere_tolerance;
+  s.exact_below = scenario.planner.exact_below;
   s.seed = request.seed.value_or(scenario.planner.seed);
   if (!(request.range > 0.0)) throw SettingError("range", "expected a positive joint-space distance [rad]");
   s.range = request.range;

@@ -367,6 +367,9 @@ std::string scenarioYaml(const MoveItProblem& problem, const RobotModel& model, 
     y << ",\n     position: [" << number(p.x()) << ", " << number(p.y()) << ", " << number(p.z()) << "], quaternion: ["
       << number(q.x()) << ", " << number(q.y()) << ", " << number(q.z()) << ", " << number(q.w()) << "]}\n";
   }
+  // A MoveIt problem's goal is typically a grasp, with the fingers 1-2 cm from the object
+  // (MotionBenchMaker's): the exact model decides contact, not the spheres' tolerance.
+  y << "planner: {exact_below: " << number(kImportedExactBelow) << "}\n";
   return y.str();
 }
 

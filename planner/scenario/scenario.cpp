@@ -206,6 +206,7 @@ void rebuildEngine(Scenario& scenario) {
   DistanceEngineOptions options;
   options.reference = scenario.reference;
   options.sphere_tolerance = scenario.planner.sphere_tolerance;
+  options.exact_below = scenario.planner.exact_below;
   scenario.engine = std::make_shared<DistanceEngine>(*scenario.scene.robot, *scenario.scene.group, scenario.allObstacles(),
                                                      scenario.scene.self_collision_exemptions, options);
 }
@@ -218,6 +219,14 @@ std::string sphereToleranceExpected() {
   out << "expected a covering tolerance from " << kMinSphereTolerance << " to " << kMaxSphereTolerance << " m";
   return out.str();
 }
+
+bool allowedExactBelow(double d) { return d >= 0.0 && d <= kMaxExactBelow; }
+
+std::string exactBelowExpected() {
+  std::ostringstream out;
+  out << "expected a distance from 0 (spheres only) to " << kMaxExactBelow << " m below which pairs are measured exactly";
+  return out.str();
+}
 }  // namespace
 
 void setSphereTolerance(Scenario& scenario, double tolerance) {
@@ -228,12 +237,19 @@ void setSphereTolerance(Scenario& scenario, double tolerance) {
   rebuildEngine(scenario);
 }
 
+void setExactBelow(Scenario& scenario, double distance) {
+  if (!allowedExactBelow(distance)) throw SettingError("exact_below", exactBelowExpected());
+  scenario.planner.exact_below = distance;
+  rebuildEngine(scenario);
+}
+
 const std::shared_ptr<DistanceEngine>& checkedEngine(const Scenario& scenario) {
   const auto fail = [](const std::string& what) {
     throw std::logic_error("Scenario::engine " + what + ": call rebuildEngine() after editing a scenario's obstacles or people");
   };
   if (!scenario.engine) fail("is not built");
   if (scenario.engine->sphereTolerance() != scenario.planner.sphere_tolerance) fail("has another sphere tolerance");
+  if (scenario.engine->options().exact_below != scenario.planner.exact_below) fail("has another exact_below");
   const std::vector<Obstacle> expected = scenario.allObstacles();
   const std::vector<Obstacle>& built = scenario.engine->obstacles();
   if (built.size() != expected.size()) fail("has another number of obstacles");
@@ -262,7 +278,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
 
   if (root.has("planner")) {
     const yaml::Field f = root.at("planner");
-    f.requireMap({"alpha", "epsilon", "sphere_tolerance", "time", "threads", "seed", "snapshot_time"});
+    f.requireMap({"alpha", "epsilon", "sphere_tolerance", "exact_below", "time", "threads", "seed", "snapshot_time"});
     if (f.has("alpha")) {
       const auto a = f.at("alpha").asDoubles(2);
       if (a[0] < 0 || a[1] < 0 || std::abs(a[0] + a[1] - 1.0) > 1e-9) {
@@ -276,6 +292,11 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
       const double t = f.at("sphere_tolerance").asDouble();
       if (!allowedSphereTolerance(t)) f.at("sphere_tolerance").fail(sphereToleranceExpected());
       sc.planner.sphere_tolerance = t;
+    }
+    if (f.has("exact_below")) {
+      const double d = f.at("exact_below").asDouble();
+      if (!allowedExactBelow(d)) f.at("exact_below").fail(exactBelowExpected());
+      sc.planner.exact_below = d;
     }
     if (f.has("time")) sc.planner.time = readPositive(f.at("time"));
     if (f.has("threads")) {

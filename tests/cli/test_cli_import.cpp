@@ -126,6 +126,9 @@ TEST(MoveItImport, YamlAndTextScenesGiveTheSameObstaclesAndTheRequestItsStartAnd
   const Scenario sc = parseScenario(text, (dir.path() / "imported.yaml").string());
   EXPECT_EQ(sc.scene.obstacles.size(), 3u);
   EXPECT_NEAR(sc.goal.joints[3], 0.0406302, 1e-15);
+  // A grasp's fingers keep 1-2 cm from the object: contact is decided by the exact model.
+  EXPECT_EQ(sc.planner.exact_below, kImportedExactBelow);
+  EXPECT_EQ(sc.engine->options().exact_below, kImportedExactBelow);
 }
 
 TEST(MoveItImport, BadScenesAndRequestsNameTheFileAndTheField) {

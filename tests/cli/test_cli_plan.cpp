@@ -166,11 +166,12 @@ TEST(CliPlan, EveryBaselineWritesAScoredPlan) {
     // RRTConnect on a finer sphere model: the option reaches the planner's engine and the file says so.
     const bool finer = std::string(planner) == "rrtconnect";
     const auto r = run(std::string("plan ") + cluttered + " --planner " + planner + " --time 2" +
-                       (finer ? " --sphere-tolerance 0.005" : "") + " --out " + out.string());
+                       (finer ? " --sphere-tolerance 0.005 --exact-below 0.01" : "") + " --out " + out.string());
     ASSERT_EQ(r.status, 0) << planner << ": " << r.err;
     const auto j = nlohmann::json::parse(slurp(out));
     EXPECT_EQ(j["planner"], planner);
     EXPECT_DOUBLE_EQ(j["settings"]["sphere_tolerance"].get<double>(), finer ? 0.005 : 0.01);
+    EXPECT_DOUBLE_EQ(j["settings"]["exact_below"].get<double>(), finer ? 0.01 : 0.0);
     EXPECT_FALSE(j["settings"].contains("features"));
     // Scored: the pair nearest to the path named. Its clearance may be 0: a baseline's
     // validator proves segments free without keeping epsilon / 2 away (Eq. 12's floor).
@@ -206,6 +207,7 @@ TEST(CliPlan, BadInputExitsWith2NamingTheOption) {
   expectBadInput("plan " + balloons + " --time -1 --out " + out, "--time", "positive");
   expectBadInput("plan " + balloons + " --range 0 --out " + out, "--range", "positive");
   expectBadInput("plan " + balloons + " --sphere-tolerance 0 --out " + out, "--sphere-tolerance", "from 0.001 to 0.05 m");
+  expectBadInput("plan " + balloons + " --exact-below 0.2 --out " + out, "--exact-below", "from 0 (spheres only) to 0.05 m");
   expectBadInput("plan /nonexistent.yaml --out " + out, "/nonexistent.yaml", "cannot open");
   expectBadInput("plan " + balloons + " --iterations 5 --threads 1 --out /nonexistent/dir/plan.json",
                  "/nonexistent/dir/plan.json", "cannot write");

@@ -127,6 +127,67 @@ TEST(DistanceEngine, ThinPartsAreCoveredWithinTheThinPartTolerance) {
   EXPECT_GT(fine_engine.sphereCount(), coarse_engine.sphereCount());
 }
 
+// exact_below: a pair whose sphere distance is below it gets the exact model's value, in both
+// obstacleDistances() and pairDistance(); every other pair keeps the spheres' value. So every
+// contact verdict is the exact model's, and a configuration the spheres alone would call a
+// contact, whose real links are clear, is free.
+TEST(DistanceEngine, PairsBelowExactBelowAreMeasuredExactly) {
+  const Baxter b;
+  std::mt19937_64 rng(20261216);
+  DistanceEngineOptions spheres_only, refined;
+  refined.exact_below = 0.01;
+  std::size_t refined_pairs = 0, opened = 0, contacts = 0;
+  for (int scene = 0; scene < 6; ++scene) {
+    const std::vector<Obstacle> obstacles = test::randomObstacles(rng, 8);
+    const DistanceEngine plain(b.model, b.right_arm, obstacles, b.exemptions, spheres_only);
+    const DistanceEngine engine(b.model, b.right_arm, obstacles, b.exemptions, refined);
+    const auto ws = engine.makeWorkspace();
+    DistanceReport sphere, mixed, exact;
+    for (int c = 0; c < 400; ++c) {
+      const Eigen::VectorXd q = test::randomConfiguration(b.right_arm, rng);
+      plain.obstacleDistances(q.data(), DistanceModel::Spheres, *ws, sphere);
+      engine.obstacleDistances(q.data(), DistanceModel::Spheres, *ws, mixed);
+      engine.obstacleDistances(q.data(), DistanceModel::Exact, *ws, exact);
+      for (std::size_t i = 0; i < exact.pair_distance.size(); ++i) {
+        const std::size_t s = i / exact.obstacle_count, o = i % exact.obstacle_count;
+        const double single = engine.pairDistance(q.data(), s, o, DistanceModel::Spheres, *ws);
+        const double sphere_double = plain.pairDistance(q.data(), s, o, DistanceModel::Spheres, *ws);
+        if (sphere_double < refined.exact_below) {
+          ++refined_pairs;
+          ASSERT_EQ(single, exact.pair_distance[i]) << "scene " << scene << " configuration " << c << " pair " << i;
+          ASSERT_EQ(mixed.pair_distance[i], exact.pair_distance[i]);
+        } else {
+          ASSERT_EQ(single, sphere_double);
+          // Refined here alone only when the single-precision value fell below exact_below.
+          if (mixed.pair_distance[i] != sphere.pair_distance[i]) {
+            ASSERT_LT(sphere.pair_distance[i], refined.exact_below);
+            ASSERT_EQ(mixed.pair_distance[i], exact.pair_distance[i]);
+          }
+        }
+        ASSERT_EQ(mixed.pair_distance[i] <= 0.0, exact.pair_distance[i] <= 0.0);
+        ASSERT_EQ(single <= 0.0, exact.pair_distance[i] <= 0.0);
+        if (exact.pair_distance[i] <= 0.0) ++contacts;
+        if (sphere.pair_distance[i] <= 0.0 && exact.pair_distance[i] > 0.0) ++opened;
+      }
+      ASSERT_EQ(mixed.in_collision, exact.in_collision);
+    }
+  }
+  // The scenes must bring pairs into contact and into the spheres' tolerance of it.
+  EXPECT_GT(contacts, 100u);
+  EXPECT_GT(opened, 20u);
+  std::printf("pairs measured exactly %zu, contacts %zu, sphere contacts that are free %zu\n", refined_pairs, contacts,
+              opened);
+}
+
+TEST(DistanceEngine, RejectsANegativeOrNonFiniteExactBelow) {
+  const Baxter b;
+  for (const double d : {-0.001, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    DistanceEngineOptions options;
+    options.exact_below = d;
+    EXPECT_THROW(DistanceEngine(b.model, b.right_arm, {}, b.exemptions, options), std::invalid_argument) << d;
+  }
+}
+
 TEST(DistanceEngine, RejectsANonPositiveThinPartTolerance) {
   const Baxter b;
   DistanceEngineOptions options;

@@ -68,6 +68,19 @@ TEST(Scenario, TheSphereToleranceIsTheEnginesAndCanBeChanged) {
   EXPECT_THROW(checkedEngine(s), std::logic_error);
 }
 
+TEST(Scenario, ExactBelowIsTheEnginesAndCanBeChanged) {
+  Scenario s = loadScenario(test::sourcePath("scenarios/balloons.yaml"));
+  EXPECT_EQ(s.planner.exact_below, 0.0);  // a written scenario: spheres only
+  EXPECT_EQ(s.engine->options().exact_below, 0.0);
+  setExactBelow(s, 0.01);
+  EXPECT_DOUBLE_EQ(checkedEngine(s)->options().exact_below, 0.01);
+  EXPECT_THROW(setExactBelow(s, -0.001), SettingError);
+  EXPECT_THROW(setExactBelow(s, 0.06), SettingError);
+  EXPECT_DOUBLE_EQ(s.planner.exact_below, 0.01);  // a refused value changes nothing
+  s.planner.exact_below = 0.02;  // edited by hand, the engine not rebuilt
+  EXPECT_THROW(checkedEngine(s), std::logic_error);
+}
+
 TEST(Scenario, PoseGoalsAreLeftToThePlanner) {
   // The IK of a pose goal is solved once, by plan() (tests/ompl/test_planning_roots.cpp).
   for (const char* name : {"scenarios/handover.yaml", "scenarios/cluttered.yaml"}) {
@@ -148,6 +161,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"threads_type", (kBoth + "planner: {threads: many}\n"), "planner.threads", 4, "whole number"},
         BadCase{"sphere_tolerance", (kBoth + "planner: {sphere_tolerance: 0}\n"), "planner.sphere_tolerance", 4,
                 "from 0.001 to 0.05 m"},
+        BadCase{"exact_below", (kBoth + "planner: {exact_below: -0.01}\n"), "planner.exact_below", 4,
+                "from 0 (spheres only) to 0.05 m"},
         BadCase{"human_height", (kBoth + "humans:\n  - {name: eve, height: 3.0, feet: [1.5, 0.0]}\n"),
                 "humans[0]", 5, "height"},
         BadCase{"human_unknown_key", (kBoth + "humans:\n  - {name: eve, hat: red}\n"), "humans[0].hat", 5,

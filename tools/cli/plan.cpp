@@ -62,6 +62,7 @@ Runner addPlan(CLI::App& app) {
   struct Args {
     std::string scenario, out, planner = "birrtstar", alpha, disable, reference;
     double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
+    double exact_below = 0.0;
     std::uint64_t iterations = 0, seed = 0;
     int threads = -1;
   };
@@ -93,11 +94,15 @@ Runner addPlan(CLI::App& app) {
                   "default: the first solution's cost)");
   auto* tolerance = cmd->add_option("--sphere-tolerance", a->sphere_tolerance,
                                     "covering tolerance [m] of the planner's sphere model (default: the scenario's, else 0.01)");
+  auto* exact = cmd->add_option("--exact-below", a->exact_below,
+                                "pairs nearer than this [m] are measured with the exact model (0: spheres only; "
+                                "default: the scenario's)");
   cmd->add_option("--out", a->out, "PLAN.json to write")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
     Scenario scenario = loadScenario(a->scenario);
     if (*tolerance) setSphereTolerance(scenario, a->sphere_tolerance);
+    if (*exact) setExactBelow(scenario, a->exact_below);
     PlanRequest request;
     request.planner = a->planner;
     if (*time) request.time = a->time;

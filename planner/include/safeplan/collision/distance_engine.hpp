@@ -40,6 +40,13 @@ struct DistanceEngineOptions {
   /// covered three times as thick and close a grasp's gap that the real fingers leave
   /// (MotionBenchMaker's goals keep 1-2 cm round a can). Convex pieces keep sphere_tolerance.
   double thin_part_tolerance = 0.003;
+  /// [m] Spheres model: a (link slot, obstacle) pair whose sphere distance is below this is
+  /// measured with the exact model instead (FCL, as DistanceModel::Exact), so that near
+  /// contact, where the cover's tolerance would decide, the exact geometry does: every
+  /// collision verdict is the exact model's, and a passage the real links clear stays open.
+  /// Farther pairs keep the spheres' value (at most the tolerance below exact), which is all
+  /// a clearance cost or a motion bound needs there. 0: spheres only (the cover's own values).
+  double exact_below = 0.0;
   Eigen::VectorXd reference;       ///< values of the joints outside the group (empty: 0)
   /// obstacleDistances() with the Spheres model runs its single-precision loop with
   /// AVX-512 when the processor has it (false: the portable loop, for comparisons).

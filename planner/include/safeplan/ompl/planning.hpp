@@ -76,6 +76,7 @@ struct PlanSettings {
   double alpha_clearance = 0.7, alpha_awareness = 0.3;
   double epsilon = 0.01;
   double sphere_tolerance = 0.01;  ///< [m] of the scenario's engine
+  double exact_below = 0.0;        ///< [m] of the scenario's engine (0: spheres only)
   std::uint64_t seed = 1;
   double range = 0.4;
   omplx::BiRRTStarFeatures features;  ///< birrtstar only

@@ -25,8 +25,8 @@
 //       parts: [{name: ..., category: head|torso|limb, shape: ..., ...}]
 //       head_pose: {position: [x, y, z], rpy: [r, p, y]}
 //   awareness: {threshold: 2.0, resolution: 0.02}
-//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, sphere_tolerance: 0.01, time: 1.0, threads: 0,
-//             seed: 1, snapshot_time: 0}
+//   planner: {alpha: [0.7, 0.3], epsilon: 0.01, sphere_tolerance: 0.01, exact_below: 0, time: 1.0,
+//             threads: 0, seed: 1, snapshot_time: 0}
 //   simulation: {duration: 0, camera: {position: [x, y, z], target: [x, y, z], fov: 0.9}}
 //     balloons: [{balloon: OBSTACLE, rod: OBSTACLE, mass: 0.02, stiffness: 1.0, damping: 0.05}]
 //                                           # a sphere held by a cylinder; dynamic in the simulation
@@ -69,6 +69,12 @@ struct PlannerSettings {
   /// reach at most this far outside the links. Finer tolerances cost spheres (time per check);
   /// coarser ones close gaps that the exact model leaves open, such as a grasp's.
   double sphere_tolerance = 0.01;
+  /// [m] pairs of the planner's sphere model nearer than this are measured with the exact
+  /// model (DistanceEngineOptions::exact_below), so that contact is decided by the real
+  /// geometry and a gap narrower than the sphere tolerance stays open. 0: spheres only, the
+  /// default of a written scenario (the shipped ones' figures are of that model); `safeplan
+  /// import` writes 0.01, as a grasp leaves the fingers about 1.5 cm from the object.
+  double exact_below = 0.0;
   double time = 1.0;             ///< [s] planning time
   int threads = 0;               ///< 0: one per core
   std::uint64_t seed = 1;
@@ -136,8 +142,8 @@ Scenario loadScenario(const std::string& path);
 /// name `source`, and relative paths in it (robot.urdf) are taken from source's folder.
 Scenario parseScenario(const std::string& text, const std::string& source);
 
-/// (Re)builds scenario.engine from its current objects, people, reference configuration and
-/// planner.sphere_tolerance.
+/// (Re)builds scenario.engine from its current objects, people, reference configuration,
+/// planner.sphere_tolerance and planner.exact_below.
 void rebuildEngine(Scenario& scenario);
 /// Sets planner.sphere_tolerance and rebuilds the engine. Throws SettingError (setting
 /// "sphere_tolerance"), changing nothing, unless tolerance is within
@@ -146,6 +152,12 @@ void setSphereTolerance(Scenario& scenario, double tolerance);
 /// [m] The sphere tolerances a scenario may ask for: below 1 mm a Baxter link needs tens of
 /// thousands of spheres; above 5 cm the model closes the gaps every shipped scenario leaves.
 inline constexpr double kMinSphereTolerance = 0.001, kMaxSphereTolerance = 0.05;
+/// Sets planner.exact_below and rebuilds the engine. Throws SettingError (setting
+/// "exact_below"), changing nothing, unless distance is within [0, kMaxExactBelow].
+void setExactBelow(Scenario& scenario, double distance);
+/// [m] The largest exact_below a scenario may ask for: beyond a few centimetres most pairs of
+/// a cluttered scene would be measured exactly, at about a hundred times the spheres' cost.
+inline constexpr double kMaxExactBelow = 0.05;
 /// scenario.engine after checking the precondition that it matches allObstacles() (names,
 /// shapes, poses, weights); throws std::logic_error when the scenario was edited without
 /// rebuildEngine().
