@@ -137,7 +137,11 @@ TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
   const auto ws = engine.makeWorkspace();
   std::mt19937_64 rng(7);
   const auto& links = b.model.links();
-  const auto geometry = [](const Shape& s) { return test::fclGeometry(s); };
+  // Each primitive's FCL geometry made once (a convex piece's takes its hull's faces).
+  std::vector<std::vector<std::shared_ptr<fcl::CollisionGeometryd>>> geometry(links.size());
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    for (const auto& p : links[l].collisions) geometry[l].push_back(test::fclGeometry(p.shape));
+  }
   int collisions = 0;
   constexpr int kSamples = 2000;
   for (int n = 0; n < kSamples; ++n) {
@@ -148,10 +152,11 @@ TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
     b.model.computeLinkPoses(all, poses);
     bool expected = false;
     for (const auto& [la, lb] : engine.selfCollisionPairs()) {
-      for (const auto& pa : links[static_cast<std::size_t>(la)].collisions) {
-        for (const auto& pb : links[static_cast<std::size_t>(lb)].collisions) {
-          const fcl::CollisionObjectd oa(geometry(pa.shape), poses[static_cast<std::size_t>(la)] * pa.link_T_shape);
-          const fcl::CollisionObjectd ob(geometry(pb.shape), poses[static_cast<std::size_t>(lb)] * pb.link_T_shape);
+      const auto a = static_cast<std::size_t>(la), b2 = static_cast<std::size_t>(lb);
+      for (std::size_t ia = 0; ia < links[a].collisions.size(); ++ia) {
+        for (std::size_t ib = 0; ib < links[b2].collisions.size(); ++ib) {
+          const fcl::CollisionObjectd oa(geometry[a][ia], poses[a] * links[a].collisions[ia].link_T_shape);
+          const fcl::CollisionObjectd ob(geometry[b2][ib], poses[b2] * links[b2].collisions[ib].link_T_shape);
           fcl::CollisionRequestd req;
           fcl::CollisionResultd res;
           fcl::collide(&oa, &ob, req, res);
