@@ -797,11 +797,13 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
     // refines is refined here too; one refined here alone has a sphere value above
     // exact_below in double precision, so both are positive and agree that it is free.
     if (options_.exact_below > 0.0) {
-      double* pd = report.pair_distance.data();
-      for (std::size_t i = 0; i < n_slots * n_obs; ++i) {
-        if (pd[i] >= options_.exact_below) continue;
-        const std::size_t s = i / n_obs;
-        pd[i] = exactLinkDistance(im, fk.rootTLink(link_slots_[s]), link_slots_[s], i % n_obs, d);
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        double* pd = report.pair_distance.data() + s * n_obs;
+        for (std::size_t o = 0; o < n_obs; ++o) {
+          if (pd[o] < options_.exact_below) {
+            pd[o] = exactLinkDistance(im, fk.rootTLink(link_slots_[s]), link_slots_[s], o, d);
+          }
+        }
       }
     }
   } else {

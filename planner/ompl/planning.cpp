@@ -76,12 +76,13 @@ std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q)
   engine.evaluate(q.data(), distance_model, *dws, r);
   if (r.in_collision) {
     const auto obstacle = static_cast<std::size_t>(r.closest_obstacle);
-    const double exact = engine.pairDistance(q.data(), r.closest_link_slot.index(), obstacle, DistanceModel::Exact, *dws);
     std::string what = "link '" + engine.linkName(r.closest_link_slot) + "' touches '" +
                        engine.obstacles()[obstacle].name + "' in the planner's " + distanceModelName(distance_model) +
                        " model";
     // With exact_below > 0 a pair in contact was measured exactly: no tolerance to keep.
     if (distance_model == DistanceModel::Spheres && engine.options().exact_below == 0.0) {
+      const double exact =
+          engine.pairDistance(q.data(), r.closest_link_slot.index(), obstacle, DistanceModel::Exact, *dws);
       what += " (conservative by up to its tolerance, " + std::to_string(engine.sphereTolerance()) +
               " m); the exact distance is " + std::to_string(exact) + " m: keep it at least the tolerance clear";
     }

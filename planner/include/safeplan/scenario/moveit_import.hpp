@@ -43,14 +43,15 @@ void readMoveItRequest(const std::string& path, const RobotModel& model, MoveItP
 /// right_arm; left_arm), or an empty list for another name.
 std::vector<std::string> baxterGroupTips(const std::string& group);
 
-/// The problem as the text of a scenario file: the robot (`urdf` as the file is to name it,
-/// `base`, `tips`), the start (every joint of the URDF, from the state, 0 where it gives
-/// none), the goal (the group's joints: the goal's where it gives them, else the start's), the
-/// obstacles, and `planner: {exact_below: kImportedExactBelow}`. Throws std::invalid_argument for a goal joint the group does not move (and
-/// for tips that make no group, as JointGroup does).
 /// [m] The planner.exact_below an imported scenario gets (scenario.hpp).
 inline constexpr double kImportedExactBelow = 0.01;
 
+/// The problem as the text of a scenario file: the robot (`urdf` as the file is to name it,
+/// `base`, `tips`), the start (every joint of the URDF, from the state, 0 where it gives
+/// none), the goal (the group's joints: the goal's where it gives them, else the start's), the
+/// obstacles, and `planner: {exact_below: kImportedExactBelow}`. Throws std::invalid_argument
+/// for a goal joint the group does not move (and for tips that make no group, as JointGroup
+/// does).
 std::string scenarioYaml(const MoveItProblem& problem, const RobotModel& model, const std::string& urdf,
                          const std::string& base, const std::vector<std::string>& tips);
 
