@@ -1,15 +1,20 @@
 # The paper's validation scenario (§6.3, Fig. 11): Baxter's right arm moves between two
 # joint configurations on the sides of two balloons tethered to the floor by thin rods,
-# with two people standing in the workspace. The rods are obstacles too.
+# among three more, with two people standing in the workspace. The rods are obstacles too.
 # Root frame `base` (x forward, y left, z up); the floor is at z = -0.92; metres, radians.
 #
 # balloon_near (the start's side) floats at shoulder height in front of the arm, balloon_far
-# (the goal's side) high up in front of the right shoulder on a 1.66 m rod, so that the ways
-# in front of the robot, over the balloons or between them and the robot, keep little room;
-# the start keeps 0.398 m and the goal 0.368 m of weighted clearance (people included, the
-# planner's model). Not every way is narrow: the arm can reach down in front of the pedestal
-# and swing round behind the robot, which no balloon in the workspace bars. The numbers, and
-# what they do and do not show: scenarios/README.md, "How the endpoints were chosen".
+# (the goal's side) high up in front of the right shoulder on a 1.66 m rod. Three more close
+# the ring round the right shoulder that every way from the start to the goal crosses (the
+# arm sweeps from the front, s0 = 1.53, to the right, s0 = -1.51): balloon_above hangs over
+# the shoulder and balloon_upper between it and balloon_far, both on strings from the
+# ceiling, and balloon_low stands low in front of the pedestal. Every way then passes one of
+# them, or their rods, close: over the head, between the ring and the robot (the arm folded
+# in), through the ring or below it. The start keeps 0.382 m and the goal 0.361 m of weighted
+# clearance (people included, the planner's model); the best path clearance alone finds in
+# 60 s keeps 0.148 m (seeds 1 and 2), so the ends are 2.4 times the best path and the
+# planner, not the endpoints, decides the cost. The numbers, and how they were measured:
+# scenarios/README.md, "How the endpoints were chosen".
 robot:
   urdf: robots/baxter/baxter.urdf
   base: base
@@ -20,24 +25,32 @@ robot:
 # its limits (the solutions ranked above it each have a joint at a limit):
 #   start: gripper at (0.75, 0.13, 0.15), 0.60 m left of balloon_near, 0.21 m below its centre:
 #     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.75,0.13,0.15 \
-#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 4th, weighted clearance 0.4055 m
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3846 m
 #   goal: gripper at (0.20, -0.95, 0.30), right of balloon_far's rod, below the balloon:
 #     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.2,-0.95,0.3 \
-#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3692 m
-#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.368.)
-start: {right_s0: 1.26349, right_s1: -0.822441, right_e0: 0.556396, right_e1: 1.64909,
-        right_w0: 1.61447, right_w1: -1.14227, right_w2: -2.20516}
+#       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3689 m
+#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.382 and 0.361.
+#   Both ends' upper shoulder, which turns only with s0, keeps 0.385 m from balloon_low.)
+start: {right_s0: 1.529502, right_s1: -0.627195, right_e0: -0.461227, right_e1: 0.726587,
+        right_w0: 0.289362, right_w1: 1.476371, right_w2: 1.47116}
 goal:
   joints: {right_s0: -1.5067, right_s1: -0.849792, right_e0: 0.541774, right_e1: 2.28597,
            right_w0: -1.03664, right_w1: -1.20698, right_w2: -2.37745}
 
 obstacles:
-  # Each rod stands on the floor and reaches the balloon's lowest point.
+  # Each rod stands on the floor and reaches the balloon's lowest point; each string hangs
+  # from the ceiling (z = 1.60, 2.52 m above the floor) to the balloon's highest point.
   - {name: balloon_near, category: object, shape: sphere, radius: 0.13, position: [0.75, -0.47, 0.36]}
   - {name: rod_near, category: object, shape: cylinder, radius: 0.005, length: 1.15, position: [0.75, -0.47, -0.345]}
   - {name: balloon_far, category: object, shape: sphere, radius: 0.13, position: [0.51, -0.65, 0.87]}
   - {name: rod_far, category: object, shape: cylinder, radius: 0.005, length: 1.66, position: [0.51, -0.65, -0.09]}
-
+  # The three that close the ring round the right shoulder (see the header):
+  - {name: balloon_above, category: object, shape: sphere, radius: 0.13, position: [0.127, -0.288, 1.147]}
+  - {name: string_above, category: object, shape: cylinder, radius: 0.005, length: 0.323, position: [0.127, -0.288, 1.4385]}
+  - {name: balloon_upper, category: object, shape: sphere, radius: 0.13, position: [0.30, -0.504, 1.02]}
+  - {name: string_upper, category: object, shape: cylinder, radius: 0.005, length: 0.45, position: [0.30, -0.504, 1.375]}
+  - {name: balloon_low, category: object, shape: sphere, radius: 0.13, position: [0.513, -0.468, -0.145]}
+  - {name: rod_low, category: object, shape: cylinder, radius: 0.005, length: 0.645, position: [0.513, -0.468, -0.5975]}
 floor_z: -0.92
 humans:
   # Facing the robot 1.3 m in front of it, looking slightly down at the workspace.
@@ -63,3 +76,6 @@ simulation:
   balloons:
     - {balloon: balloon_near, rod: rod_near, mass: 0.02, stiffness: 1.0, damping: 0.05}
     - {balloon: balloon_far, rod: rod_far, mass: 0.02, stiffness: 1.0, damping: 0.05}
+    - {balloon: balloon_above, rod: string_above, mass: 0.02, stiffness: 1.0, damping: 0.05}
+    - {balloon: balloon_upper, rod: string_upper, mass: 0.02, stiffness: 1.0, damping: 0.05}
+    - {balloon: balloon_low, rod: rod_low, mass: 0.02, stiffness: 1.0, damping: 0.05}

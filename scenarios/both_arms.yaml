@@ -1,6 +1,6 @@
 # Both arms as one group (issue 12): Baxter's 14 joints planned, simulated and rendered
 # together, the awareness taken at both grippers (the worst of the two). The balloons
-# scenario's scene with a third balloon on the left: the right arm moves from in front of the
+# scenario's two-balloon scene (as crossing.yaml keeps it) with a third balloon on the left: the right arm moves from in front of the
 # torso, left of the near balloon, out past the far one; at the same time the left arm moves
 # the other way, from outside the left balloon to in front of the torso. The two people of
 # balloons.yaml; alice faces the robot from its right side, so the left gripper is the one

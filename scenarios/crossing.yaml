@@ -1,5 +1,6 @@
 # People walking across the workspace (issue 11): the balloons scenario's task (Baxter's
-# right arm between two balloons on rods), with alice standing in front of the robot as in
+# right arm between two balloons on rods) as it was before issue 12 closed the ring of
+# balloons round the shoulder (balloons.yaml), with alice standing in front of the robot as in
 # balloons.yaml and carol walking across the front of the workspace, past the balloons, in
 # 10 s. The planner sees the people where they are at t = 0 (carol still 2 m to the right);
 # the simulation plays carol's walk while the robot moves, and measures how near she came.
@@ -10,18 +11,22 @@ robot:
   base: base
   tips: [right_gripper]
 
-# Start, goal and balloons as in balloons.yaml, chosen there (with bob in the scene instead of
-# carol); here too they keep 0.398 m and 0.368 m (planner's model; carol is 2 m away at t = 0).
+# Start, goal and balloons as balloons.yaml had them before the ring, chosen there (with bob in
+# the scene instead of carol; the goal is still balloons.yaml's); here they keep 0.398 m and
+# 0.368 m (planner's model; carol is 2 m away at t = 0). The walks of batches/walking.yaml
+# are about the people, so this task keeps its old, easier world.
 # Endpoints: at each gripper position the free inverse-kinematics solution with the largest
 # weighted clearance (people included) among those with every joint at least 0.1 rad inside
 # its limits (the solutions ranked above it each have a joint at a limit):
 #   start: gripper at (0.75, 0.13, 0.15), 0.60 m left of balloon_near, 0.21 m below its centre:
-#     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.75,0.13,0.15 \
+#     safeplan ik OLD_BALLOONS --link right_gripper --position 0.75,0.13,0.15 \
 #       --position-tolerance 0.02 --attempts 80 --keep 40     -> 4th, weighted clearance 0.4055 m
 #   goal: gripper at (0.20, -0.95, 0.30), right of balloon_far's rod, below the balloon:
-#     safeplan ik scenarios/balloons.yaml --link right_gripper --position 0.2,-0.95,0.3 \
+#     safeplan ik OLD_BALLOONS --link right_gripper --position 0.2,-0.95,0.3 \
 #       --position-tolerance 0.02 --attempts 80 --keep 40     -> 2nd, weighted clearance 0.3692 m
-#   (safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.368.)
+#   (OLD_BALLOONS: balloons.yaml before the ring, `git show ae59d97:scenarios/balloons.yaml`
+#   saved in scenarios/, where its relative URDF path resolves;
+#   safeplan ik measures with the exact model; the planner's sphere model gives 0.398 and 0.368.)
 start: {right_s0: 1.26349, right_s1: -0.822441, right_e0: 0.556396, right_e1: 1.64909,
         right_w0: 1.61447, right_w1: -1.14227, right_w2: -2.20516}
 goal:

@@ -75,7 +75,7 @@ add_test(NAME Layers.IncludesRunDownwardOnly
 # OSMesa in the executable, and plan runs with both modules unreachable.
 add_test(NAME Startup.PlanProcessLoadsNoPhysicsNorRendering
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plan_process_libraries.py
-    --safeplan $<TARGET_FILE:safeplan> --scenario ${PROJECT_SOURCE_DIR}/scenarios/balloons.yaml)
+    --safeplan $<TARGET_FILE:safeplan> --scenario ${PROJECT_SOURCE_DIR}/scenarios/detour.yaml)  # solves in 200 iterations
 
 # The batch layer (issue 11): batch files and variations, and the batch command end to end
 # (results.db read with SQLite, results.log with OMPL's parser from ../shared/reference).

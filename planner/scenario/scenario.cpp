@@ -140,7 +140,8 @@ std::string contactAt(const DistanceEngine& engine, const Eigen::VectorXd& q) {
   return "";
 }
 
-// simulation.balloons: each names a sphere obstacle and the cylinder that holds it up.
+// simulation.balloons: each names a sphere obstacle and the cylinder that holds it (from
+// below or, hung, from above).
 std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector<Obstacle>& obstacles) {
   list.requireSequence();
   std::vector<BalloonSpec> out;
@@ -173,14 +174,11 @@ std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector
     if (item.has("mass")) b.mass = positive("mass", "kg");
     if (item.has("stiffness")) b.stiffness = positive("stiffness", "N m/rad");
     if (item.has("damping")) b.damping = positive("damping", "N m s/rad");
-    // The rod holds the balloon: its upper end must reach the balloon's surface (1 cm slack).
+    // The rod holds the balloon: its end nearer the balloon reaches the surface (1 cm slack).
     const Obstacle& ball = obstacles[b.balloon];
-    const Obstacle& rod = obstacles[b.rod];
-    const Eigen::Vector3d axis = rod.root_T_obstacle.linear().col(2) * (0.5 * rod.shape.length);
-    const Eigen::Vector3d c = rod.root_T_obstacle.translation();
-    const Eigen::Vector3d top = (axis.z() >= 0) ? Eigen::Vector3d(c + axis) : Eigen::Vector3d(c - axis);
-    if ((top - ball.root_T_obstacle.translation()).norm() - ball.shape.radius > 0.01) {
-      item.at("rod").fail("the rod's upper end does not reach the balloon (more than 1 cm from its surface)");
+    const RodEnds ends = rodEnds(obstacles[b.rod], ball);
+    if ((ends.root_p_holder - ball.root_T_obstacle.translation()).norm() - ball.shape.radius > 0.01) {
+      item.at("rod").fail("neither end of the rod reaches the balloon (more than 1 cm from its surface)");
     }
     out.push_back(b);
   }
@@ -188,6 +186,15 @@ std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector
 }
 
 }  // namespace
+
+RodEnds rodEnds(const Obstacle& rod, const Obstacle& balloon) {
+  const Eigen::Vector3d half = rod.root_T_obstacle.linear().col(2) * (0.5 * rod.shape.length);
+  const Eigen::Vector3d c = rod.root_T_obstacle.translation();
+  const Eigen::Vector3d centre = balloon.root_T_obstacle.translation();
+  const Eigen::Vector3d a = c + half, b = c - half;
+  if ((a - centre).norm() <= (b - centre).norm()) return {a, b};
+  return {b, a};
+}
 
 std::vector<Obstacle> Scenario::allObstacles() const {
   std::vector<Obstacle> all = scene.obstacles;

@@ -10,8 +10,9 @@
 #   Simulated: the configurations the simulation figures compare (alpha_1, alpha_2, RRT*,
 #   all off); the others serve the planning figures only (and would add 0.6 s each).
 # The g-score of every run and sample is taken against one fixed reference cost (Fig. 13's
-# F): about the median of alpha1 on this scenario in 1 s (weighted clearance 0.021 m,
-# awareness 0.925 rad over seeds 1-7; all-off solves 1 of those 7 in 1 s, so it has no median).
+# F): about the median of alpha1 on this scenario in 1 s (weighted clearance 0.083 m,
+# awareness 0.858 rad over seeds 1-7; all-off solves none of those 7 in 1 s, so it has no
+# median: its first solution takes 1.7 s at seed 1).
 name: paper-6.3
 scenarios: [../balloons.yaml]
 runs: 200
@@ -20,7 +21,7 @@ budget: {time: 1.0}
 threads: 2
 simulate: true
 frames: {runs: [1], fps: 10, size: 320x240}
-reference: [0.02, 0.92]
+reference: [0.08, 0.86]
 configurations:
   - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
   - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}

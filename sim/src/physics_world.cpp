@@ -311,11 +311,9 @@ void PhysicsWorld::Impl::describeObstacles() {
     d.body_T_rod = toPose(body_T_rod);
     d.mass = spec.mass;
     d.inertia = 2.0 / 3.0 * spec.mass * ball.shape.radius * ball.shape.radius;
-    // The hinge: the rod's lower end stays where it is.
-    const Eigen::Vector3d half = rod.root_T_obstacle.linear().col(2) * (0.5 * rod.shape.length);
-    const Eigen::Vector3d c = rod.root_T_obstacle.translation();
-    const Eigen::Vector3d bottom = half.z() >= 0 ? Eigen::Vector3d(c - half) : Eigen::Vector3d(c + half);
-    copy3(d.hinge_pivot, Eigen::Vector3d(root_T_body.inverse() * bottom));
+    // The hinge: the rod's anchor (its end away from the balloon: on the floor, or on the
+    // ceiling for a hung balloon) stays where it is.
+    copy3(d.hinge_pivot, Eigen::Vector3d(root_T_body.inverse() * rodEnds(rod, ball).root_p_anchor));
     desc_balloons.push_back(d);
     slots[spec.balloon] = {{kSafeplanPhysicsBalloonBody, static_cast<int>(i), 0}, body_T_ball};  // compound child 0
     slots[spec.rod] = {{kSafeplanPhysicsBalloonBody, static_cast<int>(i), 1}, body_T_rod};
@@ -508,7 +506,7 @@ void PhysicsWorld::step() {
     // The URDF joint damping as a torque against the joint's velocity now.
     m.in_torque[b - 1] = -m.damping_of_body[b] * m.joint_qd[b - 1];
   }
-  // The balloons' torsional springs: back towards upright, against the swing.
+  // The balloons' torsional springs: back towards the rest pose, against the swing.
   for (std::size_t i = 0; i < m.balloon_raw.size(); ++i) {
     const BalloonSpec& spec = m.scenario.simulation.balloons[i];
     const Eigen::AngleAxisd tilt(toEigen(m.balloon_raw[i]).linear());

@@ -75,17 +75,18 @@ TEST(Cli, ClearancePrintsTheMostDangerousPairOfASegment) {
   EXPECT_LE(j["clearance"].get<double>(), d["min_distance"].get<double>() + 1e-12);
 }
 
-// The path the tests give `cost`: the balloons scenario's start, a waypoint, its goal.
+// The path the tests give `cost`: the balloons scenario's start, two waypoints, its goal.
 std::string writePath(const std::string& rows) {
   const fs::path p = fs::temp_directory_path() / ("safeplan-path-" + std::to_string(::getpid()) + ".json");
   std::ofstream(p) << "{\"joint_names\": [\"right_s0\",\"right_s1\",\"right_e0\",\"right_e1\",\"right_w0\","
                       "\"right_w1\",\"right_w2\"], \"path\": " << rows << "}";
   return p.string();
 }
-// balloons.yaml's start and goal and, between them, a waypoint of one of the planner's paths
-// (plan --seed 2 --time 2) that keeps both segments free of the balloons in front.
+// balloons.yaml's start and goal and, between them, two waypoints of one of the planner's
+// paths (plan --seed 2 --time 2) that keep the three segments free of the balloons.
 const std::string kBalloonsPath =
-    "[[1.26349,-0.822441,0.556396,1.64909,1.61447,-1.14227,-2.20516],[0.1838,-0.3689,-0.1911,2.0646,0.0837,0.3968,-1.169],"
+    "[[1.529502,-0.627195,-0.461227,0.726587,0.289362,1.476371,1.47116],"
+    "[0.5959,0.3939,0.7711,1.4476,2.3161,0.9399,1.892],[0.2337,0.4786,-0.0839,1.839,2.4195,0.8438,1.6554],"
     "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]]";
 
 TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
@@ -95,8 +96,8 @@ TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["valid"].get<bool>());
-  ASSERT_EQ(j["states"].size(), 3u);
-  ASSERT_EQ(j["segments"].size(), 2u);
+  ASSERT_EQ(j["states"].size(), 4u);
+  ASSERT_EQ(j["segments"].size(), 3u);
   double worst_c = 1e9, worst_a = 0.0;
   for (const auto& s : j["segments"]) {
     worst_c = std::min(worst_c, s["cost"]["weighted_clearance"].get<double>());

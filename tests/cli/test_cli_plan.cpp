@@ -21,13 +21,13 @@ fs::path tempFile(const std::string& name) {
 }
 
 TEST(CliPlan, WritesPlanJsonWhoseCostSafeplanCostRecomputes) {
-  const std::string balloons = sourcePath("scenarios/balloons.yaml");
+  const std::string detour = sourcePath("scenarios/detour.yaml");  // solves in 120 iterations
   const fs::path out = tempFile("plan.json");
-  const auto r = run("plan " + balloons + " --threads 1 --iterations 120 --time 60 --seed 5 --alpha 0.6,0.4 --out " +
+  const auto r = run("plan " + detour + " --threads 1 --iterations 120 --time 60 --seed 5 --alpha 0.6,0.4 --out " +
                      out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(out));
-  EXPECT_EQ(j["scenario"], balloons);
+  EXPECT_EQ(j["scenario"], detour);
   EXPECT_EQ(j["planner"], "birrtstar");
   EXPECT_EQ(j["seed"], 5);
   EXPECT_TRUE(j["solved"].get<bool>());
@@ -53,7 +53,7 @@ TEST(CliPlan, WritesPlanJsonWhoseCostSafeplanCostRecomputes) {
   }
 
   // The same path scored again from the file, by the command users have for it.
-  const auto c = run("cost " + balloons + " --path " + out.string());
+  const auto c = run("cost " + detour + " --path " + out.string());
   ASSERT_EQ(c.status, 0) << c.err;
   const auto recomputed = nlohmann::json::parse(c.out)["cost"];
   for (const char* key : {"clearance", "weighted_clearance", "weighted_clearance_layer2", "awareness", "awareness_layer2",
@@ -66,9 +66,9 @@ TEST(CliPlan, WritesPlanJsonWhoseCostSafeplanCostRecomputes) {
 
 // What the batch layer reads from PLAN.json besides the path.
 TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines) {
-  const std::string balloons = sourcePath("scenarios/balloons.yaml");
+  const std::string detour = sourcePath("scenarios/detour.yaml");  // solves in 120 iterations
   const fs::path out = tempFile("reference.json");
-  const auto r = run("plan " + balloons + " --threads 1 --iterations 150 --time 60 --seed 5 --reference 0.05,0.6 --out " +
+  const auto r = run("plan " + detour + " --threads 1 --iterations 150 --time 60 --seed 5 --reference 0.05,0.6 --out " +
                      out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(out));

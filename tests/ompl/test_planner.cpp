@@ -137,7 +137,7 @@ void expectNeverWorse(const PlanOutcome& r, const CostWeights& w) {
 class WithoutFeature : public ::testing::TestWithParam<std::string> {};
 
 // detour.yaml, where every feature switched off still solves in 100 iterations (balloons.yaml's
-// narrow front passage takes RRT-Connect without the anytime search about 800).
+// ring of balloons round the shoulder takes thousands without the anytime search).
 TEST_P(WithoutFeature, StillSolvesTheDetourScenarioAndNeverGetsWorse) {
   const Scenario sc = loadScenario(sourcePath("scenarios/detour.yaml"));
   PlanRequest r = counted(100);
@@ -160,8 +160,10 @@ TEST_P(WithoutFeature, StillSolvesTheDetourScenarioAndNeverGetsWorse) {
 
 INSTANTIATE_TEST_SUITE_P(Features, WithoutFeature, ::testing::ValuesIn(omplx::BiRRTStarFeatures::names()));
 
+// On detour.yaml, where 300 iterations leave room to improve (balloons.yaml's ring of balloons
+// round the shoulder takes about 1,000 to the first solution).
 TEST(BiRRTStar, AllFeaturesTimelineNeverGetsWorseAndImproves) {
-  const Scenario sc = loadScenario(sourcePath("scenarios/balloons.yaml"));
+  const Scenario sc = loadScenario(sourcePath("scenarios/detour.yaml"));
   PlanRequest r = counted(300);
   const PlanOutcome out = plan(sc, r);
   ASSERT_TRUE(out.solved);

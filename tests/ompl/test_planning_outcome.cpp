@@ -41,11 +41,11 @@ TEST(PlanCounters, FastEstimationSkipsOnlyWhenOn) {
   for (const bool fast : {false, true}) {
     PlanRequest r = counted("birrtstar", 250);
     if (!fast) r.disabled = {"fast_estimation"};
-    const PlanOutcome out = plan(balloons(), r);
+    const PlanOutcome out = plan(detour(), r);
     ASSERT_TRUE(out.solved) << fast;
     const auto& c = out.counters;
     if (fast) {
-      EXPECT_GT(c.at("rewire_skipped"), 0u) << "Algorithm 3 spares some exact segment costs on balloons";
+      EXPECT_GT(c.at("rewire_skipped"), 0u) << "Algorithm 3 spares some exact segment costs on detour";
     } else {
       EXPECT_EQ(c.at("rewire_skipped"), 0u);
     }
@@ -65,7 +65,7 @@ TEST(PlanCounters, FastEstimationSkipsOnlyWhenOn) {
 TEST(PlanTimeline, BiRRTStarSamplesCarryTheBestCostAndTheGScoreAgainstTheReference) {
   PlanRequest r = counted("birrtstar", 300);
   r.reference = std::make_pair(0.05, 0.6);
-  const PlanOutcome out = plan(balloons(), r);
+  const PlanOutcome out = plan(detour(), r);
   ASSERT_TRUE(out.solved);
   ASSERT_EQ(out.settings.reference, r.reference);
   const Cost reference = Cost::of(0.05, 0.6);
@@ -135,7 +135,7 @@ TEST_P(BaselineTimeline, EverySolvedSampleIsScoredAndTheLastIsThePathReturned) {
 INSTANTIATE_TEST_SUITE_P(Planners, BaselineTimeline, ::testing::Values("rrtconnect", "rrtstar", "bitstar"));
 
 TEST(PlanOutcome, CostFromTheGoalProfileAndCpuTime) {
-  const PlanOutcome out = plan(balloons(), counted("birrtstar", 200));
+  const PlanOutcome out = plan(detour(), counted("birrtstar", 200));
   ASSERT_TRUE(out.solved);
   EXPECT_EQ(out.cost_from_goal.clearance.layer1, out.cost.total.clearance.layer1);
   EXPECT_EQ(out.cost_from_goal.awareness.layer1, out.cost.total.awareness.layer1);
@@ -145,7 +145,7 @@ TEST(PlanOutcome, CostFromTheGoalProfileAndCpuTime) {
   EXPECT_EQ(out.profile.front().weighted_clearance, out.cost.states.front().clearance.layer1);
   EXPECT_EQ(out.profile.back().awareness, out.cost.states.back().awareness.layer1);
   for (std::size_t i = 1; i < out.profile.size(); ++i) {
-    EXPECT_LE(out.profile[i].s - out.profile[i - 1].s, balloons().awareness.resolution + 1e-12);
+    EXPECT_LE(out.profile[i].s - out.profile[i - 1].s, detour().awareness.resolution + 1e-12);
   }
   // The path's clearance (Eq. 7, layer 1) is the worst along it, no better than any state's.
   for (const ProfilePoint& p : out.profile) EXPECT_GE(p.weighted_clearance, out.cost.total.clearance.layer1 - 1e-9);

@@ -26,15 +26,15 @@ TEST(Scenario, BalloonsLoadsWithItsPeopleAndTheirGaze) {
   EXPECT_FALSE(s.humans[0].timeline.has_value());
   ASSERT_TRUE(s.humans[1].timeline.has_value());
   EXPECT_DOUBLE_EQ(s.humans[1].timeline->endTime(), 8.0);
-  EXPECT_EQ(s.allObstacles().size(), 4u + 2u * 10u);  // balloons and rods, ten parts each
+  EXPECT_EQ(s.allObstacles().size(), 10u + 2u * 10u);  // five balloons and their rods, ten parts each
   const auto viewers = s.viewers();
   ASSERT_EQ(viewers.size(), 2u);
   EXPECT_LT(viewers[0].gaze.x(), -0.9);  // alice faces the robot (-x), looking slightly down
   EXPECT_LT(viewers[0].gaze.z(), 0.0);
   EXPECT_DOUBLE_EQ(s.planner.alpha_clearance, 0.7);
   EXPECT_EQ(s.planner.threads, 2);
-  // The two balloons are dynamic in the simulation, each held by its rod.
-  ASSERT_EQ(s.simulation.balloons.size(), 2u);
+  // The five balloons are dynamic in the simulation, each held by its rod or string.
+  ASSERT_EQ(s.simulation.balloons.size(), 5u);
   EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[0].balloon].name, "balloon_near");
   EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[0].rod].name, "rod_near");
   EXPECT_EQ(s.scene.obstacles[s.simulation.balloons[1].balloon].name, "balloon_far");
@@ -189,8 +189,30 @@ INSTANTIATE_TEST_SUITE_P(
                 "simulation.balloons[0].mass", 8, "positive value in kg"},
         BadCase{"balloon_rod_short",
                 (kBoth + kBalloonObstacles + "simulation: {balloons: [{balloon: ball, rod: low}]}\n"),
-                "simulation.balloons[0].rod", 8, "does not reach the balloon"}),
+                "simulation.balloons[0].rod", 8, "neither end of the rod reaches the balloon"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+// A balloon hung from the ceiling: its rod (a string) is above it, and the string's upper end
+// is the anchor the simulation hinges it at.
+TEST(Scenario, AHungBalloonIsHeldByTheStringAbove) {
+  const fs::path dir = fs::temp_directory_path() / ("safeplan-hung-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "hung.yaml").string();
+  std::ofstream(path) << "robot: {urdf: " << test::baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
+                      << kBoth
+                      << "obstacles:\n"
+                         "  - {name: ball, category: object, shape: sphere, radius: 0.1, position: [-1.5, 0.0, 1.0]}\n"
+                         "  - {name: string, category: object, shape: cylinder, radius: 0.005, length: 0.5, "
+                         "position: [-1.5, 0.0, 1.35]}\n"
+                         "simulation: {balloons: [{balloon: ball, rod: string}]}\n";
+  const Scenario s = loadScenario(path);
+  fs::remove_all(dir);
+  ASSERT_EQ(s.simulation.balloons.size(), 1u);
+  const RodEnds ends = rodEnds(s.scene.obstacles[s.simulation.balloons[0].rod], s.scene.obstacles[s.simulation.balloons[0].balloon]);
+  EXPECT_NEAR(ends.root_p_holder.z(), 1.1, 1e-12);  // at the balloon's top
+  EXPECT_NEAR(ends.root_p_anchor.z(), 1.6, 1e-12);  // on the ceiling
+  EXPECT_NEAR(ends.root_p_anchor.x(), -1.5, 1e-12);
+}
 
 }  // namespace
 }  // namespace safeplan

@@ -49,12 +49,12 @@ std::size_t obstacleIndex(const Scenario& sc, const std::string& name) {
   return 0;
 }
 
-// A configuration with the gripper at the near balloon's centre, found by IK from the start.
-Eigen::VectorXd intoTheNearBalloon(const Scenario& sc) {
+// A configuration with the gripper at a balloon's centre, found by IK from the start.
+Eigen::VectorXd intoTheBalloon(const Scenario& sc, const std::string& balloon) {
   GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
   PoseGoal goal;
   goal.tip_link = sc.scene.robot->linkIndex("right_gripper");
-  goal.root_T_tip.translation() = sc.allObstacles()[obstacleIndex(sc, "balloon_near")].root_T_obstacle.translation();
+  goal.root_T_tip.translation() = sc.allObstacles()[obstacleIndex(sc, balloon)].root_T_obstacle.translation();
   goal.position_tolerance = 0.01;
   goal.orientation_tolerance = 4.0;  // any orientation
   const auto q = solveIk(goal, fk, sc.start.data());
@@ -65,23 +65,56 @@ Eigen::VectorXd intoTheNearBalloon(const Scenario& sc) {
 TEST(Sim, DrivingThroughABalloonRecordsAContactAndMovesIt) {
   const Scenario& sc = balloons();
   SimulationOptions options;
-  options.duration = 8.0;  // the 1.2 s plan, then time for the balloon to swing back
-  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}), options);
+  options.duration = 8.0;  // the plan, then time for the balloon to swing back
+  Simulation sim(sc, planOf({sc.start, intoTheBalloon(sc, "balloon_near"), sc.start}), options);
   sim.run();
   const SimulationSummary s = sim.summary();
   bool touched_balloon = false;
   for (const ContactSummary& c : s.contacts) touched_balloon |= c.other == "balloon_near" && c.total_impulse > 0.0;
   EXPECT_TRUE(touched_balloon);
-  ASSERT_EQ(s.balloons.size(), 2u);
+  ASSERT_EQ(s.balloons.size(), sc.simulation.balloons.size());
   EXPECT_EQ(s.balloons[0].name, "balloon_near");
   EXPECT_GT(s.balloons[0].max_displacement, 0.05);  // pushed well aside, not just grazed
   EXPECT_LT(s.balloons[0].final_displacement, 0.01);  // and the rod's spring brought it back
-  EXPECT_LT(s.balloons[1].max_displacement, 1e-4);    // the far one was not touched
+  for (std::size_t b = 1; b < s.balloons.size(); ++b) {
+    EXPECT_LT(s.balloons[b].max_displacement, 1e-4) << s.balloons[b].name << " was not touched";
+  }
   EXPECT_LT(s.min_clearance[0].distance, 0.0);      // the measurement saw the overlap too
   // The contact is in the per-step series, at the times the arm was in the balloon.
   std::size_t steps_with_contact = 0;
   for (const StepRecord& r : sim.steps()) steps_with_contact += !r.contacts.empty();
   EXPECT_GT(steps_with_contact, 0u);
+}
+
+// A balloon hung from the ceiling swings about its string's upper end: pushed by the gripper,
+// the balloon (and the string's lower end) move, the upper end stays on the ceiling, and the
+// spring brings the balloon back.
+TEST(Sim, AHungBalloonSwingsAboutTheStringsUpperEnd) {
+  const Scenario& sc = balloons();
+  std::size_t spec = sc.simulation.balloons.size();
+  for (std::size_t b = 0; b < sc.simulation.balloons.size(); ++b) {
+    if (sc.scene.obstacles[sc.simulation.balloons[b].balloon].name == "balloon_above") spec = b;
+  }
+  ASSERT_LT(spec, sc.simulation.balloons.size());
+  const std::size_t string = sc.simulation.balloons[spec].rod, ball = sc.simulation.balloons[spec].balloon;
+  const RodEnds rest = rodEnds(sc.scene.obstacles[string], sc.scene.obstacles[ball]);
+  ASSERT_GT(rest.root_p_anchor.z(), rest.root_p_holder.z());  // hung: the anchor is above
+  SimulationOptions options;
+  options.duration = 8.0;
+  Simulation sim(sc, planOf({sc.start, intoTheBalloon(sc, "balloon_above"), sc.start}), options);
+  double anchor_moved = 0.0, holder_moved = 0.0;
+  while (!sim.finished()) {
+    sim.advance();
+    const auto& now = sim.world().obstacles();
+    const RodEnds e = rodEnds(now[string], now[ball]);
+    anchor_moved = std::max(anchor_moved, (e.root_p_anchor - rest.root_p_anchor).norm());
+    holder_moved = std::max(holder_moved, (e.root_p_holder - rest.root_p_holder).norm());
+  }
+  const SimulationSummary s = sim.summary();
+  EXPECT_GT(s.balloons[spec].max_displacement, 0.05);
+  EXPECT_LT(s.balloons[spec].final_displacement, 0.01);
+  EXPECT_GT(holder_moved, 0.05);
+  EXPECT_LT(anchor_moved, 2e-3);  // the hinge holds the string on the ceiling
 }
 
 // Both arms (scenarios/both_arms.yaml, 14 joints): the simulation drives every joint of the
@@ -249,7 +282,7 @@ TEST(Sim, APathThatKeepsClearRecordsNoContact) {
 TEST(Sim, MeasuredDistancesAgreeWithTheDistanceEngine) {
   const Scenario& sc = balloons();
   // Through the balloon, so the balloon moves and the obstacles' poses are the simulated ones.
-  Simulation sim(sc, planOf({sc.start, intoTheNearBalloon(sc), sc.start}));
+  Simulation sim(sc, planOf({sc.start, intoTheBalloon(sc, "balloon_near"), sc.start}));
   int compared = 0;
   while (!sim.finished()) {
     for (int i = 0; i < 24 && !sim.finished(); ++i) sim.advance();  // every 0.1 s

@@ -87,16 +87,26 @@ struct Camera {
   double fov = 0.9;                                             ///< vertical field of view [rad]
 };
 
-/// A balloon of the scene held up by a rod (issue 5). The planner sees two fixed obstacles;
-/// the simulation makes them one light dynamic body hinged at the rod's lower end, which a
-/// torsional spring holds upright, so that the balloon swings when touched.
+/// A balloon of the scene on a rod (issue 5): standing on the floor (the rod below it) or hung
+/// from the ceiling (the rod, a string, above it). The planner sees two fixed obstacles; the
+/// simulation makes them one light dynamic body hinged at the rod's anchor, which a torsional
+/// spring holds in its rest pose, so that the balloon swings when touched.
 struct BalloonSpec {
   std::size_t balloon = 0;  ///< index into Scene::obstacles: a sphere
-  std::size_t rod = 0;      ///< index into Scene::obstacles: a cylinder whose upper end reaches the balloon
+  std::size_t rod = 0;      ///< index into Scene::obstacles: a cylinder with one end at the balloon's surface
   double mass = 0.02;       ///< [kg], balloon and rod together
-  double stiffness = 1.0;   ///< [N m / rad] of the spring that holds the rod upright
+  double stiffness = 1.0;   ///< [N m / rad] of the spring that holds the rod in its rest direction
   double damping = 0.05;    ///< [N m s / rad]
 };
+
+/// The ends of a balloon's rod in the root frame: `holder` is the end nearer the balloon's
+/// centre (it must reach the balloon's surface), `anchor` the other (where the rod is fixed:
+/// the floor, or the ceiling for a hung balloon).
+struct RodEnds {
+  Eigen::Vector3d root_p_holder;
+  Eigen::Vector3d root_p_anchor;
+};
+RodEnds rodEnds(const Obstacle& rod, const Obstacle& balloon);
 
 struct SimulationSettings {
   double duration = 0.0;  ///< [s]; 0: as long as the plan takes

@@ -12,8 +12,9 @@
 //    torque -d qdot. Joint limits are not enforced: the trajectory stays within them.
 //  - Floor: a static plane at the scenario's floor_z.
 //  - Objects: static, except the balloons the scenario names (simulation.balloons): the
-//    balloon sphere and its rod are one light dynamic body, hinged at the rod's lower end
-//    (point-to-point constraint to the world) and held upright by a torsional spring-damper.
+//    balloon sphere and its rod are one light dynamic body, hinged at the rod's anchor (its
+//    end away from the balloon: the floor, or the ceiling for a hung balloon; a point-to-point
+//    constraint to the world) and held in its rest pose by a torsional spring-damper.
 //  - People: every part of every person is a kinematic body; scripted people follow their
 //    timelines (played from planner.snapshot_time at simulated time 0).
 // The header keeps Bullet out of its users (pimpl), and Bullet itself is a module loaded when
