@@ -70,7 +70,7 @@ awareness: {threshold: 2.0, resolution: 0.02}
 planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 2, seed: 1}
 simulation:
   duration: 0
-  camera: {position: [2.6, -2.4, 1.1], target: [0.6, -0.7, 0.0], fov: 0.9}
+  camera: {position: [3.0, -2.8, 1.4], target: [0.4, -0.5, 0.35], fov: 0.9}
   # In the simulation each balloon and its rod are one light body hinged at the floor, held
   # upright by a torsional spring: touched, it swings and comes back (issue 5).
   balloons:
