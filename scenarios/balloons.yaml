@@ -11,9 +11,9 @@
 # ceiling, and balloon_low stands low in front of the pedestal. Every way then passes one of
 # them, or their rods, close: over the head, between the ring and the robot (the arm folded
 # in), through the ring or below it. The start keeps 0.382 m and the goal 0.361 m of weighted
-# clearance (people included, the planner's model); the best path clearance alone finds in
-# 60 s keeps 0.148 m (seeds 1 and 2), so the ends are 2.4 times the best path and the
-# planner, not the endpoints, decides the cost. The numbers, and how they were measured:
+# clearance (people included, the planner's model); the best path clearance alone found in
+# searches of 1 to 10 minutes keeps 0.170 m, so the ends keep at least 2.1 times the best
+# path and the planner, not the endpoints, decides the cost. The numbers, and how they were measured:
 # scenarios/README.md, "How the endpoints were chosen".
 robot:
   urdf: robots/baxter/baxter.urdf
