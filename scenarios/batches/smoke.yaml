@@ -1,5 +1,5 @@
 # A few runs of each kind on iteration budgets, for CI (issue 11): detour.yaml (the paper's
-# people and a balloon on its rod across the way; balloons.yaml's narrow front passage leaves
+# people and a balloon on its rod across the way; balloons.yaml's ring of balloons leaves
 # most runs unsolved in so few iterations, RRT*'s up to 5000), BiRRTStar with both alpha
 # sets, all features off and one off, OMPL's RRT* baseline, every solved plan simulated, the
 # first sample of each configuration rendered.

@@ -36,8 +36,9 @@ struct TempDir {
 
 inline std::string balloonsPath() { return std::string(SAFEPLAN_SOURCE_DIR) + "/scenarios/balloons.yaml"; }
 /// detour.yaml: alice and bob as in balloons.yaml, one balloon (`balloon` on `rod`); BiRRTStar
-/// with one thread solves it within 60 iterations, where balloons.yaml's narrow front passage
-/// takes a few hundred. For the tests that need solved runs (plans, simulations, frames).
+/// with one thread solves it within 60 iterations, where balloons.yaml's ring of balloons round
+/// the shoulder takes about a thousand. For the tests that need solved runs (plans, simulations,
+/// frames).
 inline std::string detourPath() { return std::string(SAFEPLAN_SOURCE_DIR) + "/scenarios/detour.yaml"; }
 
 /// A batch file on `scenario` (balloons.yaml unless given; its vary has alice, whom both

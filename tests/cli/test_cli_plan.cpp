@@ -94,7 +94,7 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
   fs::remove(out);
 
   // A baseline's timeline is scored the same way (on detour.yaml, which RRT* solves in 400
-  // iterations; balloons.yaml's front passage takes it longer).
+  // iterations; balloons.yaml's ring of balloons takes it far longer).
   const fs::path base = tempFile("reference-rrtstar.json");
   const auto b = run("plan " + sourcePath("scenarios/detour.yaml") + " --planner rrtstar --iterations 400 --time 60 --seed 7 --out " + base.string());
   ASSERT_EQ(b.status, 0) << b.err;

@@ -2,9 +2,10 @@
 # iteration budget, so a run depends only on its scenario, configuration and seed, not on
 # which shard or worker ran it). Two configurations and a variation, so that the shards
 # split both configurations and every run draws its own scene; simulated, so that the
-# compared outcome covers the physics too. No frames: they would only add time.
+# compared outcome covers the physics too. No frames: they would only add time. detour.yaml,
+# where 200 iterations find a solution (balloons.yaml's ring takes about 1,000).
 name: slurm-selftest
-scenarios: [../../scenarios/balloons.yaml]
+scenarios: [../../scenarios/detour.yaml]
 runs: 3
 seed: 11
 budget: {iterations: 200}
