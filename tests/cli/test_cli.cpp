@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "cli_support.hpp"
+#include "safeplan/scenario/scenario.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -82,15 +83,20 @@ std::string writePath(const std::string& rows) {
                       "\"right_w1\",\"right_w2\"], \"path\": " << rows << "}";
   return p.string();
 }
-// balloons.yaml's start and goal and, between them, two waypoints of one of the planner's
-// paths (plan --seed 2 --time 2) that keep the three segments free of the balloons.
-const std::string kBalloonsPath =
-    "[[1.529502,-0.627195,-0.461227,0.726587,0.289362,1.476371,1.47116],"
-    "[0.5959,0.3939,0.7711,1.4476,2.3161,0.9399,1.892],[0.2337,0.4786,-0.0839,1.839,2.4195,0.8438,1.6554],"
-    "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]]";
+// balloons.yaml's start and goal (read from the file) and, between them, two waypoints of one
+// of the planner's paths (plan --seed 2 --time 2) that keep the three segments free of the
+// balloons.
+std::string balloonsPath() {
+  const safeplan::Scenario sc = safeplan::loadScenario(safeplan::test::sourcePath("scenarios/balloons.yaml"));
+  std::ostringstream rows;
+  rows << "[" << safeplan::test::jsonRow(sc.start)
+       << ",[0.5959,0.3939,0.7711,1.4476,2.3161,0.9399,1.892],[0.2337,0.4786,-0.0839,1.839,2.4195,0.8438,1.6554],"
+       << safeplan::test::jsonRow(sc.goal.joints) << "]";
+  return rows.str();
+}
 
 TEST(Cli, CostPrintsStatesSegmentsAndThePathCost) {
-  const std::string path = writePath(kBalloonsPath);
+  const std::string path = writePath(balloonsPath());
   const auto r = run("cost " + safeplan::test::sourcePath("scenarios/balloons.yaml") + " --path " + path);
   fs::remove(path);
   ASSERT_EQ(r.status, 0) << r.err;

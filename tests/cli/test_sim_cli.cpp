@@ -71,10 +71,20 @@ class SimCli : public ::testing::Test {
 };
 
 const std::string kNames = R"(["right_s0","right_s1","right_e0","right_e1","right_w0","right_w1","right_w2"])";
-// scenarios/balloons.yaml's start and goal (simulate refuses a path whose first row is not
-// the scenario's start).
-const std::string kStart = "[1.529502,-0.627195,-0.461227,0.726587,0.289362,1.476371,1.47116]";
-const std::string kGoal = "[-1.5067,-0.849792,0.541774,2.28597,-1.03664,-1.20698,-2.37745]";
+// scenarios/balloons.yaml's start and goal, read from the file (simulate refuses a path whose
+// first row is not the scenario's start).
+const safeplan::Scenario& balloons() {
+  static const safeplan::Scenario s = safeplan::loadScenario(safeplan::test::sourcePath("scenarios/balloons.yaml"));
+  return s;
+}
+const std::string kStart = safeplan::test::jsonRow(balloons().start);
+const std::string kGoal = safeplan::test::jsonRow(balloons().goal.joints);
+// The start with right_e1 (index 3) past its upper limit, 2.618 rad.
+const std::string kStartOutOfLimits = [] {
+  Eigen::VectorXd q = balloons().start;
+  q[3] = 2.9;
+  return safeplan::test::jsonRow(q);
+}();
 
 TEST_F(SimCli, WritesTheSeriesAndTheSummary) {
   const std::string plan = writePlan("plan.json", R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart + "," + kGoal + "]}");
@@ -304,7 +314,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a list of 7 joint values"},
         BadPlan{"out_of_limits",
                 R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart +
-                    ", [1.529502,-0.627195,-0.461227,2.9,0.289362,1.476371,1.47116]]}",
+                    ", " + kStartOutOfLimits + "]}",
                 "path[1][3]", "outside its limits"},
         BadPlan{"missing_path", R"({"joint_names": )" + kNames + "}", "path", "missing"},
         BadPlan{"not_the_start", R"({"joint_names": )" + kNames + R"(, "path": [)" + kGoal + "]}", "path[0]",

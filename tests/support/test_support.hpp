@@ -1,6 +1,8 @@
 #pragma once
 // Shared helpers for the tests: paths of the shipped files and seeded random inputs.
+#include <iomanip>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,14 @@
 namespace safeplan::test {
 
 inline std::string sourcePath(const std::string& relative) { return std::string(SAFEPLAN_SOURCE_DIR) + "/" + relative; }
+/// q as a JSON array of full-precision numbers: a row of a PATH.json the tests write.
+inline std::string jsonRow(const Eigen::VectorXd& q) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "[";
+  for (Eigen::Index i = 0; i < q.size(); ++i) out << (i ? "," : "") << q[i];
+  out << "]";
+  return out.str();
+}
 inline std::string baxterUrdf() { return sourcePath("scenarios/robots/baxter/baxter.urdf"); }
 inline std::string baxterExemptions() { return sourcePath("scenarios/robots/baxter/baxter.self_collision.yaml"); }
 
