@@ -286,9 +286,11 @@ TEST(BatchCli, AFolderOfAnotherBatchIsRefusedUnlessFresh) {
 
 TEST(BatchCli, AWorkerThatCrashesFailsItsRunOnlyAndTheBatchGoesOn) {
   TempDir dir("crash");
-  // Time budgets (1 s each): long enough to find the worker and kill it mid-run.
+  // Time budgets (1 s each): long enough to find the worker and kill it mid-run. On
+  // detour.yaml, where run 2 solves within its second even under the sanitizers (balloons.yaml's
+  // ring can take longer than that there).
   const std::string path = dir / "crash.yaml";
-  std::ofstream(path) << "name: crash\nscenarios: [" << balloonsPath() << "]\nruns: 2\nbudget: {time: 1.0}\n"
+  std::ofstream(path) << "name: crash\nscenarios: [" << detourPath() << "]\nruns: 2\nbudget: {time: 1.0}\n"
                       << "threads: 1\nconfigurations:\n  - {name: alpha1}\n";
   const std::string out = dir / "out";
   const pid_t pid = spawnGroup({"batch", path, "--out", out, "--workers", "1"});
