@@ -15,8 +15,8 @@ function(safeplan_layer name)
   target_compile_options(safeplan_${name} PRIVATE -fno-math-errno)
 endfunction()
 
-# Errors, atomic output files, the strict YAML reader, workspace pools.
-safeplan_layer(base atomic_file.cpp error.cpp yaml_reader.cpp)
+# Errors, input files read whole, atomic output files, the strict YAML reader, workspace pools.
+safeplan_layer(base atomic_file.cpp error.cpp input_file.cpp yaml_reader.cpp)
 target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # Shapes (primitives and convex polytopes, read from STL meshes) and obstacles (pose in the

@@ -1,4 +1,6 @@
 #include "safeplan/batch/batch_file.hpp"
+#include "safeplan/base/input_file.hpp"
+#include "safeplan/base/json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string readText(const std::string& path, const yaml::Field& field) {
-  std::ifstream in(path);
-  if (!in) field.fail("cannot read the file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return readInputFile(path, "a file");
+  } catch (const InputError& e) {
+    field.fail(e.what());
+  }
 }
 
 std::size_t readCount(const yaml::Field& f, long long min, long long max, const std::string& what) {
@@ -275,7 +277,7 @@ std::string BatchSpec::hash() const {
   // from checkouts at different paths are one batch.
   nlohmann::json r = resolved();
   for (auto& sc : r["scenarios"]) sc.erase("path");
-  const std::string text = r.dump();
+  const std::string text = r.dump(-1, ' ', false, kInvalidUtf8);
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : text) {
     h ^= ch;
@@ -362,13 +364,7 @@ BatchSpec batchFromResolved(const nlohmann::json& j, const std::string& source) 
 BatchSpec loadBatchFile(const std::string& path) {
   BatchSpec b;
   b.source = path;
-  {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "", "cannot open the file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    b.text = ss.str();
-  }
+  b.text = readInputFile(path, "a batch file");
   const yaml::Field root = yaml::loadText(b.text, path);
   root.requireMap({"name", "scenarios", "runs", "seed", "budget", "threads", "simulate", "frames", "reference",
                    "timeout", "configurations", "vary"});

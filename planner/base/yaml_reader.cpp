@@ -1,4 +1,5 @@
 #include "safeplan/base/yaml_reader.hpp"
+#include "safeplan/base/input_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,10 +44,24 @@ Field Field::at(std::size_t index) const {
 
 std::size_t Field::size() const { return node.size(); }
 
-void Field::requireMap(std::initializer_list<const char*> allowed) const {
+std::vector<std::string> Field::keys() const {
   if (!node.IsMap()) fail("expected a map, found " + std::string(typeName(node)));
+  std::vector<std::string> names;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      const int l = kv.first.Mark().line >= 0 ? kv.first.Mark().line + 1 : line();
+      throw InputError(source, l, path.empty() ? std::string("(document)") : path,
+                       "expected a text key, found " + std::string(typeName(kv.first)) + " as a key");
+    }
+    names.push_back(kv.first.Scalar());
+  }
+  return names;
+}
+
+void Field::requireMap(std::initializer_list<const char*> allowed) const {
+  keys();  // every key is text
+  for (const auto& kv : node) {
+    const std::string& key = kv.first.Scalar();
     const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known) {
       std::string list;
@@ -112,10 +127,9 @@ std::vector<std::string> Field::asStrings() const {
 }
 
 Field loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open the file");
+  const std::string text = readInputFile(path, "a YAML file");
   try {
-    return Field{YAML::Load(in), path, ""};
+    return Field{YAML::Load(text), path, ""};
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
   }

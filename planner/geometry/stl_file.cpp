@@ -1,4 +1,5 @@
 #include "safeplan/geometry/stl_file.hpp"
+#include "safeplan/base/input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -115,14 +116,7 @@ std::vector<Eigen::Vector3d> readAscii(const std::string& text, const std::strin
 }  // namespace
 
 std::vector<Eigen::Vector3d> readStlFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path, 0, "", std::filesystem::exists(path, ec) ? "is not a regular file" : "the mesh file does not exist");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the mesh file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, 0, "", "cannot read the mesh file");
+  const std::string bytes = readInputFile(path, "the mesh file");
   std::vector<Eigen::Vector3d> corners;
   std::uint32_t count = 0;
   if (bytes.size() >= kHeader + 4) std::memcpy(&count, bytes.data() + kHeader, 4);

@@ -1,4 +1,5 @@
 #include "safeplan/model/robot_model.hpp"
+#include "safeplan/base/input_file.hpp"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -134,11 +135,7 @@ Shape toShape(const urdf::Geometry& geometry, const std::string& source, const s
 }  // namespace
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return fromUrdfString(text.str(), path);
+  return fromUrdfString(readInputFile(path, "the URDF file"), path);
 }
 
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {

@@ -1,4 +1,5 @@
 #include "safeplan/ompl/plan_file.hpp"
+#include "safeplan/base/input_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -43,18 +44,14 @@ json sampleJson(const PlanSample& s) {
 }  // namespace
 
 PlanPath readPlanFile(const std::string& path, const JointGroup& group) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the plan file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parsePlan(text.str(), path, group);
+  return parsePlan(readInputFile(path, "the plan file"), path, group);
 }
 
 PlanPath parsePlan(const std::string& text, const std::string& source, const JointGroup& group) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number beyond double (1e400)
     throw InputError(source, 0, "", std::string("malformed JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError(source, 0, "", "expected an object with \"joint_names\" and \"path\"");
@@ -175,7 +172,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
 
 void writePlanFile(const std::string& target, const PlanOutcome& outcome, const Scenario& scenario,
                    const std::string& scenario_label, const std::string& field) {
-  writeFileAtomically(target, planJson(outcome, scenario, scenario_label).dump(1) + "\n", field);
+  writeFileAtomically(target, planJson(outcome, scenario, scenario_label).dump(1, ' ', false, kInvalidUtf8) + "\n", field);
 }
 
 }  // namespace safeplan

@@ -1,4 +1,5 @@
 #include "safeplan/scenario/moveit_import.hpp"
+#include "safeplan/base/input_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -184,8 +185,7 @@ void readYamlScene(const std::string& path, const RobotModel& model, MoveItProbl
 
 // MoveIt's text format, line by line.
 void readTextScene(const std::string& path, MoveItProblem& out) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open the scene file");
+  std::istringstream in(readInputFile(path, "the scene file"));
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
