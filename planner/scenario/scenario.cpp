@@ -22,8 +22,7 @@ Eigen::VectorXd readJointMap(const yaml::Field& f, const RobotModel& model, cons
                              const Eigen::VectorXd& base_values, bool group_complete) {
   if (!f.node.IsMap()) f.fail("expected a map of joint names to values");
   Eigen::VectorXd values = base_values;
-  for (const auto& kv : f.node) {
-    const std::string name = kv.first.as<std::string>();
+  for (const std::string& name : f.keys()) {
     const yaml::Field v = f.at(name);
     const int j = model.jointIndex(name);
     if (j < 0) v.fail("unknown joint '" + name + "' in " + model.source());

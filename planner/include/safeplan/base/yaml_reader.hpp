@@ -31,6 +31,9 @@ struct Field {
   Field at(std::size_t index) const;
   std::size_t size() const;
 
+  /// The keys of a map, in order; fails unless this is a map whose keys are all text (YAML
+  /// allows a list or a map as a key, `? [a, b] : 1`; no input of the project has one).
+  std::vector<std::string> keys() const;
   /// Fails unless this is a map whose keys are all in `allowed`.
   void requireMap(std::initializer_list<const char*> allowed) const;
   void requireSequence() const;
