@@ -42,8 +42,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    // --help and --version print as CLI11 writes them; a parse error is one line like every
+    // other bad input, without CLI11's second "Run with --help" line (issue 13, item 18).
+    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+    std::cerr << "error: command line: " << safeplan::printableLine(e.what()) << "\n";
+    return kExitBadInput;
   }
   try {
     for (const Runner& run : runners) {
@@ -57,15 +60,16 @@ int main(int argc, char** argv) {
     // The library names settings as it knows them; here they are options (time -> --time).
     std::string option = e.setting();
     std::replace(option.begin(), option.end(), '_', '-');
-    std::cerr << "error: command line: --" << option << ": " << e.problem() << "\n";
+    std::cerr << "error: command line: --" << safeplan::printableLine(option) << ": " << safeplan::printableLine(e.problem())
+              << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     // A library precondition on a value the input gave (e.g. a shape's size).
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << safeplan::printableLine(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     // Not the input's fault: reported, never passed off as a result.
-    std::cerr << "error: internal: " << e.what() << "\n";
+    std::cerr << "error: internal: " << safeplan::printableLine(e.what()) << "\n";
     return kExitInternal;
   }
   return kExitBadInput;

@@ -2,8 +2,40 @@
 
 namespace safeplan {
 namespace {
-std::string formatInputError(const std::string& source, int line, const std::string& field,
-                             const std::string& message) {
+
+// The length of the valid UTF-8 sequence that starts text[i], or 0 when none does (a stray
+// continuation byte, an overlong form, a surrogate, beyond U+10FFFF, or cut short).
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;  // overlong
+    if (b0 == 0xED) hi = 0x9F;  // surrogates
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;  // overlong
+    if (b0 == 0xF4) hi = 0x8F;  // beyond U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return n;
+}
+
+std::string formatInputError(const std::string& raw_source, int line, const std::string& raw_field,
+                             const std::string& raw_message) {
+  const std::string source = printableLine(raw_source), field = printableLine(raw_field),
+                    message = printableLine(raw_message);
   std::string text = source;
   if (line > 0) {
     text += ':';  // two appends: GCC 12 -O3 reports a false -Wrestrict on ":" + to_string()
@@ -15,6 +47,34 @@ std::string formatInputError(const std::string& source, int line, const std::str
   return text;
 }
 }  // namespace
+
+std::string printableLine(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    const std::size_t n = utf8SequenceLength(text, i);
+    if (n > 1 || (n == 1 && b >= 0x20 && b != 0x7F)) {
+      out.append(text.substr(i, n));
+      i += n;
+      continue;
+    }
+    if (b == '\n') {
+      out += "\\n";
+    } else if (b == '\t') {
+      out += "\\t";
+    } else if (b == '\r') {
+      out += "\\r";
+    } else {
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 0xF];
+    }
+    ++i;
+  }
+  return out;
+}
 
 InputError::InputError(std::string source, int line, std::string field, const std::string& message)
     : std::runtime_error(formatInputError(source, line, field, message)),

@@ -1,13 +1,20 @@
 #pragma once
 // The exception types for bad input. InputError: a file or a command-line value, its
-// message a single line "<source>[:<line>]: <field>: <what is wrong>", ready to print as
+// message a single line (printableLine() of each part) "<source>[:<line>]: <field>: <what is wrong>", ready to print as
 // is. SettingError: a library setting out of its range, named as the library knows it
 // (e.g. "time"); each front end says where the setting came from (the command line's
 // main() prints "command line: --time: ...").
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace safeplan {
+
+/// `text` made safe to print as (part of) one line: control characters (a newline in a YAML
+/// key or a URDF attribute) and bytes that are not valid UTF-8 are written as \n, \t, \r or
+/// \xNN. Text without either is returned unchanged, so applying it twice changes nothing
+/// (issue 13, item 16).
+std::string printableLine(std::string_view text);
 
 class InputError : public std::runtime_error {
  public:
