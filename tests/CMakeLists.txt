@@ -54,6 +54,7 @@ safeplan_cli_test(cli/test_cli)
 safeplan_cli_test(cli/test_cli_plan)
 safeplan_cli_test(cli/test_cli_import)  # MoveIt scenes and requests as scenarios (issue 12)
 safeplan_cli_test(cli/test_cli_model_tools)  # hull, self-pairs, ik (issue 12)
+safeplan_cli_test(cli/test_cli_hostile_input)  # what fuzzing found (issue 13): exit 2 and one line, never a crash or a hang
 safeplan_cli_test(cli/test_cli_bad_input)  # bad meshes, scenes and requests through the tool: exit 2, one line, nothing written (issue 12)
 
 # Tests that render with OSMesa (some of them through the simulation's frame recorder):

@@ -1,4 +1,5 @@
 #include "safeplan/batch/batch_runner.hpp"
+#include "safeplan/base/json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -130,7 +131,7 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     json record = executeRun(batch, batch.key(run), results_dir);
     record["worker"] = static_cast<int>(::getpid());
-    return record.dump();
+    return record.dump(-1, ' ', false, kInvalidUtf8);
   };
   const std::size_t total = summary.shard_runs;
   const auto done = [&](const RunReport& report) {

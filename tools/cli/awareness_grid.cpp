@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/safety/awareness.hpp"
 #include "safeplan/base/error.hpp"
 #include "safeplan/scenario/scenario.hpp"
@@ -65,7 +66,7 @@ Runner addAwarenessGrid(CLI::App& app) {
                       {"points", count[0] * count[1] * count[2]},
                       {"people", world.viewers.size()},
                       {"threshold", world.awareness.threshold}}
-                     .dump()
+                     .dump(-1, ' ', false, kInvalidUtf8)
               << "\n";
     return kExitOk;
   };

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/safety/clearance.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/model/configuration.hpp"
 #include "safeplan/base/error.hpp"
 #include "safeplan/scenario/scenario.hpp"
@@ -58,7 +59,7 @@ Runner addClearance(CLI::App& app) {
                 {"link", r.link_slot.valid() ? json(engine.linkName(r.link_slot)) : json(nullptr)},
                 {"obstacle", r.obstacle >= 0 ? json(engine.obstacles()[static_cast<std::size_t>(r.obstacle)].name) : json(nullptr)},
                 {"evaluations", r.evaluations}};
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/safety/path_cost.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/ompl/plan_file.hpp"
@@ -50,7 +51,7 @@ Runner addCost(CLI::App& app) {
     out["tips"] = group.tipLinks();  // the end effectors: every awareness here is the worst over them
     out["cost"] = pathCostJson(c, engine);
     if (!c.valid) out["first_invalid_segment"] = c.first_invalid_segment;
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

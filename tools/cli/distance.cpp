@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/model/configuration.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/collision/distance_engine.hpp"
 #include "safeplan/scenario/scenario.hpp"
 
@@ -55,7 +56,7 @@ Runner addDistance(CLI::App& app) {
       out["self_collision_pair"] = {links[static_cast<std::size_t>(report.self_collision_pair.first)].name,
                                     links[static_cast<std::size_t>(report.self_collision_pair.second)].name};
     }
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/model/configuration.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/model/robot_model.hpp"
 
 namespace safeplan::cli {
@@ -25,7 +26,7 @@ Runner addFk(CLI::App& app) {
     for (std::size_t i = 0; i < model.links().size(); ++i) {
       links[model.links()[i].name] = {{"position", vec3(poses[i].translation())}, {"quaternion", quat(poses[i].linear())}};
     }
-    std::cout << json{{"frame", model.rootLink()}, {"links", links}}.dump(2) << "\n";
+    std::cout << json{{"frame", model.rootLink()}, {"links", links}}.dump(2, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/geometry/rpy.hpp"
 #include "safeplan/model/configuration.hpp"
 #include "safeplan/model/inverse_kinematics.hpp"
@@ -102,7 +103,7 @@ Runner addIk(CLI::App& app) {
                            {"clearance", finiteOrNull(f.c.clearance)},
                            {"nearest", f.c.link_slot.valid() ? json{engine.linkName(f.c.link_slot), engine.obstacles()[static_cast<std::size_t>(f.c.obstacle)].name} : json(nullptr)}});
     }
-    std::cout << json{{"link", a->link}, {"free_solutions", found.size()}, {"solutions", solutions}}.dump(1) << "\n";
+    std::cout << json{{"link", a->link}, {"free_solutions", found.size()}, {"solutions", solutions}}.dump(1, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

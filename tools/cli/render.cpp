@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/ompl/plan_file.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
 #include "safeplan/sim/still_frame.hpp"
@@ -37,7 +38,7 @@ Runner addRender(CLI::App& app) {
     std::optional<PlanPath> plan;
     if (!a->plan.empty()) plan = readPlanFile(a->plan, *scenario.scene.group);
     const double t = sim::renderStill(scenario, plan, sim::StillOptions{a->t, width, height, a->clearance_colours}, a->out);
-    std::cout << json{{"out", a->out}, {"t", t}, {"size", {width, height}}}.dump() << "\n";
+    std::cout << json{{"out", a->out}, {"t", t}, {"size", {width, height}}}.dump(-1, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/model/configuration.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/model/robot_model.hpp"
 
 namespace safeplan::cli {
@@ -66,7 +67,7 @@ Runner addSelfPairs(CLI::App& app) {
       for (const auto& p : engine.selfCollidingPairs(qa.data(), *ws)) touching.push_back({name(p.first), name(p.second)});
       out["contacts_at_q"] = touching;
     }
-    std::cout << out.dump(1) << "\n";
+    std::cout << out.dump(1, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

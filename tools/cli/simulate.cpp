@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/json.hpp"
 #include "safeplan/ompl/plan_file.hpp"
 #include "safeplan/scenario/scenario.hpp"
 #include "safeplan/sim/frame_recorder.hpp"
@@ -65,7 +66,7 @@ Runner addSimulate(CLI::App& app) {
     sim::writeSimReport(a->out, report, "--out");
     json printed = report.at("summary");
     if (frames) printed["frames"] = report.at("settings").at("frames");
-    std::cout << printed.dump(2) << "\n";
+    std::cout << printed.dump(2, ' ', false, kInvalidUtf8) << "\n";
     return kExitOk;
   };
 }

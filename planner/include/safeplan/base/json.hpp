@@ -11,4 +11,10 @@ namespace safeplan {
 /// infinity.
 inline nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+/// How every JSON of the project is serialised: `j.dump(indent, ' ', false, kInvalidUtf8)`.
+/// A string that is not valid UTF-8 (a file name is bytes, not text; an input file may hold
+/// any bytes) is written with U+FFFD in place of each bad byte, not an exception after the
+/// work is done (issue 13, item 2).
+constexpr auto kInvalidUtf8 = nlohmann::json::error_handler_t::replace;
+
 }  // namespace safeplan

@@ -1,0 +1,150 @@
+// Hostile input through the tool (issue 13): the reproductions a fuzzing session found, each
+// one a bad input that once crashed, hung or printed more than one line. Each case: exit
+// status 2 (or success where the input is good but odd), one line on stderr naming the file
+// and the line or field, and no output passed off as complete.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include "cli_support.hpp"
+#include "input_support.hpp"
+#include "safeplan/base/error.hpp"
+#include "test_support.hpp"
+
+namespace safeplan {
+namespace {
+
+namespace fs = std::filesystem;
+using test::expectBadInput;
+using test::run;
+using test::RunResult;
+using test::TempDir;
+
+// A copy of a shipped scenario that loads from anywhere (its URDF named by absolute path),
+// with `edit` applied to its text.
+std::string scenarioCopy(const TempDir& dir, const std::string& name, const std::string& scenario,
+                         const std::function<void(std::string&)>& edit = {}) {
+  std::string text = test::slurp(test::sourcePath("scenarios/" + scenario));
+  const std::string key = "urdf: robots/";
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) ADD_FAILURE() << scenario << " has no relative robot.urdf";
+  text.replace(at, key.size(), "urdf: " + test::sourcePath("scenarios/robots/"));
+  if (edit) edit(text);
+  return dir.write(name, text);
+}
+
+// One line on stderr, and no control byte or invalid UTF-8 in it.
+void expectOnePrintableLine(const RunResult& r) {
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(printableLine(r.err.substr(0, r.err.size() - 1)) + "\n", r.err);
+}
+
+// The first 1-based line of `text` that holds `what`.
+int lineOf(const std::string& text, const std::string& what) {
+  const std::size_t at = text.find(what);
+  return at == std::string::npos ? 0 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+// Item 1: yaml-cpp's "bad conversion" escaped as an internal error (exit 1, once an abort).
+TEST(HostileInput, AListOrAMapAsAKeyIsOneErrorNamingItsLine) {
+  TempDir dir;
+  const std::string top = scenarioCopy(dir, "top.yaml", "balloons.yaml", [](std::string& t) { t += "? [a, b]\n: 1\n"; });
+  const std::string text = test::slurp(top);
+  expectBadInput("plan " + top + " --out " + (dir.path() / "p.json").string(),
+                 top + ":" + std::to_string(lineOf(text, "? [a, b]")) + ":", "expected a text key, found a list");
+  const std::string nested = scenarioCopy(dir, "nested.yaml", "balloons.yaml", [](std::string& t) {
+    t.replace(t.find("\ngoal:\n"), 7, "\ngoal:\n  ? {right_s0: 1}\n  : 2\n");
+  });
+  expectBadInput("distance " + nested, nested + ":", "goal: expected a text key, found a map");
+  EXPECT_FALSE(fs::exists(dir.path() / "p.json"));
+}
+
+// Item 2: nlohmann::json throws on invalid UTF-8 when it writes, after the work is done.
+TEST(HostileInput, InvalidUtf8InANameOrAFileNameIsWrittenAsValidJson) {
+  TempDir dir;
+  const std::string odd = scenarioCopy(dir, "odd.yaml", "balloons.yaml", [](std::string& t) {
+    for (std::size_t at; (at = t.find("balloon_near")) != std::string::npos;) t.replace(at, 12, "\xff\xfe");
+  });
+  const RunResult d = run("distance " + odd);
+  ASSERT_EQ(d.status, 0) << d.err;
+  const nlohmann::json report = nlohmann::json::parse(d.out);  // strict: throws on invalid UTF-8
+  EXPECT_NE(report.dump().find("\xef\xbf\xbd"), std::string::npos) << "the name's bytes, each as U+FFFD";
+
+  const std::string named = scenarioCopy(dir, "x\xff.yaml", "detour.yaml");
+  const std::string plan = (dir.path() / "p.json").string();
+  const RunResult p = run("plan '" + named + "' --iterations 300 --threads 1 --seed 1 --out " + plan);
+  ASSERT_EQ(p.status, 0) << p.err;
+  const nlohmann::json written = nlohmann::json::parse(test::slurp(plan));
+  EXPECT_NE(written.at("scenario").get<std::string>().find("x\xef\xbf\xbd.yaml"), std::string::npos);
+}
+
+// Item 3: a directory opens as a stream on Linux and then throws std::ios_base::failure.
+TEST(HostileInput, ADirectoryWhereAFileIsExpectedIsBadInput) {
+  TempDir dir;
+  const std::string folder = dir.path().string();
+  const std::string scenario = scenarioCopy(dir, "s.yaml", "balloons.yaml");
+  const std::string out = (dir.path() / "o").string();
+  for (const std::string& args :
+       {"plan " + folder + " --out " + out, "distance " + folder, "fk " + folder,
+        "awareness-grid " + folder + " --out " + out, "clearance " + folder + " --from right_s0=0 --to right_s0=0.1",
+        "cost " + scenario + " --path " + folder, "simulate " + scenario + " --plan " + folder + " --out " + out,
+        "batch " + folder + " --out " + out}) {
+    SCOPED_TRACE(args);
+    expectBadInput(args, folder + ": is not a regular file but a directory", "expected");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Item 4: a number beyond double in PLAN.json threw nlohmann's out_of_range, not a parse error.
+TEST(HostileInput, ANumberBeyondDoubleInAPlanIsBadInput) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "d.yaml", "detour.yaml");
+  const std::string plan = (dir.path() / "p.json").string();
+  ASSERT_EQ(run("plan " + scenario + " --iterations 300 --threads 1 --seed 1 --out " + plan).status, 0);
+  std::string text = test::slurp(plan);
+  const std::size_t row = text.find("\"path\"");
+  ASSERT_NE(row, std::string::npos);
+  const std::size_t number = text.find_first_of("-0123456789", text.find('[', text.find('[', row) + 1));
+  text.insert(number, "1e400");  // the first joint value of the first waypoint, now 1e400...
+  const std::string huge = dir.write("huge.json", text);
+  expectBadInput("cost " + scenario + " --path " + huge, huge + ": malformed JSON", "1e400");
+  expectBadInput("simulate " + scenario + " --plan " + huge + " --out " + (dir.path() / "s.json").string(),
+                 huge + ": malformed JSON", "1e400");
+  EXPECT_FALSE(fs::exists(dir.path() / "s.json"));
+}
+
+// Item 16: user text went into messages raw, a newline in a key made two lines.
+TEST(HostileInput, ControlCharactersInAKeyAreEscapedInItsOneLine) {
+  TempDir dir;
+  const std::string path = scenarioCopy(dir, "nl.yaml", "balloons.yaml", [](std::string& t) {
+    t.replace(t.find("robot:\n"), 7, "robot:\n  \"ur\\ndf\\u0007\": 1\n");
+  });
+  const RunResult r = run("plan " + path + " --out " + (dir.path() / "p.json").string());
+  EXPECT_EQ(r.status, 2);
+  expectOnePrintableLine(r);
+  EXPECT_NE(r.err.find("robot.ur\\ndf\\x07: unknown key"), std::string::npos) << r.err;
+}
+
+// Item 18: CLI11 added "Run with --help for more information." as a second line.
+TEST(HostileInput, EveryOptionErrorIsOneLine) {
+  const std::string balloons = test::sourcePath("scenarios/balloons.yaml");
+  for (const std::string& args : {"plan " + balloons + " --bogus --out x.json", "plan " + balloons + " --time abc --out x.json",
+                                  "plan " + balloons, std::string("nosuchcommand"), std::string("cost")}) {
+    SCOPED_TRACE(args);
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    expectOnePrintableLine(r);
+    EXPECT_EQ(r.err.rfind("error: command line: ", 0), 0u) << r.err;
+  }
+  EXPECT_FALSE(fs::exists("x.json"));
+}
+
+}  // namespace
+}  // namespace safeplan
