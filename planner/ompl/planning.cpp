@@ -145,7 +145,12 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   s.time = request.time.value_or(scenario.planner.time);
   if (!(s.time > 0.0)) throw SettingError("time", "expected a positive number of seconds");
   s.iterations = request.iterations;
-  if (request.threads && *request.threads < 0) throw SettingError("threads", "expected 0 (one per core) or a positive count");
+  // A cap, not a crash: each instance is a thread, and creating a thousand failed under load
+  // (issue 13, item 7). C-Forest gains nothing beyond the cores anyway.
+  constexpr int kMaxThreads = 256;
+  if (request.threads && (*request.threads < 0 || *request.threads > kMaxThreads)) {
+    throw SettingError("threads", "expected 0 (one per core) or a count from 1 to 256");
+  }
   const int threads = request.threads.value_or(scenario.planner.threads);
   s.threads = threads > 0 ? static_cast<unsigned int>(threads) : std::max(1u, std::thread::hardware_concurrency());
   if (request.alpha_clearance) {
@@ -165,7 +170,11 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   s.sphere_tolerance = scenario.planner.sphere_tolerance;
   s.exact_below = scenario.planner.exact_below;
   s.seed = request.seed.value_or(scenario.planner.seed);
-  if (!(request.range > 0.0)) throw SettingError("range", "expected a positive joint-space distance [rad]");
+  // A floor: at 1e-6 rad one connection attempt took millions of steps between two checks of
+  // the time budget (issue 13, item 10).
+  if (!(request.range >= 1e-3) || !std::isfinite(request.range)) {
+    throw SettingError("range", "expected a finite joint-space distance [rad] of at least 0.001");
+  }
   s.range = request.range;
   for (const std::string& f : request.disabled) {
     if (f == "all") {
@@ -176,8 +185,8 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
     if (flag == nullptr) throw SettingError("disable", "unknown feature '" + f + "'");
     *flag = false;
   }
-  if (request.target_clearance && !std::isfinite(*request.target_clearance)) {
-    throw SettingError("target_clearance", "expected a finite distance [m]");
+  if (request.target_clearance && !(*request.target_clearance >= 0.0 && std::isfinite(*request.target_clearance))) {
+    throw SettingError("target_clearance", "expected a finite distance >= 0 [m]");
   }
   if (request.target_awareness && !(*request.target_awareness >= 0.0 && std::isfinite(*request.target_awareness))) {
     throw SettingError("target_awareness", "expected an angle >= 0 [rad]");

@@ -12,7 +12,8 @@ namespace safeplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSmallestMotion = 1e-6;  // [m] give up proving a segment free below this motion bound
+constexpr double kSmallestMotion = 1e-6;
+constexpr double kSmallestEpsilon = 1e-4;  // [m] the finest clearance accuracy accepted  // [m] give up proving a segment free below this motion bound
 
 // One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
 struct Entry {
@@ -81,8 +82,12 @@ ClearanceWorkspace::~ClearanceWorkspace() = default;
 
 SegmentClearance::SegmentClearance(const DistanceEngine& engine, ClearanceOptions options)
     : engine_(engine), options_(options) {
-  if (!(options_.epsilon > 0.0) || !std::isfinite(options_.epsilon)) {
-    throw SettingError("epsilon", "expected a positive clearance accuracy [m]");
+  // The floor bounds the work: near a contact, Algorithm 4 refines a pair down to sub-segments
+  // whose motion bound is epsilon, so their count grows as 1 / epsilon (at 1e-9 m, cost ran
+  // past 100 s and 600 MB; issue 13, item 11). A tenth of a millimetre is far below any
+  // distance the models resolve (the sphere covers' tolerance is a centimetre).
+  if (!(options_.epsilon >= kSmallestEpsilon) || !std::isfinite(options_.epsilon)) {
+    throw SettingError("epsilon", "expected a clearance accuracy [m] of at least 0.0001");
   }
 }
 

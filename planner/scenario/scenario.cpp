@@ -293,7 +293,11 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
       sc.planner.alpha_clearance = a[0];
       sc.planner.alpha_awareness = a[1];
     }
-    if (f.has("epsilon")) sc.planner.epsilon = readPositive(f.at("epsilon"));
+    if (f.has("epsilon")) {
+      sc.planner.epsilon = f.at("epsilon").asDouble();
+      // SegmentClearance's floor, said here where the file can be named.
+      if (!(sc.planner.epsilon >= 1e-4)) f.at("epsilon").fail("expected a clearance accuracy [m] of at least 0.0001");
+    }
     if (f.has("sphere_tolerance")) {
       const double t = f.at("sphere_tolerance").asDouble();
       if (!allowedSphereTolerance(t)) f.at("sphere_tolerance").fail(sphereToleranceExpected());

@@ -146,5 +146,53 @@ TEST(HostileInput, EveryOptionErrorIsOneLine) {
   EXPECT_FALSE(fs::exists("x.json"));
 }
 
+
+// Items 7, 10, 11, 12 and 20: values that crashed (a thousand threads), hung (a range of a
+// micrometre, an accuracy of a nanometre, a frame at 1e300 s), wrapped (-1 as 2^64 - 1) or
+// were taken silently (NaN) are one error naming the option, before any work.
+TEST(HostileInput, OutOfRangeOptionValuesAreOneErrorBeforeAnyWork) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "d.yaml", "detour.yaml");
+  const std::string plan = (dir.path() / "p.json").string();
+  ASSERT_EQ(run("plan " + scenario + " --iterations 300 --threads 1 --seed 1 --out " + plan).status, 0);
+  const std::string out = (dir.path() / "out").string();
+  const std::string planning = "plan " + scenario + " --iterations 30 --out " + out;
+  const std::pair<std::string, std::string> cases[] = {
+      {planning + " --threads 1000", "--threads"},
+      {planning + " --range 1e-6", "--range"},
+      {planning + " --range nan", "--range"},
+      {planning + " --seed -1", "--seed"},
+      {planning + " --iterations -1", "--iterations"},
+      {planning + " --target-clearance -5", "--target-clearance"},
+      {planning + " --target-clearance nan", "--target-clearance"},
+      {"cost " + scenario + " --path " + plan + " --epsilon 1e-9", "--epsilon"},
+      {"clearance " + scenario + " --from right_s0=0 --to right_s0=0.1 --epsilon inf", "--epsilon"},
+      {"render " + scenario + " --t 1e300 --out " + out, "--t"},
+      {"render " + scenario + " --t nan --out " + out, "--t"},
+      {"simulate " + scenario + " --plan " + plan + " --duration nan --out " + out, "--duration"},
+      {"simulate " + scenario + " --plan " + plan + " --control-rate nan --out " + out, "--control-rate"},
+  };
+  for (const auto& [args, option] : cases) {
+    SCOPED_TRACE(args);
+    expectBadInput(args, "command line: " + option + ":", "expected");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Item 8: the 20-million-point cap of awareness-grid overflowed in integers and let a grid of
+// 4e9 x 4e9 points through (a hang); infinities and a spacing of 1e-300 must stop it too.
+TEST(HostileInput, AnAwarenessGridBeyondItsCapIsOneError) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "c.yaml", "crossing.yaml");
+  const std::string out = (dir.path() / "g.csv").string();
+  const std::string grid = "awareness-grid " + scenario + " --out " + out;
+  expectBadInput(grid + " --resolution 2.3283064368099e-10 --min 0 0 0 --max 1 1 1e-12", "--resolution",
+                 "more than 20 million points");
+  expectBadInput(grid + " --resolution 1e-300", "--resolution", "more than 20 million points");
+  expectBadInput(grid + " --resolution inf", "--resolution", "finite spacing");
+  expectBadInput(grid + " --max inf 2 inf", "--max", "finite coordinates");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace safeplan

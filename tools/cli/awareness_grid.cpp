@@ -1,5 +1,6 @@
 // safeplan awareness-grid SCENARIO [--resolution R] --out GRID.csv: the 3-D grid of the
 // paper's Fig. 4, the gaze deviation of each person at end-effector positions on a grid.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -30,19 +31,28 @@ Runner addAwarenessGrid(CLI::App& app) {
   cmd->add_option("--out", a->out, "CSV file: x,y,z, one column per person, worst")->required();
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
-    if (!(a->resolution > 0.0)) throw InputError(a->scene, 0, "--resolution", "expected a positive spacing in metres");
-    for (int i = 0; i < 3; ++i) {
-      if (!(a->hi[static_cast<std::size_t>(i)] > a->lo[static_cast<std::size_t>(i)])) {
-        throw InputError(a->scene, 0, "--max", "each coordinate must be above the one of --min");
-      }
+    if (!(a->resolution > 0.0) || !std::isfinite(a->resolution)) {
+      throw InputError(a->scene, 0, "--resolution", "expected a positive, finite spacing in metres");
     }
+    for (int i = 0; i < 3; ++i) {
+      const double lo = a->lo[static_cast<std::size_t>(i)], hi = a->hi[static_cast<std::size_t>(i)];
+      if (!std::isfinite(lo)) throw InputError(a->scene, 0, "--min", "expected finite coordinates [m]");
+      if (!std::isfinite(hi)) throw InputError(a->scene, 0, "--max", "expected finite coordinates [m]");
+      if (!(hi > lo)) throw InputError(a->scene, 0, "--max", "each coordinate must be above the one of --min");
+    }
+    // The point count in double first: in integers, a tiny spacing overflowed the product and
+    // passed the cap (issue 13, item 8).
+    constexpr double kMaxPoints = 20'000'000;
+    double points = 1.0;
     std::size_t count[3];
     for (int i = 0; i < 3; ++i) {
       const double span = a->hi[static_cast<std::size_t>(i)] - a->lo[static_cast<std::size_t>(i)];
-      count[i] = static_cast<std::size_t>(std::floor(span / a->resolution + 1e-9)) + 1;
-    }
-    if (count[0] * count[1] * count[2] > 20'000'000) {
-      throw InputError(a->scene, 0, "--resolution", "the grid would have more than 20 million points");
+      const double n = std::floor(span / a->resolution + 1e-9) + 1.0;
+      points *= n;
+      if (!(points <= kMaxPoints)) {
+        throw InputError(a->scene, 0, "--resolution", "the grid would have more than 20 million points");
+      }
+      count[i] = static_cast<std::size_t>(n);
     }
     const World world = loadWorld(a->scene);
     std::ostringstream csv;

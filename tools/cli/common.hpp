@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -26,6 +28,29 @@ inline json quat(const Eigen::Matrix3d& r) {
   q.normalize();
   if (q.w() < 0) q.coeffs() *= -1.0;
   return json::array({q.x(), q.y(), q.z(), q.w()});
+}
+
+/// A check for a number option: finite and within [lo, hi]. CLI11's NonNegativeNumber and
+/// Range let NaN through (every comparison with it is false), and an unsigned option takes
+/// "-1" as 2^64 - 1 (issue 13, items 12 and 20).
+inline CLI::Validator finiteWithin(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
+          std::ostringstream range;
+          range << "expected a finite number from " << lo << " to " << hi << ", got '" << text << "'";
+          return range.str();
+        }
+        return {};
+      },
+      "", "finiteWithin");
 }
 
 /// The --model option of the commands that measure distances ("spheres" or "exact").

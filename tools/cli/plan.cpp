@@ -75,10 +75,11 @@ Runner addPlan(CLI::App& app) {
     return names;
   }());
   auto* time = cmd->add_option("--time", a->time, "planning time [s] (default: the scenario's)");
-  cmd->add_option("--iterations", a->iterations, "iteration limit; whichever of time and iterations ends first");
+  cmd->add_option("--iterations", a->iterations, "iteration limit; whichever of time and iterations ends first")
+      ->check(finiteWithin(0, 1e15));
   auto* threads = cmd->add_option("--threads", a->threads, "planner instances (birrtstar; 0: one per core)");
   cmd->add_option("--alpha", a->alpha, "weights A1,A2 of clearance and awareness (Eq. 2)");
-  auto* seed = cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)");
+  auto* seed = cmd->add_option("--seed", a->seed, "random seed (default: the scenario's)")->check(finiteWithin(0, 1e15));
   cmd->add_option("--disable", a->disable, "BiRRTStar features to switch off ('all' for every one): " + [] {
     std::string names;
     for (const auto& n : omplx::BiRRTStarFeatures::names()) names += (names.empty() ? "" : ",") + n;

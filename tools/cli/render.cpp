@@ -27,7 +27,7 @@ Runner addRender(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "render one frame of the simulated scene as PNG (off-screen)");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--plan", a->plan, "PLAN.json to execute up to --t (default: hold the start)");
-  cmd->add_option("--t", a->t, "simulated time of the frame [s] (default 0)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--t", a->t, "simulated time of the frame [s] (default 0)")->check(finiteWithin(0, 3600));
   cmd->add_option("--size", a->size, "image size WxH in pixels (default 640x480)");
   cmd->add_flag("--clearance-colours", a->clearance_colours, "colour the robot by its current weighted clearance");
   cmd->add_option("--out", a->out, "FRAME.png to write (through a temporary file and a rename)")->required();

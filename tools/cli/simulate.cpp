@@ -31,7 +31,7 @@ Runner addSimulate(CLI::App& app) {
   cmd->add_option("--plan", a->plan, "PLAN.json: {\"joint_names\": [...], \"path\": [[...], ...]}")->required();
   cmd->add_option("--out", a->out, "SIM.json to write (through a temporary file and a rename)")->required();
   cmd->add_option("--duration", a->duration, "simulated time [s] (default: the scenario's, else the plan's + 0.5 s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteWithin(0, 3600));
   cmd->add_option("--control-rate", a->control_rate, "measurement rate [Hz] (default 240)");
   cmd->add_option("--physics-rate", a->physics_rate, "physics rate [Hz] (default 1000)");
   cmd->add_option("--velocity-scale", a->velocity_scale, "share of the URDF velocity limits, (0, 1] (default 1)");
