@@ -148,6 +148,10 @@ void readRobot(const yaml::Field& robot, Scene& scene) {
   if (tip_names.empty()) tips.fail("expected at least one tip link");
   for (std::size_t i = 0; i < tip_names.size(); ++i) {
     if (model->linkIndex(tip_names[i]) < 0) tips.at(i).fail("link '" + tip_names[i] + "' is not in " + scene.urdf_path);
+    // A tip twice would count its end effector twice in awareness (issue 13, item 20).
+    for (std::size_t k = 0; k < i; ++k) {
+      if (tip_names[k] == tip_names[i]) tips.at(i).fail("tip '" + tip_names[i] + "' is given twice");
+    }
   }
   try {
     scene.group = std::make_shared<JointGroup>(*model, base_name, tip_names);

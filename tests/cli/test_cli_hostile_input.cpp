@@ -194,5 +194,16 @@ TEST(HostileInput, AnAwarenessGridBeyondItsCapIsOneError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Item 20: a tip given twice loaded and planned.
+TEST(HostileInput, ATipGivenTwiceIsOneErrorNamingIt) {
+  TempDir dir;
+  const std::string path = scenarioCopy(dir, "t.yaml", "detour.yaml", [](std::string& t) {
+    t.replace(t.find("tips: [right_gripper]"), 21, "tips: [right_gripper, right_gripper]");
+  });
+  expectBadInput("plan " + path + " --out " + (dir.path() / "p.json").string(), path + ":",
+                 "robot.tips[1]: tip 'right_gripper' is given twice");
+  EXPECT_FALSE(fs::exists(dir.path() / "p.json"));
+}
+
 }  // namespace
 }  // namespace safeplan
