@@ -5,6 +5,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -159,6 +161,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     }
     throw InputError(source, 0, "", "invalid URDF: " + (urdf_error.empty() ? "urdfdom rejected it" : urdf_error));
   }
+  // urdfdom logs some errors and still returns a model: a NaN mass or inertia becomes 0 with
+  // "Could not parse inertial element" (issue 13, item 21). An error is an error.
+  if (!urdf_error.empty()) throw InputError(source, 0, "", "invalid URDF: " + urdf_error);
   LazyLines lines(xml);
 
   RobotModel model;
@@ -166,9 +171,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   model.source_ = source;
 
   // Depth-first from the root gives a topological order. Children are sorted by name
-  // so the order does not depend on urdfdom's map layout.
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& ulink, int parent) {
+  // so the order does not depend on urdfdom's map layout. An explicit stack, not recursion:
+  // a 10,000-link chain overflowed the call stack (issue 13, item 6).
+  auto visit = [&](const urdf::LinkConstSharedPtr& ulink, int parent) -> int {
         Link link;
         link.name = ulink->name;
         link.parent = parent;
@@ -210,6 +215,20 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
               joint.limits.effort = ujoint->limits->effort;
             }
             if (ujoint->dynamics) joint.damping = ujoint->dynamics->damping;
+            // The simulation drives these: a negative damping or a NaN made it exit 0 with
+            // goal errors of tens of radians (issue 13, item 21).
+            const auto nonNegative = [&](double v, const char* what) {
+              if (!(v >= 0.0) || !std::isfinite(v)) {
+                throw InputError(source, jline(), jfield, std::string("expected a finite ") + what + " >= 0");
+              }
+            };
+            nonNegative(joint.limits.velocity, "velocity limit");
+            nonNegative(joint.limits.effort, "effort limit");
+            nonNegative(joint.damping, "damping");
+            if (joint.type != JointType::Continuous &&
+                !(std::isfinite(joint.limits.lower) && std::isfinite(joint.limits.upper))) {
+              throw InputError(source, jline(), jfield + " limit", "expected finite lower and upper limits");
+            }
             link.joint = static_cast<int>(model.joints_.size());
             model.joints_.push_back(joint);
           }
@@ -231,6 +250,11 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
           link.collisions.push_back(prim);
         }
         if (const auto& uin = ulink->inertial) {
+          const std::array<double, 7> values{uin->mass, uin->ixx, uin->ixy, uin->ixz, uin->iyy, uin->iyz, uin->izz};
+          if (!(uin->mass >= 0.0) || !std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
+            throw InputError(source, lineOf(lines.get().link_line, link.name), "link '" + link.name + "' inertial",
+                             "expected a finite mass >= 0 and a finite inertia");
+          }
           link.inertial.mass = uin->mass;
           link.inertial.link_T_com = toIsometry(uin->origin);
           link.inertial.inertia << uin->ixx, uin->ixy, uin->ixz, uin->ixy, uin->iyy, uin->iyz, uin->ixz,
@@ -238,12 +262,18 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
         }
         const int self = static_cast<int>(model.links_.size());
         model.links_.push_back(std::move(link));
-        std::vector<urdf::LinkConstSharedPtr> children(ulink->child_links.begin(), ulink->child_links.end());
-        std::sort(children.begin(), children.end(),
-                  [](const auto& a, const auto& b) { return a->name < b->name; });
-        for (const auto& child : children) visit(child, self);
+        return self;
       };
-  visit(urdf_model->getRoot(), -1);
+  // (link, parent index); children pushed in reverse name order so they pop in name order.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> pending{{urdf_model->getRoot(), -1}};
+  while (!pending.empty()) {
+    const auto [ulink, parent] = pending.back();
+    pending.pop_back();
+    const int self = visit(ulink, parent);
+    std::vector<urdf::LinkConstSharedPtr> children(ulink->child_links.begin(), ulink->child_links.end());
+    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name > b->name; });
+    for (const auto& child : children) pending.emplace_back(child, self);
+  }
   return model;
 }
 

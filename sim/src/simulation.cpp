@@ -52,6 +52,14 @@ Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, Simulatio
   } else {
     duration_ = trajectory_.duration() + std::max(0.0, options_.settle_time);
   }
+  // Simulated time is computed step by step: a URDF velocity limit of 1e-300 made the plan's
+  // execution last forever (issue 13, item 12). The same hour as simulate --duration's cap.
+  constexpr double kMaxSimulatedTime = 3600.0;  // [s]
+  if (!(duration_ <= kMaxSimulatedTime)) {
+    throw InputError(plan.source, 0, "path",
+                     "executing the plan takes " + std::to_string(trajectory_.duration()) +
+                         " s at the URDF's velocity limits; a simulation lasts at most 3600 s");
+  }
   max_balloon_displacement_.assign(scenario.simulation.balloons.size(), 0.0);
   world_.resetRobot(plan.path.front());
   record({});

@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
 #include "cli_support.hpp"
@@ -203,6 +205,80 @@ TEST(HostileInput, ATipGivenTwiceIsOneErrorNamingIt) {
   expectBadInput("plan " + path + " --out " + (dir.path() / "p.json").string(), path + ":",
                  "robot.tips[1]: tip 'right_gripper' is given twice");
   EXPECT_FALSE(fs::exists(dir.path() / "p.json"));
+}
+
+// The primitive Baxter (no meshes, so it loads from a temporary folder) with `edit` applied,
+// beside a copy of its exemptions; returns the URDF's path.
+std::string primitiveBaxter(const TempDir& dir, const std::function<void(std::string&)>& edit) {
+  const std::string robots = test::sourcePath("scenarios/robots/baxter/");
+  std::string urdf = test::slurp(robots + "baxter_primitive.urdf");
+  edit(urdf);
+  dir.write("baxter_primitive.self_collision.yaml", test::slurp(robots + "baxter_primitive.self_collision.yaml"));
+  return dir.write("baxter_primitive.urdf", urdf);
+}
+
+void replaceFirst(std::string& text, const std::string& what, const std::string& with) {
+  const std::size_t at = text.find(what);
+  ASSERT_NE(at, std::string::npos) << what;
+  text.replace(at, what.size(), with);
+}
+
+// Item 6: the URDF's links were walked recursively; a 10,000-link chain overflowed the stack.
+TEST(HostileInput, ATenThousandLinkChainLoads) {
+  TempDir dir;
+  std::ostringstream urdf;
+  constexpr int kLinks = 10000;
+  urdf << "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n<link name=\"l0\"/>\n";
+  for (int i = 1; i <= kLinks; ++i) {
+    urdf << "<link name=\"l" << i << "\"/>\n<joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"l" << i - 1
+         << "\"/><child link=\"l" << i << "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 0 1\"/>"
+         << "<limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>\n";
+  }
+  urdf << "</robot>\n";
+  const RunResult r = run("fk " + dir.write("chain.urdf", urdf.str()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json links = nlohmann::json::parse(r.out).at("links");
+  EXPECT_EQ(links.size(), static_cast<std::size_t>(kLinks + 1));
+  // All joints at 0: link i sits i centimetres up the z axis.
+  const std::string last = "l10000";  // l + kLinks (not concatenated: GCC 12 reports a false -Wrestrict)
+  EXPECT_NEAR(links.at(last).at("position")[2].get<double>(), 0.01 * kLinks, 1e-6);
+}
+
+// Item 21: URDF dynamics were not checked; a negative damping or a NaN inertia made simulate
+// exit 0 with goal errors of tens of radians.
+TEST(HostileInput, BadUrdfDynamicsAreOneErrorNamingTheJointOrLink) {
+  // (edit, what the message names, what it says)
+  const std::array<std::array<std::string, 4>, 5> cases{{
+      {"<dynamics damping=\"0.7\"", "<dynamics damping=\"-100\"", "joint 'head_pan'", "damping >= 0"},
+      {"velocity=\"1.5\"", "velocity=\"-1\"", "joint 'right_s0'", "velocity limit >= 0"},
+      {"<mass value=\"0.0001\"", "<mass value=\"-1\"", "link 'base' inertial", "mass >= 0"},
+      // urdfdom itself refuses NaN here, logs it, and returned a model with 0 in its place.
+      {"<inertia ixx=\"1e-08\"", "<inertia ixx=\"nan\"", "invalid URDF", "inertia"},
+      {"<mass value=\"0.0001\"", "<mass value=\"nan\"", "invalid URDF", "mass"},
+  }};
+  for (const auto& [from, to, names, says] : cases) {
+    SCOPED_TRACE(to);
+    TempDir dir;
+    const std::string urdf = primitiveBaxter(dir, [&](std::string& t) { replaceFirst(t, from, to); });
+    expectBadInput("fk " + urdf, names, says);
+    expectBadInput("fk " + urdf, urdf + ":", says);
+  }
+}
+
+// Item 12: a URDF velocity limit of 1e-300 made simulate run forever.
+TEST(HostileInput, APlanThatWouldTakeLongerThanAnHourToExecuteIsRefused) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "d.yaml", "detour.yaml");
+  const std::string plan = (dir.path() / "p.json").string();
+  ASSERT_EQ(run("plan " + scenario + " --iterations 300 --threads 1 --seed 1 --out " + plan).status, 0);
+  const std::string urdf = primitiveBaxter(dir, [](std::string& t) { replaceFirst(t, "velocity=\"1.5\"", "velocity=\"1e-300\""); });
+  const std::string slow = scenarioCopy(dir, "slow.yaml", "detour.yaml", [&](std::string& t) {
+    const std::string baxter = test::sourcePath("scenarios/robots/baxter/baxter.urdf");
+    replaceFirst(t, baxter, urdf);
+  });
+  const std::string out = (dir.path() / "s.json").string();
+  expectBadInput("simulate " + slow + " --plan " + plan + " --out " + out, plan + ": path:", "at most 3600 s");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
