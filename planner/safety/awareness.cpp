@@ -10,6 +10,7 @@
 namespace safeplan {
 namespace {
 constexpr Eigen::Index kMaxDof = 32;
+constexpr double kSmallestResolution = 1e-3;  // [m] the finest awareness sampling accepted
 using Configuration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 }  // namespace
 
@@ -32,7 +33,11 @@ SegmentAwareness::SegmentAwareness(const RobotModel& model, const JointGroup& gr
                                    AwarenessOptions options)
     : model_(model), group_(group), viewers_(std::move(viewers)), options_(options) {
   if (!(options_.threshold > 0.0)) throw std::invalid_argument("awareness threshold must be a positive distance");
-  if (!(options_.resolution > 0.0)) throw std::invalid_argument("awareness resolution must be a positive distance");
+  // A floor: a segment is sampled every `resolution` of end-effector travel, so the work grows
+  // as 1 / resolution (at 1e-9 m, plan --time 0.5 ran past 40 s; issue 13, item 9).
+  if (!(options_.resolution >= kSmallestResolution) || !std::isfinite(options_.resolution)) {
+    throw std::invalid_argument("awareness resolution must be a distance of at least 0.001 m");
+  }
   for (const Viewer& v : viewers_) {
     if (!(v.gaze.norm() > 0.0)) throw std::invalid_argument("viewer '" + v.name + "' has a zero gaze direction");
   }

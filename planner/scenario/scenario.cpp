@@ -325,7 +325,11 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
     const yaml::Field f = root.at("awareness");
     f.requireMap({"threshold", "resolution"});
     if (f.has("threshold")) sc.awareness.threshold = readPositive(f.at("threshold"));
-    if (f.has("resolution")) sc.awareness.resolution = readPositive(f.at("resolution"));
+    if (f.has("resolution")) {
+      sc.awareness.resolution = f.at("resolution").asDouble();
+      // SegmentAwareness's floor, said here where the file can be named.
+      if (!(sc.awareness.resolution >= 0.001)) f.at("resolution").fail("expected a distance [m] of at least 0.001");
+    }
   }
   if (root.has("simulation")) {
     const yaml::Field f = root.at("simulation");

@@ -281,5 +281,16 @@ TEST(HostileInput, APlanThatWouldTakeLongerThanAnHourToExecuteIsRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Item 9: an awareness resolution of a nanometre made plan --time 0.5 run past 40 s.
+TEST(HostileInput, AnAwarenessResolutionBelowAMillimetreIsOneErrorNamingTheField) {
+  TempDir dir;
+  const std::string path = scenarioCopy(dir, "r.yaml", "crossing.yaml", [](std::string& t) {
+    replaceFirst(t, "resolution: 0.02}", "resolution: 1e-9}");
+  });
+  expectBadInput("plan " + path + " --time 0.5 --out " + (dir.path() / "p.json").string(), path + ":",
+                 "awareness.resolution: expected a distance [m] of at least 0.001");
+  EXPECT_FALSE(fs::exists(dir.path() / "p.json"));
+}
+
 }  // namespace
 }  // namespace safeplan
