@@ -71,14 +71,15 @@ TEST(BaxterPieces, TheArmAndGripperSpheresKeepTheGuaranteeAgainstTheTorsoAndPede
   const auto ws = engine.makeWorkspace();
   std::mt19937_64 rng(1213);
   Worst w;
-  for (int c = 0; c < 10000; ++c) {
+  const int configurations = test::sanitizerScaled(10000);
+  for (int c = 0; c < configurations; ++c) {
     check(engine, test::randomConfiguration(b.group, rng), *ws, w);
     if (HasFatalFailure()) return;
   }
   std::printf("arm vs pieces: %zu pairs, %zu in contact, %zu within 5 cm; max exact - spheres %.4f m, max spheres - exact %.2e m\n",
               w.pairs, w.contacts, w.near, w.gap, w.excess);
   EXPECT_GT(w.contacts, 0u);  // the arm reaches the body in some configurations
-  EXPECT_GT(w.near, 1000u);
+  EXPECT_GT(w.near, static_cast<std::size_t>(configurations / 10));
 }
 
 TEST(BaxterPieces, ThePiecesAsMovingLinksKeepTheGuarantee) {

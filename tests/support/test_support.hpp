@@ -15,6 +15,17 @@
 
 namespace safeplan::test {
 
+/// True in the AddressSanitizer and ThreadSanitizer builds (GCC's macros). Their runs check
+/// memory and threads along the code paths; the counts that prove a property (10,000 random
+/// configurations and the like) are the Release run's, so a few heavy loops take a tenth of
+/// their samples there (sanitizerScaled()). It kept CI's ASan step near 20 minutes.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizerBuild = true;
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+constexpr int sanitizerScaled(int samples) { return kSanitizerBuild ? (samples + 9) / 10 : samples; }
+
 inline std::string sourcePath(const std::string& relative) { return std::string(SAFEPLAN_SOURCE_DIR) + "/" + relative; }
 /// q as a JSON array of full-precision numbers: a row of a PATH.json the tests write.
 inline std::string jsonRow(const Eigen::VectorXd& q) {
