@@ -33,7 +33,8 @@ target_link_libraries(safeplan_sim PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 add_library(safeplan_render_osmesa MODULE src/osmesa_module.cpp)
 target_link_libraries(safeplan_render_osmesa PRIVATE PkgConfig::OSMESA PkgConfig::GLU safeplan_warnings)
 set_target_properties(safeplan_render_osmesa PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
-target_link_options(safeplan_render_osmesa PRIVATE -Wl,--no-undefined)
+# (Not in the clang fuzz build: its static ASan runtime is the executable's, not the module's.)
+target_link_options(safeplan_render_osmesa PRIVATE $<$<NOT:$<BOOL:${SAFEPLAN_FUZZ}>>:-Wl,--no-undefined>)
 target_compile_definitions(safeplan_sim PRIVATE
   SAFEPLAN_RENDER_MODULE_PATH="$<TARGET_FILE:safeplan_render_osmesa>")
 # Whatever links safeplan_sim can render, so the module is built with it.
@@ -48,7 +49,7 @@ add_library(safeplan_physics_bullet MODULE src/bullet_module.cpp)
 target_include_directories(safeplan_physics_bullet SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(safeplan_physics_bullet PRIVATE ${BULLET_LIBRARIES} safeplan_warnings)
 set_target_properties(safeplan_physics_bullet PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
-target_link_options(safeplan_physics_bullet PRIVATE -Wl,--no-undefined)
+target_link_options(safeplan_physics_bullet PRIVATE $<$<NOT:$<BOOL:${SAFEPLAN_FUZZ}>>:-Wl,--no-undefined>)
 target_compile_definitions(safeplan_sim PRIVATE
   SAFEPLAN_PHYSICS_MODULE_PATH="$<TARGET_FILE:safeplan_physics_bullet>")
 # Whatever links safeplan_sim can simulate, so the module is built with it.

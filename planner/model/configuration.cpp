@@ -52,8 +52,9 @@ Eigen::VectorXd modelConfiguration(const RobotModel& model, const std::vector<st
   for (const auto& [name, value] : assignments) {
     const int j = model.jointIndex(name);
     if (j < 0) {
+      const std::string& joint = name;  // clang 14 (the fuzz build) captures no structured binding
       const bool fixed = std::any_of(model.links().begin(), model.links().end(),
-                                     [&](const Link& l) { return l.joint_name == name; });
+                                     [&](const Link& l) { return l.joint_name == joint; });
       throw InputError(model.source(), 0, field,
                        fixed ? "joint '" + name + "' is fixed and takes no value" : "unknown joint '" + name + "'");
     }

@@ -131,11 +131,13 @@ inline F16 spreadObstacles(const float* p) {  // lanes j -> p[j / S], p[0 .. 16 
 
 template <int S>
 inline F16 minOverPhases(F16 v) {  // every lane: the minimum over its obstacle's S lanes
+  // One permutation instruction each (GCC's __builtin_shuffle, which clang lacks, compiled
+  // to the same one).
   const I16 swap1 = {1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14};
-  v = vmin(v, __builtin_shuffle(v, swap1));
+  v = vmin(v, _mm512_permutexvar_ps(reinterpret_cast<const __m512i&>(swap1), v));
   if constexpr (S == 4) {
     const I16 swap2 = {2, 3, 0, 1, 6, 7, 4, 5, 10, 11, 8, 9, 14, 15, 12, 13};
-    v = vmin(v, __builtin_shuffle(v, swap2));
+    v = vmin(v, _mm512_permutexvar_ps(reinterpret_cast<const __m512i&>(swap2), v));
   }
   return v;
 }
