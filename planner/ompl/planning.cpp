@@ -282,7 +282,10 @@ ob::PlannerPtr makePlanner(const PlanSettings& s, const ob::SpaceInformationPtr&
     p->setRange(s.range);
     return p;
   }
-  return std::make_shared<og::BITstar>(si);  // "bitstar": batches, no steering range
+  // "bitstar": batches, no steering range. Named as OMPL names its default (k-nearest) form:
+  // under the name "BITstar" it renames itself with a two-line warning on every plan (issue
+  // 13, item 18).
+  return std::make_shared<og::BITstar>(si, "kBITstar");
 }
 
 // BiTRRT (T-RRT) works on a cost map to minimise and accepts a motion by its mechanical

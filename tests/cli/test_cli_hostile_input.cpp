@@ -292,5 +292,15 @@ TEST(HostileInput, AnAwarenessResolutionBelowAMillimetreIsOneErrorNamingTheField
   EXPECT_FALSE(fs::exists(dir.path() / "p.json"));
 }
 
+// Item 18: BIT* renamed itself with a two-line OMPL warning on every successful plan.
+TEST(HostileInput, ABaselinePlannerPrintsNoWarningOnSuccess) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "d.yaml", "detour.yaml");
+  const RunResult r = run("plan " + scenario + " --planner bitstar --iterations 50 --threads 1 --seed 1 --out " +
+                          (dir.path() / "p.json").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
 }  // namespace
 }  // namespace safeplan
