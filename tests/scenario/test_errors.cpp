@@ -236,3 +236,26 @@ TEST(ExemptionErrors, UnknownLinkAndUnknownKey) {
 
 }  // namespace
 }  // namespace safeplan
+
+namespace safeplan {
+namespace {
+
+// One line, whatever the input holds (issue 13, item 16): control characters and bytes that
+// are not UTF-8 escaped, valid UTF-8 (a name in another script) kept, and a second pass a no-op.
+TEST(PrintableLine, EscapesControlsAndInvalidUtf8AndKeepsTextAsItIs) {
+  EXPECT_EQ(printableLine("plain: text"), "plain: text");
+  EXPECT_EQ(printableLine("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96");
+  EXPECT_EQ(printableLine("a\nb\tc\rd\x07" "e\x7f"), "a\\nb\\tc\\rd\\x07e\\x7f");
+  EXPECT_EQ(printableLine("\xff\xfe"), "\\xff\\xfe");
+  EXPECT_EQ(printableLine("\xc3"), "\\xc3");                  // cut short
+  EXPECT_EQ(printableLine("\xc0\xaf"), "\\xc0\\xaf");         // overlong '/'
+  EXPECT_EQ(printableLine("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
+  EXPECT_EQ(printableLine(std::string("a\0b", 3)), "a\\x00b");
+  const std::string once = printableLine("x\n\xff\xc3\xa9");
+  EXPECT_EQ(printableLine(once), once);
+  const InputError e("fi\nle.yaml", 3, "ke\ty", "bad \xff value");
+  EXPECT_STREQ(e.what(), "fi\\nle.yaml:3: ke\\ty: bad \\xff value");
+}
+
+}  // namespace
+}  // namespace safeplan
