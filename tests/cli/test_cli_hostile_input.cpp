@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -300,6 +302,22 @@ TEST(HostileInput, ABaselinePlannerPrintsNoWarningOnSuccess) {
                           (dir.path() / "p.json").string());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
+}
+
+// Item 15: a kill between writing and renaming left ".P.json.tmpPID" for ever. The next
+// writer of the same target removes those of dead processes, and only those.
+TEST(HostileInput, TemporariesOfDeadProcessesAreRemovedByTheNextWriter) {
+  TempDir dir;
+  const std::string scenario = scenarioCopy(dir, "d.yaml", "detour.yaml");
+  const std::string dead = dir.write(".p.json.tmp2147483646", "partial");  // above any pid_max
+  const std::string live = dir.write(".p.json.tmp" + std::to_string(::getppid()), "someone else's");
+  const std::string other = dir.write(".q.json.tmp2147483646", "another target's");
+  const RunResult r = run("plan " + scenario + " --iterations 60 --threads 1 --seed 1 --out " + (dir.path() / "p.json").string());
+  EXPECT_TRUE(r.status == 0 || r.status == 3) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "p.json"));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
 }
 
 }  // namespace

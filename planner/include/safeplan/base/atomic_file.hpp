@@ -1,7 +1,9 @@
 #pragma once
 // A file written whole or not at all: write to path() (a temporary beside the target), then
 // commit() renames it over the target. An AtomicFile destroyed without commit() removes the
-// temporary, so a failed or interrupted write never leaves a partial target behind.
+// temporary, so a failed or interrupted write never leaves a partial target behind. commit()
+// flushes the file, then its folder, to disk around the rename; a writer removes the
+// temporaries of its target left by processes killed before their rename.
 #include <string>
 
 namespace safeplan {
