@@ -381,8 +381,11 @@ BatchSpec loadBatchFile(const std::string& path) {
     const yaml::Field item = list.at(i);
     const fs::path rel(item.asString());
     const fs::path p = rel.is_absolute() ? rel : fs::path(path).parent_path() / rel;
-    const std::string resolved = fs::absolute(p).lexically_normal().string();
-    if (!fs::is_regular_file(resolved)) item.fail("scenario file '" + resolved + "' does not exist");
+    std::error_code ec;  // the overloads that throw would let a path too long for the system escape
+    const std::string resolved = fs::absolute(p, ec).lexically_normal().string();
+    if (ec || !fs::is_regular_file(resolved, ec)) {
+      item.fail("scenario file '" + resolved + "' does not exist" + (ec ? " (" + ec.message() + ")" : std::string()));
+    }
     // Read once; each scenario is checked here, so that a run never meets a broken file.
     const std::string text = readText(resolved, item);
     (void)parseScenario(text, resolved);

@@ -107,7 +107,8 @@ RobotFiles robotFiles(const std::string& urdf_path) {
   static std::mutex mutex;
   static std::map<std::string, Entry> cache;
   const std::string exemption_path = defaultExemptionPath(urdf_path);
-  const bool has_exemptions = std::filesystem::exists(exemption_path);
+  std::error_code ec;  // the throwing overloads let a path too long for the system escape (fuzzing)
+  const bool has_exemptions = std::filesystem::exists(exemption_path, ec);
   const Stamp urdf_stamp = fileStamp(urdf_path);
   const Stamp exemption_stamp = has_exemptions ? fileStamp(exemption_path) : Stamp{};
   {
@@ -135,7 +136,10 @@ void readRobot(const yaml::Field& robot, Scene& scene) {
   const std::filesystem::path urdf_rel(urdf.asString());
   const std::filesystem::path urdf_path =
       urdf_rel.is_absolute() ? urdf_rel : std::filesystem::path(scene.source).parent_path() / urdf_rel;
-  if (!std::filesystem::exists(urdf_path)) urdf.fail("URDF file '" + urdf_path.string() + "' does not exist");
+  std::error_code ec;  // the throwing overload lets a path too long for the system escape (fuzzing)
+  if (!std::filesystem::exists(urdf_path, ec)) {
+    urdf.fail("URDF file '" + urdf_path.string() + "' does not exist" + (ec ? " (" + ec.message() + ")" : std::string()));
+  }
   scene.urdf_path = urdf_path.lexically_normal().string();
   const RobotFiles files = robotFiles(scene.urdf_path);
   const std::shared_ptr<const RobotModel>& model = files.model;

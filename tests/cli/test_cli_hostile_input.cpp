@@ -320,5 +320,20 @@ TEST(HostileInput, TemporariesOfDeadProcessesAreRemovedByTheNextWriter) {
   EXPECT_TRUE(fs::exists(other));
 }
 
+// Found by fuzz_batch: a path longer than the system allows made std::filesystem throw out
+// of the batch and scenario readers (an internal error, exit 1).
+TEST(HostileInput, APathTooLongForTheSystemIsBadInput) {
+  TempDir dir;
+  const std::string name(5000, 'n');
+  const std::string batch = dir.write("b.yaml", "name: b\nscenarios: [" + name + ".yaml]\nruns: 1\nbudget: {iterations: 10}\n"
+                                                "configurations:\n  - {name: a}\n");
+  expectBadInput("batch " + batch + " --out " + (dir.path() / "out").string(), batch + ":2: scenarios[0]", "does not exist");
+  const std::string scenario = scenarioCopy(dir, "s.yaml", "detour.yaml", [&](std::string& t) {
+    replaceFirst(t, test::sourcePath("scenarios/robots/baxter/baxter.urdf"), name + ".urdf");
+  });
+  expectBadInput("distance " + scenario, scenario + ":", "robot.urdf: URDF file");
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
 }  // namespace
 }  // namespace safeplan
