@@ -1167,6 +1167,12 @@ using CoverKey = std::tuple<int, double, double, double, double, double, double>
 
 }  // namespace
 
+// The memos below are bounded: every new tolerance or size is a new entry, and a process
+// that loads many scenarios (a fuzzer's 800,000 in six minutes, a long batch varying the
+// tolerance) grew them past 1 GiB. A full memo is emptied and refilled; a robot needs a few
+// dozen entries per tolerance.
+constexpr std::size_t kMaxRememberedCovers = 1024;
+
 std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) {
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
     throw std::invalid_argument("coverWithSpheres: tolerance must be positive and finite, got " +
@@ -1191,6 +1197,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     }
     std::vector<LocalSphere> out = coverConvex(*shape.polytope, tolerance);
     const std::lock_guard lock(convex_mutex);
+    if (convex_covers.size() >= kMaxRememberedCovers) convex_covers.clear();
     convex_covers.emplace(key, ConvexCover{shape.polytope, out});
     return out;
   }
@@ -1227,6 +1234,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     default: throw std::invalid_argument("coverWithSpheres: unknown shape type");
   }
   const std::lock_guard lock(mutex);
+  if (covers.size() >= kMaxRememberedCovers) covers.clear();
   covers.emplace(key, out);
   return out;
 }
