@@ -1167,11 +1167,11 @@ using CoverKey = std::tuple<int, double, double, double, double, double, double>
 
 }  // namespace
 
-// The memos below are bounded: every new tolerance or size is a new entry, and a process
-// that loads many scenarios (a fuzzer's 800,000 in six minutes, a long batch varying the
-// tolerance) grew them past 1 GiB. A full memo is emptied and refilled; a robot needs a few
-// dozen entries per tolerance.
-constexpr std::size_t kMaxRememberedCovers = 1024;
+// The memos below are bounded by the spheres they hold (each 32 bytes): every new tolerance
+// or size is a new entry, a fine tolerance covers a link with thousands of spheres, and a
+// process that loads many scenarios (a fuzzer's hundreds of thousands) grew without end. A
+// full memo is emptied and refilled; Baxter at the 1 cm default needs a few thousand spheres.
+constexpr std::size_t kMaxRememberedSpheres = std::size_t{1} << 18;  // 8 MiB of spheres per memo
 
 std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) {
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
@@ -1190,6 +1190,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     };
     static std::mutex convex_mutex;
     static std::map<ConvexKey, ConvexCover> convex_covers;
+    static std::size_t convex_spheres = 0;  // held by convex_covers
     const ConvexKey key{shape.polytope.get(), tolerance};
     {
       const std::lock_guard lock(convex_mutex);
@@ -1197,8 +1198,11 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     }
     std::vector<LocalSphere> out = coverConvex(*shape.polytope, tolerance);
     const std::lock_guard lock(convex_mutex);
-    if (convex_covers.size() >= kMaxRememberedCovers) convex_covers.clear();
-    convex_covers.emplace(key, ConvexCover{shape.polytope, out});
+    if (convex_spheres + out.size() > kMaxRememberedSpheres) {
+      convex_covers.clear();
+      convex_spheres = 0;
+    }
+    if (convex_covers.emplace(key, ConvexCover{shape.polytope, out}).second) convex_spheres += out.size();
     return out;
   }
   const bool sizesOk = shape.type == ShapeType::Box
@@ -1221,6 +1225,7 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
                      shape.radius,                 shape.length,   tolerance};
   static std::mutex mutex;
   static std::map<CoverKey, std::vector<LocalSphere>> covers;
+  static std::size_t remembered_spheres = 0;  // held by covers
   {
     const std::lock_guard lock(mutex);
     if (const auto it = covers.find(key); it != covers.end()) return it->second;
@@ -1234,8 +1239,11 @@ std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) 
     default: throw std::invalid_argument("coverWithSpheres: unknown shape type");
   }
   const std::lock_guard lock(mutex);
-  if (covers.size() >= kMaxRememberedCovers) covers.clear();
-  covers.emplace(key, out);
+  if (remembered_spheres + out.size() > kMaxRememberedSpheres) {
+    covers.clear();
+    remembered_spheres = 0;
+  }
+  if (covers.emplace(key, out).second) remembered_spheres += out.size();
   return out;
 }
 
