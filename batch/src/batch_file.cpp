@@ -277,7 +277,7 @@ std::string BatchSpec::hash() const {
   // from checkouts at different paths are one batch.
   nlohmann::json r = resolved();
   for (auto& sc : r["scenarios"]) sc.erase("path");
-  const std::string text = r.dump(-1, ' ', false, kInvalidUtf8);
+  const std::string text = jsonText(r);
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : text) {
     h ^= ch;

@@ -131,7 +131,7 @@ BatchSummary runBatch(const BatchSpec& batch, const BatchOptions& options, std::
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     json record = executeRun(batch, batch.key(run), results_dir);
     record["worker"] = static_cast<int>(::getpid());
-    return record.dump(-1, ' ', false, kInvalidUtf8);
+    return jsonText(record);
   };
   const std::size_t total = summary.shard_runs;
   const auto done = [&](const RunReport& report) {

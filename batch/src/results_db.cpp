@@ -48,7 +48,7 @@ class Statement {
       const std::string& s = v.get_ref<const std::string&>();
       rc = sqlite3_bind_text(stmt_, i, s.c_str(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
     } else {
-      const std::string s = v.dump(-1, ' ', false, kInvalidUtf8);
+      const std::string s = jsonText(v);
       rc = sqlite3_bind_text(stmt_, i, s.c_str(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
     }
     if (rc != SQLITE_OK) fail("cannot bind a value");
@@ -295,7 +295,7 @@ void ResultsDb::create(const BatchSpec& batch) {
     s.bind(6, m.cpu + "\n");
     s.bind(7, utcNow());
     s.bind(8, std::to_string(batch.seed));
-    s.bind(9, resolved.dump(1, ' ', false, kInvalidUtf8) + "\n");
+    s.bind(9, jsonText(resolved, 1) + "\n");
     s.run();
   }
   {
@@ -321,7 +321,7 @@ void ResultsDb::create(const BatchSpec& batch) {
   }
   const std::vector<std::pair<std::string, std::string>> values = {
       {"hash", batch.hash()},          {"name", batch.name},       {"batch_file", batch.text},
-      {"batch_path", batch.source},    {"resolved", resolved.dump(-1, ' ', false, kInvalidUtf8)}, {"revision", m.revision},
+      {"batch_path", batch.source},    {"resolved", jsonText(resolved)}, {"revision", m.revision},
       {"safeplan_version", m.version}, {"host", m.host},           {"cpu", m.cpu},
       {"started", utcNow()},           {"total_runs", std::to_string(batch.totalRuns())}};
   for (const auto& [k, v] : values) setBatchValue(k, v);
@@ -402,11 +402,11 @@ void ResultsDb::commit(const json& r) {
       s.bind(6, r.at("seed"));
       s.bind(7, r.at("status"));
       s.bind(8, r.value("reason", json(nullptr)));
-      s.bind(9, r.at("variation").is_null() ? json(nullptr) : json(r.at("variation").dump(-1, ' ', false, kInvalidUtf8)));
+      s.bind(9, r.at("variation").is_null() ? json(nullptr) : json(jsonText(r.at("variation"))));
       s.bind(10, r.at("scenario_yaml"));
-      s.bind(11, r.at("outcome").dump(-1, ' ', false, kInvalidUtf8));
-      s.bind(12, r.at("plan").is_null() ? json(nullptr) : json(r.at("plan").dump(-1, ' ', false, kInvalidUtf8)));
-      s.bind(13, r.at("sim").is_null() ? json(nullptr) : json(r.at("sim").dump(-1, ' ', false, kInvalidUtf8)));
+      s.bind(11, jsonText(r.at("outcome")));
+      s.bind(12, r.at("plan").is_null() ? json(nullptr) : json(jsonText(r.at("plan"))));
+      s.bind(13, r.at("sim").is_null() ? json(nullptr) : json(jsonText(r.at("sim"))));
       s.bind(14, r.at("frames"));
       s.bind(15, r.value("worker", json(nullptr)));
       s.bind(16, utcNow());
@@ -418,7 +418,7 @@ void ResultsDb::commit(const json& r) {
       for (const json& q : r.at("path")) {
         s.bind(1, run);
         s.bind(2, i++);
-        s.bind(3, q.dump(-1, ' ', false, kInvalidUtf8));
+        s.bind(3, jsonText(q));
         s.run();
       }
     }

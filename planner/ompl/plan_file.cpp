@@ -172,7 +172,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
 
 void writePlanFile(const std::string& target, const PlanOutcome& outcome, const Scenario& scenario,
                    const std::string& scenario_label, const std::string& field) {
-  writeFileAtomically(target, planJson(outcome, scenario, scenario_label).dump(1, ' ', false, kInvalidUtf8) + "\n", field);
+  writeFileAtomically(target, jsonText(planJson(outcome, scenario, scenario_label), 1) + "\n", field);
 }
 
 }  // namespace safeplan

@@ -10,7 +10,6 @@
 namespace safeplan {
 namespace {
 constexpr Eigen::Index kMaxDof = 32;
-constexpr double kSmallestResolution = 1e-3;  // [m] the finest awareness sampling accepted
 using Configuration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 }  // namespace
 
@@ -35,7 +34,7 @@ SegmentAwareness::SegmentAwareness(const RobotModel& model, const JointGroup& gr
   if (!(options_.threshold > 0.0)) throw std::invalid_argument("awareness threshold must be a positive distance");
   // A floor: a segment is sampled every `resolution` of end-effector travel, so the work grows
   // as 1 / resolution (at 1e-9 m, plan --time 0.5 ran past 40 s; issue 13, item 9).
-  if (!(options_.resolution >= kSmallestResolution) || !std::isfinite(options_.resolution)) {
+  if (!(options_.resolution >= kSmallestAwarenessResolution) || !std::isfinite(options_.resolution)) {
     throw std::invalid_argument("awareness resolution must be a distance of at least 0.001 m");
   }
   for (const Viewer& v : viewers_) {

@@ -12,8 +12,7 @@ namespace safeplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSmallestMotion = 1e-6;
-constexpr double kSmallestEpsilon = 1e-4;  // [m] the finest clearance accuracy accepted  // [m] give up proving a segment free below this motion bound
+constexpr double kSmallestMotion = 1e-6;  // [m] give up proving a segment free below this motion bound
 
 // One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
 struct Entry {

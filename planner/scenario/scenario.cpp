@@ -9,6 +9,8 @@
 
 #include "safeplan/model/configuration.hpp"
 #include "safeplan/collision/distance_engine.hpp"
+#include "safeplan/safety/awareness.hpp"
+#include "safeplan/safety/clearance.hpp"
 #include "safeplan/humans/awareness.hpp"
 #include "safeplan/humans/human_parameters.hpp"
 #include "scene_parsing.hpp"
@@ -296,7 +298,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
     if (f.has("epsilon")) {
       sc.planner.epsilon = f.at("epsilon").asDouble();
       // SegmentClearance's floor, said here where the file can be named.
-      if (!(sc.planner.epsilon >= 1e-4)) f.at("epsilon").fail("expected a clearance accuracy [m] of at least 0.0001");
+      if (!(sc.planner.epsilon >= kSmallestEpsilon)) f.at("epsilon").fail("expected a clearance accuracy [m] of at least 0.0001");
     }
     if (f.has("sphere_tolerance")) {
       const double t = f.at("sphere_tolerance").asDouble();
@@ -328,7 +330,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
     if (f.has("resolution")) {
       sc.awareness.resolution = f.at("resolution").asDouble();
       // SegmentAwareness's floor, said here where the file can be named.
-      if (!(sc.awareness.resolution >= 0.001)) f.at("resolution").fail("expected a distance [m] of at least 0.001");
+      if (!(sc.awareness.resolution >= kSmallestAwarenessResolution)) f.at("resolution").fail("expected a distance [m] of at least 0.001");
     }
   }
   if (root.has("simulation")) {

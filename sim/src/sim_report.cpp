@@ -165,7 +165,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
 
 void writeSimReport(const std::string& path, const json& report, const std::string& field) {
   // Indented by one space, as SIM.json has always been written: the same bytes for the same run.
-  writeFileAtomically(path, report.dump(1, ' ', false, kInvalidUtf8) + "\n", field);
+  writeFileAtomically(path, jsonText(report, 1) + "\n", field);
 }
 
 }  // namespace safeplan::sim

@@ -72,11 +72,10 @@ Runner addAwarenessGrid(CLI::App& app) {
       }
     }
     writeFileAtomically(a->out, csv.str(), "--out");
-    std::cout << json{{"out", a->out},
-                      {"points", count[0] * count[1] * count[2]},
-                      {"people", world.viewers.size()},
-                      {"threshold", world.awareness.threshold}}
-                     .dump(-1, ' ', false, kInvalidUtf8)
+    std::cout << jsonText(json{{"out", a->out},
+                               {"points", count[0] * count[1] * count[2]},
+                               {"people", world.viewers.size()},
+                               {"threshold", world.awareness.threshold}})
               << "\n";
     return kExitOk;
   };

@@ -59,7 +59,7 @@ Runner addClearance(CLI::App& app) {
                 {"link", r.link_slot.valid() ? json(engine.linkName(r.link_slot)) : json(nullptr)},
                 {"obstacle", r.obstacle >= 0 ? json(engine.obstacles()[static_cast<std::size_t>(r.obstacle)].name) : json(nullptr)},
                 {"evaluations", r.evaluations}};
-    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(out, 2) << "\n";
     return kExitOk;
   };
 }

@@ -51,7 +51,7 @@ Runner addCost(CLI::App& app) {
     out["tips"] = group.tipLinks();  // the end effectors: every awareness here is the worst over them
     out["cost"] = pathCostJson(c, engine);
     if (!c.valid) out["first_invalid_segment"] = c.first_invalid_segment;
-    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(out, 2) << "\n";
     return kExitOk;
   };
 }

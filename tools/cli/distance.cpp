@@ -56,7 +56,7 @@ Runner addDistance(CLI::App& app) {
       out["self_collision_pair"] = {links[static_cast<std::size_t>(report.self_collision_pair.first)].name,
                                     links[static_cast<std::size_t>(report.self_collision_pair.second)].name};
     }
-    std::cout << out.dump(2, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(out, 2) << "\n";
     return kExitOk;
   };
 }

@@ -26,7 +26,7 @@ Runner addFk(CLI::App& app) {
     for (std::size_t i = 0; i < model.links().size(); ++i) {
       links[model.links()[i].name] = {{"position", vec3(poses[i].translation())}, {"quaternion", quat(poses[i].linear())}};
     }
-    std::cout << json{{"frame", model.rootLink()}, {"links", links}}.dump(2, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(json{{"frame", model.rootLink()}, {"links", links}}, 2) << "\n";
     return kExitOk;
   };
 }

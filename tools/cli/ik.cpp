@@ -103,7 +103,7 @@ Runner addIk(CLI::App& app) {
                            {"clearance", finiteOrNull(f.c.clearance)},
                            {"nearest", f.c.link_slot.valid() ? json{engine.linkName(f.c.link_slot), engine.obstacles()[static_cast<std::size_t>(f.c.obstacle)].name} : json(nullptr)}});
     }
-    std::cout << json{{"link", a->link}, {"free_solutions", found.size()}, {"solutions", solutions}}.dump(1, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(json{{"link", a->link}, {"free_solutions", found.size()}, {"solutions", solutions}}, 1) << "\n";
     return kExitOk;
   };
 }

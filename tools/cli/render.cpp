@@ -38,7 +38,7 @@ Runner addRender(CLI::App& app) {
     std::optional<PlanPath> plan;
     if (!a->plan.empty()) plan = readPlanFile(a->plan, *scenario.scene.group);
     const double t = sim::renderStill(scenario, plan, sim::StillOptions{a->t, width, height, a->clearance_colours}, a->out);
-    std::cout << json{{"out", a->out}, {"t", t}, {"size", {width, height}}}.dump(-1, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(json{{"out", a->out}, {"t", t}, {"size", {width, height}}}) << "\n";
     return kExitOk;
   };
 }

@@ -67,7 +67,7 @@ Runner addSelfPairs(CLI::App& app) {
       for (const auto& p : engine.selfCollidingPairs(qa.data(), *ws)) touching.push_back({name(p.first), name(p.second)});
       out["contacts_at_q"] = touching;
     }
-    std::cout << out.dump(1, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(out, 1) << "\n";
     return kExitOk;
   };
 }

@@ -66,7 +66,7 @@ Runner addSimulate(CLI::App& app) {
     sim::writeSimReport(a->out, report, "--out");
     json printed = report.at("summary");
     if (frames) printed["frames"] = report.at("settings").at("frames");
-    std::cout << printed.dump(2, ' ', false, kInvalidUtf8) << "\n";
+    std::cout << jsonText(printed, 2) << "\n";
     return kExitOk;
   };
 }

@@ -2,6 +2,7 @@
 // JSON conventions shared by the project's output files (PLAN.json, SIM.json, the command
 // line's reports).
 #include <cmath>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -11,10 +12,12 @@ namespace safeplan {
 /// infinity.
 inline nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-/// How every JSON of the project is serialised: `j.dump(indent, ' ', false, kInvalidUtf8)`.
-/// A string that is not valid UTF-8 (a file name is bytes, not text; an input file may hold
-/// any bytes) is written with U+FFFD in place of each bad byte, not an exception after the
-/// work is done (issue 13, item 2).
-constexpr auto kInvalidUtf8 = nlohmann::json::error_handler_t::replace;
+/// How every JSON of the project is serialised (indent -1: one line). A string that is not
+/// valid UTF-8 (a file name is bytes, not text; an input file may hold any bytes) is written
+/// with U+FFFD in place of each bad byte, not an exception after the work is done (issue 13,
+/// item 2).
+inline std::string jsonText(const nlohmann::json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 }  // namespace safeplan

@@ -22,6 +22,10 @@ struct Viewer {
   Eigen::Vector3d gaze = Eigen::Vector3d::UnitX();
 };
 
+/// [m] The finest awareness sampling accepted: a segment is sampled every `resolution` of
+/// end-effector travel (issue 13, item 9).
+inline constexpr double kSmallestAwarenessResolution = 1e-3;
+
 struct AwarenessOptions {
   double threshold = 2.0;    ///< [m] beyond this head-end-effector distance the criterion is met
   double resolution = 0.02;  ///< [m] end-effector travel between the states checked on a segment

@@ -13,6 +13,10 @@
 
 namespace safeplan {
 
+/// [m] The finest clearance accuracy accepted: Algorithm 4's work near a contact grows as
+/// 1 / epsilon (issue 13, item 11).
+inline constexpr double kSmallestEpsilon = 1e-4;
+
 struct ClearanceOptions {
   double epsilon = 0.01;                        ///< [m] stop when the top's lambda <= epsilon
   DistanceModel model = DistanceModel::Spheres;  ///< distance model of the estimates
