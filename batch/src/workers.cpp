@@ -1,4 +1,5 @@
 #include "safeplan/batch/workers.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -163,7 +164,7 @@ class Pool {
       for (Worker& w : workers_) {
         if (w.run && std::chrono::duration<double>(Clock::now() - w.started).count() > options_.timeout) {
           stop(w, SIGKILL);
-          report(w, false, "", "timed out after " + std::to_string(options_.timeout) + " s (the worker was killed)");
+          report(w, false, "", "timed out after " + numberText(options_.timeout) + " s (the worker was killed)");
           --in_flight;
         }
       }

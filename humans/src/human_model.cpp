@@ -1,4 +1,5 @@
 #include "safeplan/humans/human_model.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -30,7 +31,7 @@ HumanModel::HumanModel(std::string name, std::vector<Obstacle> parts, const Eige
     if (part.name.empty()) throw std::invalid_argument(who + "a part has an empty name");
     if (!(part.weight > 0.0 && part.weight <= 1.0)) {
       throw std::invalid_argument(who + "part '" + part.name + "': the weight must be in (0, 1], got " +
-                                  std::to_string(part.weight));
+                                  numberText(part.weight));
     }
   }
 }

@@ -1,4 +1,5 @@
 #include "safeplan/humans/timeline.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -54,7 +55,7 @@ Timeline::Timeline(HumanParameters person, std::vector<Keyframe> keyframes)
     }
     if (i > 0 && !(k.time > keyframes_[i - 1].time)) {
       throw std::invalid_argument(who + "keyframe " + std::to_string(i) + ": times must be strictly increasing, got " +
-                                  std::to_string(k.time) + " s after " + std::to_string(keyframes_[i - 1].time) + " s");
+                                  numberText(k.time) + " s after " + numberText(keyframes_[i - 1].time) + " s");
     }
     // Every keyframe is checked now, so at() cannot produce an invalid person later: all the
     // ranges are intervals, and linear interpolation stays inside them.

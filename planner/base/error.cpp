@@ -1,5 +1,7 @@
 #include "safeplan/base/error.hpp"
 
+#include <cstdio>
+
 namespace safeplan {
 namespace {
 
@@ -74,6 +76,12 @@ std::string printableLine(std::string_view text) {
     ++i;
   }
   return out;
+}
+
+std::string numberText(double value) {
+  char text[32];
+  const int n = std::snprintf(text, sizeof text, "%g", value);
+  return std::string(text, n > 0 ? static_cast<std::size_t>(n) : 0);
 }
 
 InputError::InputError(std::string source, int line, std::string field, const std::string& message)

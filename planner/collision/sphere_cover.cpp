@@ -18,6 +18,7 @@
 // candidate is certified by an exact coverage test (below) or by an explicit cell argument
 // before it is accepted, so the search heuristics can never break the contract.
 #include "safeplan/collision/sphere_cover.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -1176,7 +1177,7 @@ constexpr std::size_t kMaxRememberedSpheres = std::size_t{1} << 18;  // 8 MiB of
 std::vector<LocalSphere> coverWithSpheres(const Shape& shape, double tolerance) {
   if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
     throw std::invalid_argument("coverWithSpheres: tolerance must be positive and finite, got " +
-                                std::to_string(tolerance));
+                                numberText(tolerance));
   }
   if (shape.type == ShapeType::Convex) {
     if (!shape.polytope) throw std::invalid_argument("coverWithSpheres: a convex shape needs its polytope");

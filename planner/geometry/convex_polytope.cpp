@@ -1,4 +1,5 @@
 #include "safeplan/geometry/convex_polytope.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -21,7 +22,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string str(const Eigen::Vector3d& v) {
-  return "(" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + ")";
+  return "(" + numberText(v.x()) + ", " + numberText(v.y()) + ", " + numberText(v.z()) + ")";
 }
 
 // Squared distance from p to triangle (a, b, c): the nearest point is in the face, on an edge

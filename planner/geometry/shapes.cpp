@@ -1,4 +1,5 @@
 #include "safeplan/geometry/shapes.hpp"
+#include "safeplan/base/error.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -13,7 +14,7 @@ namespace {
 void requirePositive(double value, const char* what) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw std::invalid_argument(std::string("safeplan::Shape: ") + what +
-                                " must be positive and finite, got " + std::to_string(value));
+                                " must be positive and finite, got " + numberText(value));
   }
 }
 

@@ -96,8 +96,8 @@ PlanPath parsePlan(const std::string& text, const std::string& source, const Joi
       const auto e = static_cast<Eigen::Index>(g);
       if (!std::isfinite(x) || x < group.lowerLimits()[e] || x > group.upperLimits()[e]) {
         throw InputError(source, 0, vf,
-                         "joint '" + group.jointNames()[g] + "' value " + std::to_string(x) + " is outside its limits [" +
-                             std::to_string(group.lowerLimits()[e]) + ", " + std::to_string(group.upperLimits()[e]) + "]");
+                         "joint '" + group.jointNames()[g] + "' value " + numberText(x) + " is outside its limits [" +
+                             numberText(group.lowerLimits()[e]) + ", " + numberText(group.upperLimits()[e]) + "]");
       }
       q[e] = x;
     }

@@ -83,8 +83,8 @@ std::string invalidityReason(const SafetyModel& model, const Eigen::VectorXd& q)
     if (distance_model == DistanceModel::Spheres && engine.options().exact_below == 0.0) {
       const double exact =
           engine.pairDistance(q.data(), r.closest_link_slot.index(), obstacle, DistanceModel::Exact, *dws);
-      what += " (conservative by up to its tolerance, " + std::to_string(engine.sphereTolerance()) +
-              " m); the exact distance is " + std::to_string(exact) + " m: keep it at least the tolerance clear";
+      what += " (conservative by up to its tolerance, " + numberText(engine.sphereTolerance()) +
+              " m); the exact distance is " + numberText(exact) + " m: keep it at least the tolerance clear";
     }
     return what;
   }

@@ -15,6 +15,7 @@
 #include "safeplan/humans/human_parameters.hpp"
 #include "scene_parsing.hpp"
 #include "safeplan/base/yaml_reader.hpp"
+#include "safeplan/base/error.hpp"
 
 namespace safeplan {
 namespace {
@@ -31,8 +32,8 @@ Eigen::VectorXd readJointMap(const yaml::Field& f, const RobotModel& model, cons
     const double x = v.asDouble();
     const JointLimits& lim = model.joints()[static_cast<std::size_t>(j)].limits;
     if (x < lim.lower || x > lim.upper) {
-      v.fail("value " + std::to_string(x) + " is outside the joint limits [" + std::to_string(lim.lower) + ", " +
-             std::to_string(lim.upper) + "]");
+      v.fail("value " + numberText(x) + " is outside the joint limits [" + numberText(lim.lower) + ", " +
+             numberText(lim.upper) + "]");
     }
     values[j] = x;
   }
@@ -169,7 +170,7 @@ std::vector<BalloonSpec> readBalloons(const yaml::Field& list, const std::vector
     const auto positive = [&](const char* key, const char* unit) {
       const yaml::Field v = item.at(key);
       const double x = v.asDouble();
-      if (!(x > 0.0)) v.fail("expected a positive value in " + std::string(unit) + ", found " + std::to_string(x));
+      if (!(x > 0.0)) v.fail("expected a positive value in " + std::string(unit) + ", found " + numberText(x));
       return x;
     };
     if (item.has("mass")) b.mass = positive("mass", "kg");

@@ -8,6 +8,7 @@
 #include "scene_parsing.hpp"
 #include "safeplan/base/yaml_reader.hpp"
 #include "safeplan/geometry/rpy.hpp"
+#include "safeplan/base/error.hpp"
 
 namespace safeplan {
 
@@ -24,7 +25,7 @@ Eigen::Isometry3d readPose(const yaml::Field& item) {
     const auto v = f.asDoubles(4);
     Eigen::Quaterniond q(v[3], v[0], v[1], v[2]);
     const double n = q.norm();
-    if (std::abs(n - 1.0) > 1e-6) f.fail("quaternion [x, y, z, w] must have unit norm (norm is " + std::to_string(n) + ")");
+    if (std::abs(n - 1.0) > 1e-6) f.fail("quaternion [x, y, z, w] must have unit norm (norm is " + numberText(n) + ")");
     pose.linear() = q.normalized().toRotationMatrix();
   }
   return pose;
@@ -32,7 +33,7 @@ Eigen::Isometry3d readPose(const yaml::Field& item) {
 
 double readPositive(const yaml::Field& f) {
   const double v = f.asDouble();
-  if (!(v > 0.0)) f.fail("expected a positive length in metres, found " + std::to_string(v));
+  if (!(v > 0.0)) f.fail("expected a positive length in metres, found " + numberText(v));
   return v;
 }
 

@@ -28,7 +28,7 @@ const PlanPath& checkedPlan(const PlanPath& plan, const Scenario& sc) {
   const double off = (plan.path.front() - sc.start).lpNorm<Eigen::Infinity>();
   if (off > 1e-4) {
     throw InputError(plan.source, 0, "path[0]",
-                     "the first waypoint is not the scenario's start (" + std::to_string(off) + " rad away)");
+                     "the first waypoint is not the scenario's start (" + numberText(off) + " rad away)");
   }
   return plan;
 }
@@ -57,7 +57,7 @@ Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, Simulatio
   constexpr double kMaxSimulatedTime = 3600.0;  // [s]
   if (!(duration_ <= kMaxSimulatedTime)) {
     throw InputError(plan.source, 0, "path",
-                     "executing the plan takes " + std::to_string(trajectory_.duration()) +
+                     "executing the plan takes " + numberText(trajectory_.duration()) +
                          " s at the URDF's velocity limits; a simulation lasts at most 3600 s");
   }
   max_balloon_displacement_.assign(scenario.simulation.balloons.size(), 0.0);

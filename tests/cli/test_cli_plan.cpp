@@ -244,7 +244,7 @@ TEST(CliPlan, StartWithinTheSphereToleranceExitsWith2NamingStart) {
 
   const fs::path out = tempFile("start-near-plan.json");
   expectBadInput("plan " + scenario.string() + " --iterations 50 --threads 1 --out " + out.string(),
-                 scenario.string() + ":2: start:", "tolerance, 0.010000 m");
+                 scenario.string() + ":2: start:", "tolerance, 0.01 m");
   EXPECT_FALSE(fs::exists(out));
   fs::remove(scenario);
 }

@@ -127,7 +127,7 @@ TEST(PlanRoots, StartWithinTheSphereToleranceIsBadInputNamingStartObstacleAndTol
   const auto ball = ballWithinTolerance(base, base.start, base.goal.joints, 0.03);
   ASSERT_TRUE(ball.has_value()) << "no place found for the test's ball";
   expectRefused(writeScenario("start_near", ball->centre, 0.03), "start", 2,
-                {"'ball'", "tolerance, 0.010000 m", "exact distance is " + std::to_string(ball->exact)});
+                {"'ball'", "tolerance, 0.01 m", "exact distance is " + numberText(ball->exact)});
 }
 
 TEST(PlanRoots, GoalWithinTheSphereToleranceIsBadInputNamingGoal) {
@@ -135,7 +135,7 @@ TEST(PlanRoots, GoalWithinTheSphereToleranceIsBadInputNamingGoal) {
   const auto ball = ballWithinTolerance(base, base.goal.joints, base.start, 0.03);
   ASSERT_TRUE(ball.has_value()) << "no place found for the test's ball";
   expectRefused(writeScenario("goal_near", ball->centre, 0.03), "goal.joints", 4,
-                {"'ball'", "tolerance, 0.010000 m", "exact distance is " + std::to_string(ball->exact)});
+                {"'ball'", "tolerance, 0.01 m", "exact distance is " + numberText(ball->exact)});
 }
 
 TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {

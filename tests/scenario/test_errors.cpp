@@ -2,6 +2,7 @@
 // field) and what is wrong.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <ostream>
 
 #include <filesystem>
@@ -165,6 +166,11 @@ INSTANTIATE_TEST_SUITE_P(
                   "robot: {urdf: two.urdf, base: base, tips: [arm]}\nobstacles:\n  - {name: a, category: object, "
                   "shape: box, size: [0.1, -0.2, 0.1], position: [1, 0, 0]}\n",
                   "obstacles[0].size", "positive", 3},
+        // Issue 13, item 18: the value as six digits, not the 309 of std::to_string.
+        SceneCase{"huge_negative_radius",
+                  "robot: {urdf: two.urdf, base: base, tips: [arm]}\nobstacles:\n  - {name: a, category: object, "
+                  "shape: sphere, radius: -1.7976931348623157e308, position: [1, 0, 0]}\n",
+                  "obstacles[0].radius", "found -1.79769e+308", 3},
         SceneCase{"short_position",
                   "robot: {urdf: two.urdf, base: base, tips: [arm]}\nobstacles:\n  - {name: a, category: object, "
                   "shape: sphere, radius: 0.1, position: [1, 0]}\n",
@@ -232,6 +238,15 @@ TEST(ExemptionErrors, UnknownLinkAndUnknownKey) {
   path = dir.write("ex2.yaml", "urdf: two.urdf\nexempt:\n  - {links: [base, arm], why: x}\n");
   e = expectInputError([&] { loadSelfCollisionExemptions(path, model); });
   EXPECT_EQ(e.field(), "exempt[0].why");
+}
+
+TEST(NumberText, SixSignificantDigitsWithAnExponentWhereShorter) {
+  EXPECT_EQ(numberText(0.01), "0.01");
+  EXPECT_EQ(numberText(-1.7976931348623157e308), "-1.79769e+308");
+  EXPECT_EQ(numberText(3600.0), "3600");
+  EXPECT_EQ(numberText(1e-300), "1e-300");
+  EXPECT_EQ(numberText(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(numberText(-std::numeric_limits<double>::infinity()), "-inf");
 }
 
 }  // namespace

@@ -16,6 +16,11 @@ namespace safeplan {
 /// (issue 13, item 16).
 std::string printableLine(std::string_view text);
 
+/// A number as a message shows it: six significant digits, an exponent where one is shorter
+/// ("0.01", "1.79769e+308", "nan"). std::to_string writes fixed notation, "0.010000" and
+/// 309 digits for the largest double (issue 13, item 18).
+std::string numberText(double value);
+
 class InputError : public std::runtime_error {
  public:
   /// `source` names the file (or "command line"); `line` is 1-based, 0 when unknown;
