@@ -8,46 +8,17 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/common.hpp"
 #include "safeplan/base/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace safeplan::cli;
   CLI::App app{"safeplan: safe motion planning for collaborative robots"};
-  app.require_subcommand(1);
-  struct Subcommand {
-    const char* name;
-    Runner (*add)(CLI::App&);
-  };
-  static constexpr Subcommand kSubcommands[] = {
-      {"fk", addFk},     {"distance", addDistance}, {"clearance", addClearance}, {"cost", addCost},
-      {"awareness-grid", addAwarenessGrid},         {"plan", addPlan},           {"simulate", addSimulate},
-      {"render", addRender},                        {"batch", addBatch},         {"import", addImport},
-      {"hull", addHull},                            {"self-pairs", addSelfPairs},
-      {"ik", addIk}};
-  // Only the subcommand named first is set up: CLI11's set-up of all of them was a twentieth
-  // of a plan process's way to planning (issue 11: within 30 ms of exec). Anything else first
-  // (--help, a misspelt name) gets them all, so that help and errors list every subcommand.
-  std::vector<Runner> runners;
-  for (const Subcommand& c : kSubcommands) {
-    if (argc > 1 && std::string_view(argv[1]) == c.name) runners.push_back(c.add(app));
-  }
-  if (runners.empty()) {
-    for (const Subcommand& c : kSubcommands) runners.push_back(c.add(app));
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version print as CLI11 writes them; a parse error is one line like every
-    // other bad input, without CLI11's second "Run with --help" line (issue 13, item 18).
-    if (e.get_exit_code() == 0) return app.exit(e) == 0 ? kExitOk : kExitBadInput;
-    std::cerr << "error: command line: " << safeplan::printableLine(e.what()) << "\n";
-    return kExitBadInput;
-  }
+  const std::vector<Runner> runners = addSubcommands(app, argc, argv);
+  if (const int status = parseCommandLine(app, argc, argv, std::cerr); status >= 0) return status;
   try {
     for (const Runner& run : runners) {
       const int status = run();
