@@ -15,9 +15,11 @@ function(safeplan_layer name)
   target_compile_options(safeplan_${name} PRIVATE -fno-math-errno)
 endfunction()
 
-# Errors, input files read whole, atomic output files, the strict YAML reader, workspace pools.
-safeplan_layer(base atomic_file.cpp error.cpp input_file.cpp yaml_reader.cpp)
-target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
+# Errors, input files read whole, atomic output files and folders, output targets, the
+# SIGINT/SIGTERM clean-up, child processes, the strict YAML reader, workspace pools.
+safeplan_layer(base atomic_file.cpp child_process.cpp error.cpp folder_output.cpp input_file.cpp
+  interrupt_cleanup.cpp output_target.cpp stale_temporaries.cpp yaml_reader.cpp)
+target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 
 # Shapes (primitives and convex polytopes, read from STL meshes) and obstacles (pose in the
 # robot's root frame, category, weighting factor).

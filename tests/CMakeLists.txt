@@ -63,6 +63,7 @@ safeplan_cli_test(cli/test_cli_bad_input)  # bad meshes, scenes and requests thr
 set(SAFEPLAN_TEST_PROPERTIES
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
 safeplan_cli_test(cli/test_sim_cli)
+safeplan_cli_test(cli/test_cli_outputs)  # outputs: only regular files, '-', checked first, full disks, signals (issue 13)
 safeplan_test(sim/test_sim safeplan_sim)  # records frames too
 safeplan_test(sim/test_render safeplan_sim PNG::PNG)
 safeplan_test(sim/test_sim_mesh safeplan_sim)  # convex shapes: physics and a frame

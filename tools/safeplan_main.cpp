@@ -13,10 +13,15 @@
 #include "cli/command_line.hpp"
 #include "cli/common.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/interrupt_cleanup.hpp"
 
 int main(int argc, char** argv) {
   using namespace safeplan::cli;
   CLI::App app{"safeplan: safe motion planning for collaborative robots"};
+  // SIGINT and SIGTERM remove the temporaries and children of the outputs under way (issue
+  // 13, item 15); the batch runner handles them itself (it stops its workers and says how
+  // to go on).
+  if (!(argc > 1 && std::string(argv[1]) == "batch")) safeplan::installInterruptCleanup();
   const std::vector<Runner> runners = addSubcommands(app, argc, argv);
   if (const int status = parseCommandLine(app, argc, argv, std::cerr); status >= 0) return status;
   try {

@@ -269,6 +269,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
                                   sim::FrameOptions{spec.fps, spec.width, spec.height, false},
                                   sim::plannedPaths(*scenario, outcome->path));
       recording = recorder.record(simulation);
+      recorder.commit();
       r["frames"] = folder;
     } else {
       simulation.run();

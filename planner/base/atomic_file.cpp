@@ -7,39 +7,17 @@
 #include <utility>
 
 #include <fcntl.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/interrupt_cleanup.hpp"
+#include "stale_temporaries.hpp"
 
 namespace safeplan {
 namespace {
-
-// Temporaries of `target` that processes killed before their rename left behind
-// (".NAME.tmpPID" whose process no longer exists; issue 13, item 15), removed when the next
-// writer of the same target starts. A live process's temporary is left alone.
-void removeStaleTemporaries(const std::filesystem::path& target, const std::string& prefix) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.size() > 10 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long long number = std::stoll(digits);
-    if (number <= 0 || number > 2147483647) continue;
-    const auto pid = static_cast<pid_t>(number);
-    if (pid == ::getpid()) continue;
-    if (::kill(pid, 0) == -1 && errno == ESRCH) {
-      std::error_code ignored;
-      if (fs::is_regular_file(fs::symlink_status(it->path(), ignored))) fs::remove(it->path(), ignored);
-    }
-  }
-}
 
 // fsync of a path; `directory`: the folder of a rename (some file systems cannot sync one:
 // EINVAL is no failure there).
@@ -58,14 +36,18 @@ AtomicFile::AtomicFile(std::string target, std::string field) : target_(std::mov
   std::string prefix = ".";  // appended piece by piece: GCC 12 -O3 reports a false -Wrestrict otherwise
   prefix += t.filename().string();
   prefix += ".tmp";
-  removeStaleTemporaries(t, prefix);
+  // The temporaries of this target that killed processes left (".NAME.tmpPID", PID dead)
+  // go when the next writer of the same target starts.
+  internal::removeStaleTemporaries(t.parent_path(), prefix);
   std::string name = prefix;
   name += std::to_string(::getpid());
   temporary_ = (t.parent_path() / name).string();
+  internal::registerTemporary(temporary_, false);
 }
 
 AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temporary_.c_str());
+  internal::unregisterTemporary(temporary_);
 }
 
 void AtomicFile::commit() {
@@ -84,6 +66,7 @@ void AtomicFile::commit() {
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) throw InputError(target_, 0, field_, "cannot move the file into place: " + ec.message());
   committed_ = true;
+  internal::unregisterTemporary(temporary_);
   const std::filesystem::path parent = std::filesystem::path(target_).parent_path();
   if (!sync(parent.empty() ? "." : parent.string(), true)) {
     throw InputError(target_, 0, field_, std::string("cannot flush the output's folder to disk: ") + std::strerror(errno));
@@ -94,10 +77,15 @@ void writeFileAtomically(const std::string& target, const std::string& text, con
   AtomicFile file(target, field);
   {
     std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(target, 0, field, "cannot write the output file (does its folder exist?)");
+    if (!out) throw InputError(target, 0, field, std::string("cannot write the output file: ") + std::strerror(errno));
+    errno = 0;
     out << text;
     out.flush();
-    if (!out) throw InputError(target, 0, field, "writing the output file failed");
+    // errno as the failed write left it: a full disk (ENOSPC) or a size limit (EFBIG).
+    if (!out) {
+      throw InputError(target, 0, field,
+                       std::string("writing the output file failed") + (errno != 0 ? std::string(": ") + std::strerror(errno) : ""));
+    }
   }
   file.commit();
 }

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "safeplan/base/error.hpp"
 #include "safeplan/base/json.hpp"
 
@@ -172,7 +172,7 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
 
 void writePlanFile(const std::string& target, const PlanOutcome& outcome, const Scenario& scenario,
                    const std::string& scenario_label, const std::string& field) {
-  writeFileAtomically(target, jsonText(planJson(outcome, scenario, scenario_label), 1) + "\n", field);
+  writeTextOutput(target, jsonText(planJson(outcome, scenario, scenario_label), 1) + "\n", field);
 }
 
 }  // namespace safeplan

@@ -4,46 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/child_process.hpp"
 #include "safeplan/base/error.hpp"
-
-extern char** environ;
 
 namespace safeplan::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Runs a program found on the PATH with its arguments (no shell, so any file name is safe);
-// its exit status, or -1 when it cannot be started.
-int runProgram(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-bool onPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string dirs = path;
-  std::size_t start = 0;
-  while (start <= dirs.size()) {
-    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
-    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return true;
-    start = end + 1;
-  }
-  return false;
-}
 
 std::string frameName(std::size_t k) {
   char name[32];
@@ -77,39 +44,52 @@ std::pair<int, int> parseImageSize(const std::string& text, const std::string& f
   return {w, h};
 }
 
-FrameRecorder::FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths)
-    : folder_(std::move(folder)), options_(options), paths_(std::move(paths)), renderer_(options.width, options.height) {
-  if (!(options_.fps > 0.0)) throw SettingError("fps", "expected a positive frame rate [1/s]");  // before any folder is made
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec || !fs::is_directory(folder_)) throw InputError(folder_, 0, "--frames", "cannot create the frames folder");
+namespace {
+
+FrameOptions checkedFrameOptions(const FrameOptions& options) {
+  if (!(options.fps > 0.0 && std::isfinite(options.fps))) throw SettingError("fps", "expected a positive frame rate [1/s]");
+  return options;
 }
+
+}  // namespace
+
+// The options are checked before any folder is made (member order: options_ first).
+FrameRecorder::FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths)
+    : options_(checkedFrameOptions(options)),
+      paths_(std::move(paths)),
+      output_(std::move(folder), "--frames"),
+      renderer_(options.width, options.height) {}
 
 void FrameRecorder::capture(const Simulation& sim) {
   // Frame k is due at k / fps; half a control step of slack takes the nearest state.
   const double slack = 0.5 / sim.options().control_rate;
   while (static_cast<double>(frames_) / options_.fps <= sim.time() + slack) {
-    writePng((fs::path(folder_) / frameName(frames_)).string(),
+    writePng((fs::path(output_.path()) / frameName(frames_)).string(),
              renderer_.render(frameView(sim, paths_, options_.colour_by_clearance)), "--frames");
     ++frames_;
   }
 }
 
-std::optional<std::string> FrameRecorder::encodeVideo() const {
-  if (frames_ == 0 || !onPath("ffmpeg")) return std::nullopt;
-  const fs::path video = fs::path(folder_) / "video.mp4";
-  AtomicFile file(video.string(), "--frames");
+bool FrameRecorder::encodeVideo() const {
+  if (frames_ == 0 || !findProgram("ffmpeg")) return false;
+  const fs::path folder = output_.path();
+  const std::string log = (folder / ".ffmpeg.log").string();
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", options_.fps);
   // yuv420p for players everywhere; H.264 wants even sizes, so odd ones are padded by a pixel.
-  const int status = runProgram({"ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i",
-                                 (fs::path(folder_) / "frame_%05d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                 "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", file.path()});
-  if (status != 0) {
-    throw InputError(video.string(), 0, "--frames", "ffmpeg failed to encode the frames (status " + std::to_string(status) + ")");
+  // ffmpeg's messages go to the log: the error below quotes its last line (issue 13, item 17).
+  const ProgramResult r = runProgram({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i",
+                                      (folder / "frame_%05d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                      "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", (folder / "video.mp4").string()},
+                                     log);
+  std::error_code ignored;
+  fs::remove(log, ignored);
+  if (r.status != 0) {
+    throw InputError((fs::path(output_.folder()) / "video.mp4").string(), 0, "--frames",
+                     "ffmpeg failed to encode the frames (status " + std::to_string(r.status) + ")" +
+                         (r.last_line.empty() ? std::string() : ": " + r.last_line));
   }
-  file.commit();
-  return video.string();
+  return true;
 }
 
 FrameRecording FrameRecorder::record(Simulation& sim) {
@@ -118,7 +98,10 @@ FrameRecording FrameRecorder::record(Simulation& sim) {
     sim.advance();
     capture(sim);
   }
-  return {folder_, frames_, options_, encodeVideo()};
+  const bool video = encodeVideo();
+  std::optional<std::string> video_path;
+  if (video) video_path = (fs::path(output_.folder()) / "video.mp4").string();
+  return {output_.folder(), frames_, options_, video_path};
 }
 
 }  // namespace safeplan::sim

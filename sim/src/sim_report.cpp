@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "safeplan/base/atomic_file.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "safeplan/base/json.hpp"
 
 namespace safeplan::sim {
@@ -165,7 +165,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
 
 void writeSimReport(const std::string& path, const json& report, const std::string& field) {
   // Indented by one space, as SIM.json has always been written: the same bytes for the same run.
-  writeFileAtomically(path, jsonText(report, 1) + "\n", field);
+  writeTextOutput(path, jsonText(report, 1) + "\n", field);
 }
 
 }  // namespace safeplan::sim

@@ -377,6 +377,8 @@ TEST(Sim, TheLibraryWritesTheWholeReportWithItsFrames) {
   Simulation sim(sc, planOf({sc.start}), options);
   FrameRecorder recorder((dir / "frames").string(), FrameOptions{10.0, 32, 24, false}, {});
   const FrameRecording frames = recorder.record(sim);
+  EXPECT_FALSE(fs::exists(dir / "frames" / "frame_00003.png")) << "frames in place before commit()";
+  recorder.commit();
   EXPECT_TRUE(sim.finished());
   EXPECT_EQ(frames.count, 4u);  // t = 0, 0.1, 0.2, 0.3 s
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00003.png"));

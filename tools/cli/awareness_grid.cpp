@@ -28,9 +28,10 @@ Runner addAwarenessGrid(CLI::App& app) {
   cmd->add_option("--resolution", a->resolution, "grid spacing [m] (default 0.05)");
   cmd->add_option("--min", a->lo, "grid corner x y z [m], root frame (default -0.3 -1.5 -0.6)")->expected(3);
   cmd->add_option("--max", a->hi, "grid corner x y z [m], root frame (default 1.5 1.1 1.2)")->expected(3);
-  cmd->add_option("--out", a->out, "CSV file: x,y,z, one column per person, worst")->required();
+  cmd->add_option("--out", a->out, "CSV file: x,y,z, one column per person, worst ('-': standard output)")->required();
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
+    checkOutputFile(a->out, "--out", true);  // before any work (issue 13, item 14)
     if (!(a->resolution > 0.0) || !std::isfinite(a->resolution)) {
       throw InputError(a->scene, 0, "--resolution", "expected a positive, finite spacing in metres");
     }
@@ -71,8 +72,8 @@ Runner addAwarenessGrid(CLI::App& app) {
         }
       }
     }
-    writeFileAtomically(a->out, csv.str(), "--out");
-    std::cout << jsonText(json{{"out", a->out},
+    writeTextOutput(a->out, csv.str(), "--out");
+    summaryStream(a->out) << jsonText(json{{"out", a->out},
                                {"points", count[0] * count[1] * count[2]},
                                {"people", world.viewers.size()},
                                {"threshold", world.awareness.threshold}})

@@ -4,12 +4,14 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "safeplan/base/json.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "safeplan/collision/distance_engine.hpp"
 
 namespace safeplan::cli {
@@ -52,6 +54,10 @@ inline CLI::Validator finiteWithin(double lo, double hi) {
       },
       "", "finiteWithin");
 }
+
+/// Where a command prints its summary: standard output, or standard error when its output
+/// itself goes to standard output (--out -), which then holds only that output.
+inline std::ostream& summaryStream(const std::string& out) { return isStandardOutput(out) ? std::cerr : std::cout; }
 
 /// The --model option of the commands that measure distances ("spheres" or "exact").
 inline void addModelOption(CLI::App* cmd, std::string& model) {

@@ -26,9 +26,10 @@ Runner addHull(CLI::App& app) {
   cmd->add_option("meshes", o->meshes, "STL files (binary or ASCII), in one frame")->required();
   cmd->add_option("--scale", o->scale, "factor applied to every coordinate (default 1: the files are in metres)");
   cmd->add_option("--name", o->name, "the solid's name in the file (default: hull)");
-  cmd->add_option("--out", o->out, "the STL file to write (through a temporary file and a rename)")->required();
+  cmd->add_option("--out", o->out, "the STL file to write (through a temporary file and a rename; '-': standard output)")->required();
   return [cmd, o]() -> int {
     if (!*cmd) return -1;
+    checkOutputFile(o->out, "--out", true);  // before any work (issue 13, item 14)
     if (!(o->scale > 0.0)) throw InputError("command line", 0, "--scale", "expected a positive factor");
     std::vector<Eigen::Vector3d> points;
     for (const std::string& mesh : o->meshes) {
@@ -40,8 +41,8 @@ Runner addHull(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw InputError(o->meshes.front(), 0, "", std::string("has no convex hull: ") + e.what());
     }
-    writeFileAtomically(o->out, stlText(o->name, hull->vertices(), hull->triangles()), "--out");
-    std::cout << "{\"vertices\": " << hull->vertices().size() << ", \"triangles\": " << hull->triangles().size()
+    writeTextOutput(o->out, stlText(o->name, hull->vertices(), hull->triangles()), "--out");
+    summaryStream(o->out) << "{\"vertices\": " << hull->vertices().size() << ", \"triangles\": " << hull->triangles().size()
               << ", \"lower\": [" << hull->lower().x() << ", " << hull->lower().y() << ", " << hull->lower().z()
               << "], \"upper\": [" << hull->upper().x() << ", " << hull->upper().y() << ", " << hull->upper().z() << "]}\n";
     return kExitOk;

@@ -29,10 +29,11 @@ Runner addImport(CLI::App& app) {
   cmd->add_option("--robot", o->robot, "the robot's URDF")->required();
   cmd->add_option("--base", o->base, "the group's base link (default: base)");
   cmd->add_option("--tips", o->tips, "the group's tip links (default: from the request's group: both_arms, right_arm, left_arm)");
-  cmd->add_option("--out", o->out, "the scenario file to write (through a temporary file and a rename)")->required();
+  cmd->add_option("--out", o->out, "the scenario file to write (through a temporary file and a rename; '-': standard output)")->required();
   return [cmd, o]() -> int {
     if (!*cmd) return -1;
     namespace fs = std::filesystem;
+    checkOutputFile(o->out, "--out", true);  // before any work (issue 13, item 14)
     const RobotModel model = RobotModel::fromUrdfFile(o->robot);
     MoveItProblem problem = readMoveItScene(o->scene, model);
     if (!o->request.empty()) readMoveItRequest(o->request, model, problem);
@@ -58,8 +59,8 @@ Runner addImport(CLI::App& app) {
       throw InputError(o->request.empty() ? o->scene : o->request, 0, "",
                        std::string("as a scenario it is invalid, nothing written: ") + e.what());
     }
-    writeFileAtomically(o->out, text, "--out");
-    std::cout << "imported " << problem.obstacles.size() << " obstacles into " << o->out << "\n";
+    writeTextOutput(o->out, text, "--out");
+    summaryStream(o->out) << "imported " << problem.obstacles.size() << " obstacles into " << o->out << "\n";
     return kExitOk;
   };
 }

@@ -98,9 +98,10 @@ Runner addPlan(CLI::App& app) {
   auto* exact = cmd->add_option("--exact-below", a->exact_below,
                                 "pairs nearer than this [m] are measured with the exact model (0: spheres only; "
                                 "default: the scenario's)");
-  cmd->add_option("--out", a->out, "PLAN.json to write")->required();
+  cmd->add_option("--out", a->out, "PLAN.json to write ('-': standard output)")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
+    checkOutputFile(a->out, "--out", true);  // before any work (issue 13, item 14)
     Scenario scenario = loadScenario(a->scenario);
     if (*tolerance) setSphereTolerance(scenario, a->sphere_tolerance);
     if (*exact) setExactBelow(scenario, a->exact_below);
@@ -125,12 +126,13 @@ Runner addPlan(CLI::App& app) {
     const PlanOutcome r = plan(scenario, request);
     writePlanFile(a->out, r, scenario, a->scenario, "--out");
     const PlanSettings& s = r.settings;
-    std::cout << s.planner << ": " << (r.solved ? "solved" : "no solution") << " in " << r.planning_time << " s";
+    std::ostream& summary = summaryStream(a->out);
+    summary << s.planner << ": " << (r.solved ? "solved" : "no solution") << " in " << r.planning_time << " s";
     if (r.solved) {
-      std::cout << ", first solution " << r.first_solution_time << " s, weighted clearance "
+      summary << ", first solution " << r.first_solution_time << " s, weighted clearance "
                 << r.cost.total.clearance.layer1 << " m, awareness " << r.cost.total.awareness.layer1 << " rad";
     }
-    std::cout << "; wrote " << a->out << "\n";
+    summary << "; wrote " << (isStandardOutput(a->out) ? "standard output" : a->out) << "\n";
     return r.solved ? kExitOk : kExitUnsolved;
   };
 }

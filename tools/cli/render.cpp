@@ -33,6 +33,7 @@ Runner addRender(CLI::App& app) {
   cmd->add_option("--out", a->out, "FRAME.png to write (through a temporary file and a rename)")->required();
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
+    checkOutputFile(a->out, "--out", false);  // before any work (issue 13, item 14)
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
     std::optional<PlanPath> plan;

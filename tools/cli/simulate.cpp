@@ -2,6 +2,7 @@
 //   [--size WxH] [--duration S]: executes a plan in the Bullet harness (issue 5), writes
 // SIM.json (settings, per-step series, summary) whole or not at all, prints the summary.
 // The run, its frames and SIM.json are the library's (sim/); this only reads the options.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -29,7 +30,7 @@ Runner addSimulate(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "execute a plan in the Bullet physics harness; writes SIM.json");
   cmd->add_option("scenario", a->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--plan", a->plan, "PLAN.json: {\"joint_names\": [...], \"path\": [[...], ...]}")->required();
-  cmd->add_option("--out", a->out, "SIM.json to write (through a temporary file and a rename)")->required();
+  cmd->add_option("--out", a->out, "SIM.json to write (through a temporary file and a rename; '-': standard output)")->required();
   cmd->add_option("--duration", a->duration, "simulated time [s] (default: the scenario's, else the plan's + 0.5 s)")
       ->check(finiteWithin(0, 3600));
   cmd->add_option("--control-rate", a->control_rate, "measurement rate [Hz] (default 240)");
@@ -43,6 +44,7 @@ Runner addSimulate(CLI::App& app) {
   addModelOption(cmd, a->model);
   return [cmd, a]() -> int {
     if (!*cmd) return -1;
+    checkOutputFile(a->out, "--out", true);  // before any work (issue 13, item 14)
     const auto [width, height] = sim::parseImageSize(a->size, "--size");
     const Scenario scenario = loadScenario(a->scenario);
     const PlanPath plan = readPlanFile(a->plan, *scenario.scene.group);
@@ -55,18 +57,29 @@ Runner addSimulate(CLI::App& app) {
     options.distance_model = modelFrom(a->model);
     sim::Simulation simulation(scenario, plan, options);
     std::optional<sim::FrameRecording> frames;
+    std::optional<sim::FrameRecorder> recorder;
     if (a->frames.empty()) {
       simulation.run();
     } else {
-      sim::FrameRecorder recorder(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
-                                  sim::plannedPaths(scenario, plan.path));
-      frames = recorder.record(simulation);
+      recorder.emplace(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
+                       sim::plannedPaths(scenario, plan.path));
+      frames = recorder->record(simulation);
     }
     const json report = sim::simReportJson(simulation, a->scenario, a->plan, frames);
     sim::writeSimReport(a->out, report, "--out");
+    // The frames reach their folder last: a SIM.json that cannot be written leaves none
+    // (issue 13, item 14); a move that fails takes the SIM.json that names them back.
+    if (recorder) {
+      try {
+        recorder->commit();
+      } catch (const InputError&) {
+        if (!isStandardOutput(a->out)) std::remove(a->out.c_str());
+        throw;
+      }
+    }
     json printed = report.at("summary");
     if (frames) printed["frames"] = report.at("settings").at("frames");
-    std::cout << jsonText(printed, 2) << "\n";
+    summaryStream(a->out) << jsonText(printed, 2) << "\n";
     return kExitOk;
   };
 }

@@ -43,8 +43,8 @@ PlanPath parsePlan(const std::string& text, const std::string& source, const Joi
 
 /// PLAN.json's content for a plan() outcome; `scenario_label` is written as "scenario".
 nlohmann::json planJson(const PlanOutcome& outcome, const Scenario& scenario, const std::string& scenario_label);
-/// Writes planJson() to `target` whole or not at all (AtomicFile); `field` names the option
-/// or setting that gave the target, for errors.
+/// Writes planJson() to `target` whole or not at all (AtomicFile), or to standard output for
+/// "-" (output_target.hpp); `field` names the option or setting that gave the target, for errors.
 void writePlanFile(const std::string& target, const PlanOutcome& outcome, const Scenario& scenario,
                    const std::string& scenario_label, const std::string& field);
 

@@ -1,6 +1,7 @@
 #pragma once
 // Frames of a simulation run (issue 5): PNG images at a chosen rate and size, and an MP4 made
-// of them when ffmpeg is on the PATH.
+// of them when ffmpeg is on the PATH. They reach their folder together at the end of the
+// recording or not at all (a FolderOutput: issue 13, item 14).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "safeplan/base/folder_output.hpp"
 #include "safeplan/sim/renderer.hpp"
 #include "safeplan/sim/simulation.hpp"
 
@@ -38,26 +40,28 @@ SceneView frameView(const Simulation& sim, EndEffectorPaths paths, bool colour_b
 
 class FrameRecorder {
  public:
-  /// Creates `folder` if needed (InputError naming it when it cannot). `paths` are the
-  /// planned end-effector paths drawn as lines (root frame, one per tip: plannedPaths()).
+  /// Creates `folder` if needed, and the temporary folder the frames go to until record()
+  /// ends (InputError naming it when either cannot be made). `paths` are the planned
+  /// end-effector paths drawn as lines (root frame, one per tip: plannedPaths()).
   FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths);
 
-  /// Writes every frame due by the simulation's current time (frame k at k / fps), from the
-  /// world as it is now. Call after each control step (and once before the first).
-  void capture(const Simulation& sim);
-  std::size_t frames() const { return frames_; }
-  /// Encodes folder/video.mp4 (H.264) from the frames when ffmpeg is on the PATH; the path of
-  /// the video, or nullopt without ffmpeg or frames. Throws InputError when ffmpeg fails.
-  std::optional<std::string> encodeVideo() const;
-
-  /// The whole recording: runs `sim` to its end, capturing before the first step and after
-  /// every one, then encodes the video.
+  /// The whole recording: runs `sim` to its end, writing every frame due (frame k at k / fps)
+  /// before the first step and after every one, and encodes video.mp4 (H.264) from them when
+  /// ffmpeg is on the PATH, all in the temporary folder. Throws InputError when a frame cannot
+  /// be written or ffmpeg fails (with ffmpeg's last line). The recording names the files
+  /// where commit() puts them.
   FrameRecording record(Simulation& sim);
+  /// Moves the frames and the video into the folder (FolderOutput::commit()). Without it,
+  /// nothing reaches the folder: a caller with more to write (SIM.json) commits last.
+  void commit() { output_.commit(); }
 
  private:
-  std::string folder_;
+  void capture(const Simulation& sim);
+  bool encodeVideo() const;
+
   FrameOptions options_;
   EndEffectorPaths paths_;
+  FolderOutput output_;
   Renderer renderer_;
   std::size_t frames_ = 0;
 };

@@ -39,7 +39,8 @@ nlohmann::json framesJson(const FrameRecording& frames);
 /// settings, and so is `frames` when the run was recorded.
 nlohmann::json simReportJson(const Simulation& sim, const std::string& scenario_path, const std::string& plan_path,
                              const std::optional<FrameRecording>& frames = std::nullopt);
-/// Writes `report` to `path` whole or not at all (through a temporary file and a rename).
+/// Writes `report` to `path` whole or not at all (through a temporary file and a rename), or
+/// to standard output for "-".
 /// Throws InputError naming the file and `field` (the option that gave the path) when it cannot.
 void writeSimReport(const std::string& path, const nlohmann::json& report, const std::string& field = "--out");
 
