@@ -46,6 +46,7 @@ safeplan_test(scenario/test_scenario safeplan_scenario)
 safeplan_test(ompl/test_planner safeplan_ompl fcl)
 safeplan_test(ompl/test_planning_roots safeplan_ompl)
 safeplan_test(ompl/test_planning_outcome safeplan_ompl)
+safeplan_test(ompl/test_independent_check safeplan_ompl urdfdom::urdfdom_model)  # own kinematics and closed-form distances (issue 13)
 
 safeplan_test(sim/test_time_parameterization safeplan_sim)
 safeplan_test(sim/test_sim_world safeplan_sim)
