@@ -62,7 +62,7 @@ safeplan_cli_test(cli/test_cli_bad_input)  # bad meshes, scenes and requests thr
 # LeakSanitizer is told to ignore what Mesa itself keeps
 # allocated (support/lsan-mesa.supp says what); the suppression applies inside libOSMesa only.
 set(SAFEPLAN_TEST_PROPERTIES
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp:print_suppressions=0")
 safeplan_cli_test(cli/test_sim_cli)
 safeplan_cli_test(cli/test_cli_outputs)  # outputs: only regular files, '-', checked first, full disks, signals (issue 13)
 safeplan_test(sim/test_sim safeplan_sim)  # records frames too
@@ -84,7 +84,7 @@ add_test(NAME Startup.PlanProcessLoadsNoPhysicsNorRendering
 # (results.db read with SQLite, results.log with OMPL's parser from ../shared/reference).
 safeplan_test(batch/test_batch_file safeplan_batch)
 set(SAFEPLAN_TEST_PROPERTIES
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp:print_suppressions=0")
 safeplan_cli_test(batch/test_batch_cli SQLite::SQLite3)  # the smoke batch renders frames
 unset(SAFEPLAN_TEST_PROPERTIES)
 
@@ -99,4 +99,4 @@ add_test(NAME Batch.PlotBatchSmoke
     --expect fig12,fig13,fig14,fig15,sim)
 # The smoke batch renders frames: the Mesa LeakSanitizer suppression applies (ASan builds).
 set_tests_properties(Batch.PlotBatchSmoke PROPERTIES TIMEOUT 900 LABELS batch
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-mesa.supp:print_suppressions=0")

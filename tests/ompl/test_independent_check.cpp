@@ -72,7 +72,7 @@ TEST(IndependentCheck, AgreesWithTheExactEngineOnRandomSpheresAndCapsules) {
   const std::vector<ind::Round> rounds = roundsOf(obstacles);
   double worst = 0.0;
   int compared = 0, contacts = 0;
-  for (int k = 0; k < test::sanitizerScaled(300); ++k) {
+  for (int k = 0; k < 300; ++k) {  // 0.2 s under ASan: not scaled
     const Eigen::VectorXd q = test::randomConfiguration(group, rng);
     engine.evaluate(q.data(), DistanceModel::Exact, *ws, report);
     const std::vector<Eigen::Isometry3d> poses = arm.solidPoses(q);
@@ -104,6 +104,7 @@ TEST(IndependentCheck, AgreesWithTheExactEngineOnRandomSpheresAndCapsules) {
 
 // Planned paths keep clear of every sphere and capsule, with the planner's features on and
 // off and an OMPL baseline: the shipped scenarios with balloons and people, both arms too.
+// First solutions: the optimisation only moves paths away from the obstacles.
 TEST(IndependentCheck, PlannedPathsTouchNoSphereNorCapsule) {
   struct Case {
     const char* scenario;
@@ -117,7 +118,11 @@ TEST(IndependentCheck, PlannedPathsTouchNoSphereNorCapsule) {
     const Scenario scenario = loadScenario(test::sourcePath(c.scenario));
     PlanRequest request;
     request.planner = c.planner;
-    request.time = 1.0;
+    // The first solution (BiRRT*: a target clearance of 0 m is met by any path; RRTConnect
+    // stops there anyway): the path nearest the obstacles, found in the same iterations
+    // whatever the machine's speed (one thread, a seed); the time is only a cap.
+    request.time = 120.0;
+    if (std::string(c.planner) == "birrtstar") request.target_clearance = 0.0;
     request.threads = 1;
     request.seed = 7;
     if (std::string(c.disable) == "all") request.disabled = {"all"};
@@ -125,7 +130,9 @@ TEST(IndependentCheck, PlannedPathsTouchNoSphereNorCapsule) {
     ASSERT_TRUE(outcome.solved);
     const std::vector<ind::Round> rounds = roundsOf(scenario.allObstacles());
     ASSERT_FALSE(rounds.empty());
-    const ind::Verdict v = ind::checkPath(armOf(scenario), outcome.path, rounds);
+    // Every 1 mm of the arm's travel; under the sanitizers every 5 mm (the Release run checks
+    // the same paths at 1 mm).
+    const ind::Verdict v = ind::checkPath(armOf(scenario), outcome.path, rounds, test::kSanitizerBuild ? 5e-3 : 1e-3);
     EXPECT_GT(v.states, outcome.path.size());
     std::printf("%s %s%s%s: %zu states, nearest sphere or capsule %.4f m (%s, %s)\n", c.scenario, c.planner,
                 *c.disable ? " --disable " : "", c.disable, v.states, v.min_distance, v.link.c_str(), v.obstacle.c_str());
