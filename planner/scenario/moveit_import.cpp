@@ -1,4 +1,5 @@
 #include "safeplan/scenario/moveit_import.hpp"
+#include "safeplan/base/error.hpp"
 #include "safeplan/base/input_file.hpp"
 
 #include <charconv>
@@ -241,9 +242,14 @@ void readTextScene(const std::string& path, MoveItProblem& out) {
       root_T_object = poseOf(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector4d(q[0], q[1], q[2], q[3]),
                              InputLocation{path, static_cast<int>(at), ""});
     }
+    // Each shape takes 5 lines: a count beyond what the rest of the file can hold is refused
+    // before it becomes an int (found by fuzz_moveit: 7.8e9 overflowed the conversion).
     const auto count = numbers(1, "the number of shapes");
-    if (count[0] < 1 || count[0] != std::floor(count[0])) fail("the number of shapes must be a whole number >= 1");
-    for (int k = 0; k < static_cast<int>(count[0]); ++k) {
+    const double most = static_cast<double>(lines.size() - std::min(at, lines.size())) / 5.0;
+    if (!(count[0] >= 1 && count[0] == std::floor(count[0]))) fail("the number of shapes must be a whole number >= 1");
+    if (count[0] > most) fail("object '" + id + "' has " + numberText(count[0]) + " shapes, more than the rest of the file holds");
+    const int shapes = static_cast<int>(count[0]);
+    for (int k = 0; k < shapes; ++k) {
       if (at >= lines.size()) fail("the file ends inside object '" + id + "'");
       const std::string type = lines[at++];
       const std::size_t dims = type == "box" ? 3 : type == "sphere" ? 1 : type == "cylinder" ? 2 : 0;
@@ -254,7 +260,7 @@ void readTextScene(const std::string& path, MoveItProblem& out) {
       const auto q = numbers(4, "the shape's orientation (x y z w)");
       numbers(4, "the shape's colour (r g b a)");
       Obstacle ob;
-      ob.name = static_cast<int>(count[0]) == 1 ? id : id + "_" + std::to_string(k);
+      ob.name = shapes == 1 ? id : id + "_" + std::to_string(k);
       ob.category = ObstacleCategory::Object;
       ob.weight = defaultWeight(ob.category);
       ob.shape = primitiveShape(type, d, where);

@@ -156,6 +156,16 @@ TEST(MoveItImport, BadScenesAndRequestsNameTheFileAndTheField) {
   text.erase(text.rfind(".\n"));
   e = expectInputError([&] { readMoveItScene(dir.write("open.scene", text), baxter()); });
   EXPECT_NE(std::string(e.what()).find("without '.'"), std::string::npos) << e.what();
+
+  // Found by fuzz_moveit: a shape count of 7.8e9 overflowed its conversion to int
+  // (UndefinedBehaviorSanitizer); now a count the rest of the file cannot hold is one error.
+  std::string many = kTextScene;
+  many.replace(many.find("* can\n1\n"), 8, "* can\n7811870000\n");
+  e = expectInputError([&] { readMoveItScene(dir.write("many.scene", many), baxter()); });
+  EXPECT_NE(std::string(e.what()).find("object 'can' has 7.81187e+09 shapes, more than the rest of the file holds"),
+            std::string::npos)
+      << e.what();
+  EXPECT_EQ(e.line(), 12) << e.what();  // the count's line
 }
 
 TEST(MoveItImport, TheCommandWritesALoadableScenarioOrNothing) {
