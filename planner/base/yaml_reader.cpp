@@ -39,6 +39,10 @@ Field Field::at(const std::string& key) const {
 }
 
 Field Field::at(std::size_t index) const {
+  // A map (or a scalar) indexed by position would give yaml-cpp's invalid node, whose every
+  // use throws YAML::InvalidNode (found by fuzz_moveit: a goal_constraints map).
+  if (!node.IsSequence()) fail("expected a list, found " + std::string(typeName(node)));
+  if (index >= node.size()) fail("expected at least " + std::to_string(index + 1) + " entries, found " + std::to_string(node.size()));
   return Field{node[index], source, path + "[" + std::to_string(index) + "]"};
 }
 

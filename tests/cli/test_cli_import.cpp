@@ -157,6 +157,14 @@ TEST(MoveItImport, BadScenesAndRequestsNameTheFileAndTheField) {
   e = expectInputError([&] { readMoveItScene(dir.write("open.scene", text), baxter()); });
   EXPECT_NE(std::string(e.what()).find("without '.'"), std::string::npos) << e.what();
 
+  // Found by fuzz_moveit: goal_constraints as a map (a list item's "- " mangled into a key)
+  // was indexed as a list, and yaml-cpp's invalid node threw YAML::InvalidNode.
+  std::string mapped = kRequest;
+  mapped.replace(mapped.find("  - joint_constraints:"), 22, "  -x_joint_constraints:");
+  e = expectInputError([&] { readMoveItRequest(dir.write("mapped.yaml", mapped), baxter(), p); });
+  EXPECT_EQ(e.field(), "goal_constraints") << e.what();
+  EXPECT_NE(std::string(e.what()).find("expected a list, found a map"), std::string::npos) << e.what();
+
   // Found by fuzz_moveit: a shape count of 7.8e9 overflowed its conversion to int
   // (UndefinedBehaviorSanitizer); now a count the rest of the file cannot hold is one error.
   std::string many = kTextScene;

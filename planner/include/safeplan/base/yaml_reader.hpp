@@ -27,7 +27,8 @@ struct Field {
   bool has(const std::string& key) const;
   /// Child of a map; fails when the key is missing.
   Field at(const std::string& key) const;
-  /// Element of a sequence.
+  /// Element `index` of a sequence; InputError naming this field when it is no sequence or
+  /// is shorter.
   Field at(std::size_t index) const;
   std::size_t size() const;
 
