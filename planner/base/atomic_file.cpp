@@ -14,6 +14,7 @@
 
 #include "safeplan/base/error.hpp"
 #include "safeplan/base/interrupt_cleanup.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "stale_temporaries.hpp"
 
 namespace safeplan {
@@ -52,12 +53,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   std::error_code ec;
-  // Only a regular file is ever replaced: a symbolic link, a folder or a device at the
-  // target stays as it is (symlink_status: the link itself, not what it points to).
-  const auto existing = std::filesystem::symlink_status(target_, ec);
-  if (!ec && std::filesystem::exists(existing) && !std::filesystem::is_regular_file(existing)) {
-    throw InputError(target_, 0, field_, "exists and is not a regular file; not replaced");
-  }
+  refuseToReplaceNonRegular(target_, field_);  // what may have appeared since the check
   // The bytes reach the disk before the name does, and the name before commit() returns: a
   // power loss cannot leave a renamed empty file (issue 13, item 15).
   if (!sync(temporary_, false)) {

@@ -9,6 +9,7 @@
 
 #include "safeplan/base/error.hpp"
 #include "safeplan/base/interrupt_cleanup.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "stale_temporaries.hpp"
 
 namespace safeplan {
@@ -47,13 +48,7 @@ void FolderOutput::commit() {
   for (fs::directory_iterator it(temporary_, ec), end; !ec && it != end; it.increment(ec)) files.push_back(it->path());
   if (ec) throw InputError(folder_, 0, field_, "cannot list the written files: " + ec.message());
   // Checked for all before any moves: the commit does all or, for this reason, nothing.
-  for (const fs::path& f : files) {
-    const fs::path to = fs::path(folder_) / f.filename();
-    const fs::file_status there = fs::symlink_status(to, ec);
-    if (!ec && fs::exists(there) && !fs::is_regular_file(there)) {
-      throw InputError(to.string(), 0, field_, "exists and is not a regular file; not replaced");
-    }
-  }
+  for (const fs::path& f : files) refuseToReplaceNonRegular((fs::path(folder_) / f.filename()).string(), field_);
   for (const fs::path& f : files) {
     fs::rename(f, fs::path(folder_) / f.filename(), ec);
     if (ec) throw InputError(folder_, 0, field_, "cannot move " + f.filename().string() + " into place: " + ec.message());

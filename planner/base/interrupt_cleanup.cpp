@@ -34,8 +34,8 @@ Registry& registry() {
     std::error_code ec;
     if (folder ? std::filesystem::remove_all(path, ec) > 0 : std::filesystem::remove(path, ec)) ++removed;
   }
-  std::fprintf(stderr, "interrupted by %s: stopped, %zu temporar%s removed, no output written\n",
-               sig == SIGINT ? "SIGINT" : "SIGTERM", removed, removed == 1 ? "y" : "ies");
+  std::fprintf(stderr, "interrupted by %s: stopped; %zu unfinished output%s removed\n",
+               sig == SIGINT ? "SIGINT" : "SIGTERM", removed, removed == 1 ? "" : "s");
   std::fflush(stderr);
   ::_exit(128 + sig);
 }

@@ -14,6 +14,14 @@
 
 namespace safeplan {
 
+void refuseToReplaceNonRegular(const std::string& path, const std::string& field) {
+  std::error_code ec;
+  const std::filesystem::file_status there = std::filesystem::symlink_status(path, ec);
+  if (!ec && std::filesystem::exists(there) && !std::filesystem::is_regular_file(there)) {
+    throw InputError(path, 0, field, "exists and is not a regular file; not replaced");
+  }
+}
+
 void checkOutputFile(const std::string& target, const std::string& field, bool standard_output_allowed) {
   namespace fs = std::filesystem;
   if (isStandardOutput(target)) {
@@ -21,11 +29,8 @@ void checkOutputFile(const std::string& target, const std::string& field, bool s
     throw InputError("command line", 0, field, "expected a file name (standard output, '-', takes only text outputs)");
   }
   if (target.empty()) throw InputError("command line", 0, field, "expected a file name, got ''");
+  refuseToReplaceNonRegular(target, field);
   std::error_code ec;
-  const fs::file_status existing = fs::symlink_status(target, ec);
-  if (!ec && fs::exists(existing) && !fs::is_regular_file(existing)) {
-    throw InputError(target, 0, field, "exists and is not a regular file; not replaced");
-  }
   const fs::path folder = fs::path(target).parent_path();
   const fs::file_status folder_status = fs::status(folder.empty() ? fs::path(".") : folder, ec);
   if (ec || !fs::is_directory(folder_status)) {

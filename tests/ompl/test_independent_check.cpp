@@ -104,7 +104,7 @@ TEST(IndependentCheck, AgreesWithTheExactEngineOnRandomSpheresAndCapsules) {
 
 // Planned paths keep clear of every sphere and capsule, with the planner's features on and
 // off and an OMPL baseline: the shipped scenarios with balloons and people, both arms too.
-// First solutions: the optimisation only moves paths away from the obstacles.
+// First solutions: BiRRT*'s paths before any rewiring, and RRTConnect's.
 TEST(IndependentCheck, PlannedPathsTouchNoSphereNorCapsule) {
   struct Case {
     const char* scenario;
@@ -119,8 +119,8 @@ TEST(IndependentCheck, PlannedPathsTouchNoSphereNorCapsule) {
     PlanRequest request;
     request.planner = c.planner;
     // The first solution (BiRRT*: a target clearance of 0 m is met by any path; RRTConnect
-    // stops there anyway): the path nearest the obstacles, found in the same iterations
-    // whatever the machine's speed (one thread, a seed); the time is only a cap.
+    // stops there anyway), found in the same iterations whatever the machine's speed (one
+    // thread, a seed); the time is only a cap.
     request.time = 120.0;
     if (std::string(c.planner) == "birrtstar") request.target_clearance = 0.0;
     request.threads = 1;
@@ -159,6 +159,7 @@ TEST(IndependentCheck, FindsAContactWhereOneIs) {
     const ind::Verdict near = ind::checkPath(arm, {q}, {{"near", beside, beside, 0.005}});
     EXPECT_LT(inside.min_distance, 0.0) << solid.link;
     EXPECT_LE(near.min_distance, 0.01 + 1e-12) << solid.link;  // another solid may be nearer
+    EXPECT_NEAR(ind::sphereToSolid(solid, poses[s], beside, 0.005), 0.01, 1e-12) << solid.link;
     ++checked;
   }
   EXPECT_GE(checked, 10u);

@@ -11,6 +11,12 @@ inline const std::string kStandardOutput = "-";
 
 inline bool isStandardOutput(const std::string& target) { return target == kStandardOutput; }
 
+/// The one rule of every output: only a regular file is ever replaced. Throws InputError
+/// naming `path` and `field` when anything else is there (a device, a FIFO, a folder, a
+/// symbolic link: the link itself is looked at, not what it points to). Checked before the
+/// work (checkOutputFile) and again at each commit (AtomicFile, FolderOutput).
+void refuseToReplaceNonRegular(const std::string& path, const std::string& field);
+
 /// Whether `target` can take a new file, checked before any work so that a bad output costs
 /// nothing: its folder exists and a file can be made there (one is made and removed), and
 /// what is at `target` now, if anything, is a regular file (a device, a folder, a FIFO or a
