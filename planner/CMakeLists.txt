@@ -16,9 +16,9 @@ function(safeplan_layer name)
 endfunction()
 
 # Errors, input files read whole, atomic output files and folders, output targets, the
-# SIGINT/SIGTERM clean-up, child processes, the strict YAML reader, workspace pools.
+# SIGINT/SIGTERM clean-up, child processes, UTF-8 validation, the strict YAML reader, workspace pools.
 safeplan_layer(base atomic_file.cpp child_process.cpp error.cpp folder_output.cpp input_file.cpp
-  interrupt_cleanup.cpp output_target.cpp stale_temporaries.cpp yaml_reader.cpp)
+  interrupt_cleanup.cpp output_target.cpp stale_temporaries.cpp utf8.cpp yaml_reader.cpp)
 target_link_libraries(safeplan_base PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 
 # Shapes (primitives and convex polytopes, read from STL meshes) and obstacles (pose in the

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/utf8.hpp"
 #include "mesh_shape.hpp"
 
 namespace safeplan {
@@ -38,6 +39,29 @@ struct ScopedCapture {
   ScopedCapture& operator=(const ScopedCapture&) = delete;
   CapturingOutputHandler handler;
 };
+
+// A URDF is parsed as UTF-8 text: a NUL byte or a byte that is not UTF-8 is one error
+// naming its line and column. This is not pedantry. TinyXML 2.6.2 (Debian 12's, under
+// urdfdom) steps over a multi-byte character by the length its lead byte announces
+// (TiXmlBase::GetChar) without looking for the string's end, so a lead byte cut short by the
+// end of the text sends it reading past the end of the buffer (fuzz_urdf found it in CI as
+// an ASan heap-buffer-overflow; valgrind shows the read in TiXmlElement::Parse), and one cut
+// short by a quote or a NUL makes it skip that quote or NUL. Valid UTF-8 always has the bytes
+// its lead byte announces, and a NUL would end TinyXML's text early, dropping the rest.
+void requireUtf8Text(const std::string& xml, const std::string& source) {
+  std::size_t bad = xml.find('\0');
+  bad = std::min(bad, firstInvalidUtf8(xml));
+  if (bad == std::string::npos) return;
+  const std::size_t line_start = bad == 0 ? 0 : xml.rfind('\n', bad - 1) + 1;  // npos + 1 == 0
+  const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+  const std::string column = std::to_string(bad - line_start + 1);
+  static constexpr char kHex[] = "0123456789abcdef";
+  const auto b = static_cast<unsigned char>(xml[bad]);
+  const std::string what = b == 0 ? std::string("a NUL byte")
+                                  : std::string("byte 0x") + kHex[b >> 4] + kHex[b & 0xF] + " (not UTF-8)";
+  throw InputError(source, static_cast<int>(line), "",
+                   what + " at column " + column + ": a URDF is UTF-8 text");
+}
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -143,6 +167,7 @@ RobotModel RobotModel::fromUrdfFile(const std::string& path) {
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source) {
   urdf::ModelInterfaceSharedPtr urdf_model;
   std::string urdf_error;
+  requireUtf8Text(xml, source);  // before TinyXML sees it
   {
     ScopedCapture capture;
     urdf_model = urdf::parseURDF(xml);

@@ -48,6 +48,46 @@ TEST(UrdfErrors, MalformedXmlNamesFileAndLine) {
   EXPECT_NE(std::string(e.what()).find("malformed XML"), std::string::npos) << e.what();
 }
 
+// TinyXML 2.6.2 steps over a multi-byte character by the length its lead byte announces,
+// without looking for the end: a lead byte cut short by the end of the text made it read past
+// the buffer (fuzz_urdf, CI of stop 23), and one cut short by a NUL made it skip the NUL and
+// read on. Both, and a NUL that would silently end the document early, are one error naming
+// the line and column, before TinyXML sees the text; valid UTF-8 loads as before.
+template <std::size_t N>
+std::string bytes(const char (&literal)[N]) {  // a literal with NULs in it, whole
+  return std::string(literal, N - 1);
+}
+
+TEST(UrdfErrors, TextThatIsNotUtf8IsOneErrorNamingLineAndColumn) {
+  TempDir dir;
+  const auto error = [&](const std::string& name, const std::string& urdf) {
+    const std::string path = dir.write(name, urdf);
+    const InputError e = expectInputError([&] { RobotModel::fromUrdfFile(path); });
+    EXPECT_EQ(e.source(), path);
+    return e;
+  };
+  const InputError cut = error("cut.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"b\xe4");
+  EXPECT_EQ(cut.line(), 3);
+  EXPECT_NE(std::string(cut.what()).find("byte 0xe4 (not UTF-8) at column 16"), std::string::npos) << cut.what();
+
+  // Before: TinyXML jumped over the NUL and the 'x' to the closing quote and loaded a robot
+  // named "a\xe4" with its link.
+  const InputError skipped =
+      error("skip.urdf", bytes("<?xml version=\"1.0\"?>\n<robot name=\"a\xe4\0x\"><link name=\"b\"/></robot>\n"));
+  EXPECT_EQ(skipped.line(), 2);
+  EXPECT_NE(std::string(skipped.what()).find("byte 0xe4 (not UTF-8) at column 15"), std::string::npos)
+      << skipped.what();
+
+  // Before: TinyXML stopped at the NUL and the second robot was dropped without a word.
+  const InputError nul = error("nul.urdf", bytes("<robot name=\"r\"><link name=\"b\"/></robot>\n\0<robot name=\"s\"/>\n"));
+  EXPECT_EQ(nul.line(), 2);
+  EXPECT_NE(std::string(nul.what()).find("a NUL byte at column 1"), std::string::npos) << nul.what();
+
+  const std::string names = dir.write("names.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"\xe3\x83\xad\xe3\x83\x9c\">"
+                                                    "<link name=\"caf\xc3\xa9\"/></robot>\n");
+  EXPECT_EQ(RobotModel::fromUrdfFile(names).name(), "\xe3\x83\xad\xe3\x83\x9c");
+}
+
 TEST(UrdfErrors, MissingFileIsNamed) {
   const InputError e = expectInputError([] { RobotModel::fromUrdfFile("/nonexistent/robot.urdf"); });
   EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
