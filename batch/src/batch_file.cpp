@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "safeplan/base/error.hpp"
 #include "safeplan/base/yaml_reader.hpp"
 #include "safeplan/ompl/birrt_star.hpp"
 #include "safeplan/ompl/planning.hpp"
@@ -403,7 +404,12 @@ BatchSpec loadBatchFile(const std::string& path) {
   if (root.has("seed")) b.seed = readCount(root.at("seed"), 0, (1ll << 62), "a seed");
   const yaml::Field budget = root.at("budget");
   budget.requireMap({"time", "iterations"});
-  if (budget.has("time")) b.time = readPositive(budget.at("time"));
+  if (budget.has("time")) {
+    b.time = readPositive(budget.at("time"));
+    if (*b.time > kLongestPlanningTime) {
+      budget.at("time").fail("expected a planning time of at most " + numberText(kLongestPlanningTime) + " s");
+    }
+  }
   if (budget.has("iterations")) b.iterations = readCount(budget.at("iterations"), 1, (1ll << 40), "iterations");
   if (!b.time && b.iterations == 0) budget.fail("expected time, iterations or both");
   if (root.has("threads")) b.threads = static_cast<int>(readCount(root.at("threads"), 1, 256, "threads"));

@@ -143,7 +143,8 @@ class Pool {
         fds.push_back({w.results, POLLIN, 0});
         polled.push_back(&w);
         const double left = options_.timeout - std::chrono::duration<double>(Clock::now() - w.started).count();
-        wait_ms = std::clamp(static_cast<int>(left * 1000.0) + 1, 0, wait_ms);
+        // Clamped as a double: a timeout of days in milliseconds is beyond an int.
+        wait_ms = static_cast<int>(std::clamp(left * 1000.0 + 1.0, 0.0, static_cast<double>(wait_ms)));
       }
       const int n = ::poll(fds.data(), fds.size(), wait_ms);
       if (g_stop) return false;

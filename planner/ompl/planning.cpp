@@ -143,7 +143,9 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   PlanSettings s;
   s.planner = request.planner;
   s.time = request.time.value_or(scenario.planner.time);
-  if (!(s.time > 0.0)) throw SettingError("time", "expected a positive number of seconds");
+  if (!(s.time > 0.0 && s.time <= kLongestPlanningTime)) {
+    throw SettingError("time", "expected a positive number of seconds, at most " + numberText(kLongestPlanningTime));
+  }
   s.iterations = request.iterations;
   // A cap, not a crash: each instance is a thread, and creating a thousand failed under load
   // (issue 13, item 7). C-Forest gains nothing beyond the cores anyway.

@@ -311,7 +311,12 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
       if (!allowedExactBelow(d)) f.at("exact_below").fail(exactBelowExpected());
       sc.planner.exact_below = d;
     }
-    if (f.has("time")) sc.planner.time = readPositive(f.at("time"));
+    if (f.has("time")) {
+      sc.planner.time = f.at("time").asDouble();
+      if (!(sc.planner.time > 0.0 && sc.planner.time <= kLongestPlanningTime)) {
+        f.at("time").fail("expected a planning time above 0 s and at most " + numberText(kLongestPlanningTime) + " s");
+      }
+    }
     if (f.has("threads")) {
       const long long t = f.at("threads").asInteger();
       if (t < 0 || t > 256) f.at("threads").fail("expected 0 (one per core) to 256 threads");

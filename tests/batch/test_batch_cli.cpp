@@ -366,6 +366,11 @@ TEST(BatchCli, BadBatchFilesExitWith2NamingTheFileLineAndField) {
   bad("frames: {runs: [4]}\nsimulate: true\n", "frames.runs[0]", "expected a sample number k from 1 to 1");
   bad("frames: {runs: [1]}\n", "frames", "frames need simulate: true");
   {
+    const std::string path = dir / "budget.yaml";
+    std::ofstream(path) << "name: p\nscenarios: [" << balloonsPath() << "]\nruns: 1\nbudget: {time: 1e300}\n";
+    expectBadInput("batch " + path + " --out " + dir / "out", path + ":4: budget.time", "at most 1e+06 s");
+  }
+  {
     const std::string path = dir / "planner.yaml";
     std::ofstream(path) << "name: p\nscenarios: [" << balloonsPath() << "]\nruns: 1\nbudget: {iterations: 10}\n"
                         << "configurations:\n  - {name: x, planner: rrtsharp}\n";

@@ -205,6 +205,9 @@ TEST(CliPlan, BadInputExitsWith2NamingTheOption) {
   expectBadInput("plan " + balloons + " --reference 0.05,x --out " + out, "--reference", "expected a weighted clearance");
   expectBadInput("plan " + balloons + " --reference 0.05,-1 --out " + out, "--reference", "deviation >= 0");
   expectBadInput("plan " + balloons + " --time -1 --out " + out, "--time", "positive");
+  // A budget ends a run: infinity and 1e300 made plan run until killed.
+  expectBadInput("plan " + balloons + " --time inf --out " + out, "--time", "at most 1e+06");
+  expectBadInput("plan " + balloons + " --time 1e300 --out " + out, "--time", "at most 1e+06");
   expectBadInput("plan " + balloons + " --range 0 --out " + out, "--range", "at least 0.001");
   expectBadInput("plan " + balloons + " --sphere-tolerance 0 --out " + out, "--sphere-tolerance", "from 0.001 to 0.05 m");
   expectBadInput("plan " + balloons + " --exact-below 0.2 --out " + out, "--exact-below", "from 0 (spheres only) to 0.05 m");

@@ -159,6 +159,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "goal.joints", 3, "not free"},
         BadCase{"alpha_sum", (kBoth + "planner: {alpha: [0.7, 0.4]}\n"), "planner.alpha", 4, "add up to 1"},
         BadCase{"threads_type", (kBoth + "planner: {threads: many}\n"), "planner.threads", 4, "whole number"},
+        BadCase{"time_unbounded", (kBoth + "planner: {time: 1e300}\n"), "planner.time", 4,
+                "expected a planning time above 0 s and at most 1e+06 s"},
         BadCase{"sphere_tolerance", (kBoth + "planner: {sphere_tolerance: 0}\n"), "planner.sphere_tolerance", 4,
                 "from 0.001 to 0.05 m"},
         BadCase{"exact_below", (kBoth + "planner: {exact_below: -0.01}\n"), "planner.exact_below", 4,

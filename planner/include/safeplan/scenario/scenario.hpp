@@ -61,6 +61,11 @@ struct GoalSpec {
   PoseGoal pose;           ///< Kind::Pose only
 };
 
+/// [s] The longest planning time a scenario, a batch or `plan --time` may ask for (11.6
+/// days). A budget is something a run ends by: infinity or 1e300 made `plan` run until killed,
+/// which the limits of issue 13 (item 10: "budgets must hold") rule out.
+inline constexpr double kLongestPlanningTime = 1e6;
+
 struct PlannerSettings {
   double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
   double alpha_awareness = 0.3;  ///< alpha_2, alpha_1 + alpha_2 = 1
