@@ -20,8 +20,9 @@ int main(int argc, char** argv) {
   CLI::App app{"safeplan: safe motion planning for collaborative robots"};
   // SIGINT and SIGTERM remove the temporaries and children of the outputs under way (issue
   // 13, item 15); the batch runner handles them itself (it stops its workers and says how
-  // to go on).
-  if (!(argc > 1 && std::string(argv[1]) == "batch")) safeplan::installInterruptCleanup();
+  // to go on). `batch replay` and `batch merge` start no workers: theirs is the clean-up.
+  const auto arg = [&](int i) { return argc > i ? std::string(argv[i]) : std::string(); };
+  if (arg(1) != "batch" || arg(2) == "replay" || arg(2) == "merge") safeplan::installInterruptCleanup();
   const std::vector<Runner> runners = addSubcommands(app, argc, argv);
   if (const int status = parseCommandLine(app, argc, argv, std::cerr); status >= 0) return status;
   try {

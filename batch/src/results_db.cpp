@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/interrupt_cleanup.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "safeplan/batch/machine.hpp"
 #include "safeplan/batch/properties.hpp"
 #include "safeplan/batch/results_log.hpp"
@@ -130,13 +132,23 @@ bool isResultsDb(sqlite3* db) {
   return ok;
 }
 
+// The merge's temporary, known to the SIGINT/SIGTERM clean-up while it exists (`batch merge`
+// installs it; issue 13, item 15).
+class TemporaryInRegistry {
+ public:
+  explicit TemporaryInRegistry(std::string path) : path_(std::move(path)) { safeplan::internal::registerTemporary(path_, false); }
+  ~TemporaryInRegistry() { safeplan::internal::unregisterTemporary(path_); }
+  TemporaryInRegistry(const TemporaryInRegistry&) = delete;
+  TemporaryInRegistry& operator=(const TemporaryInRegistry&) = delete;
+
+ private:
+  std::string path_;
+};
+
 void removeDatabase(const std::string& path) {
   // --fresh replaces the database only when it is a regular file (never a link or device).
   for (const std::string& p : {path, path + "-journal", path + "-wal", path + "-shm"}) {
-    std::error_code ec;
-    const auto st = fs::symlink_status(p, ec);
-    if (ec || st.type() == fs::file_type::not_found) continue;
-    if (st.type() != fs::file_type::regular) throw InputError(p, 0, "", "is not a regular file; not replacing it");
+    refuseToReplaceNonRegular(p, "");
     fs::remove(p);
   }
 }
@@ -191,10 +203,8 @@ ResultsDb ResultsDb::openForBatch(const std::string& path, const BatchSpec& batc
     fs::create_directories(folder, ec);
     if (!fs::is_directory(folder)) throw InputError(folder.string(), 0, "", "cannot create the results folder");
   }
-  const auto st = fs::symlink_status(path, ec);
-  const bool exists = !ec && st.type() != fs::file_type::not_found;
-  if (exists && st.type() != fs::file_type::regular) throw InputError(path, 0, "", "is not a regular file");
-  if (exists) {
+  refuseToReplaceNonRegular(path, "");
+  if (fs::exists(fs::symlink_status(path, ec))) {
     sqlite3* db = openFile(path, false);
     if (isResultsDb(db)) {
       ResultsDb r(path, db);
@@ -516,6 +526,7 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
   }
   const std::string temporary = (fs::path(out_dir) / (".results.db.tmp" + std::to_string(::getpid()))).string();
   fs::remove(temporary, ec);
+  const TemporaryInRegistry registered(temporary);
   {
     // The first shard as the base (its experiment, configurations and enums are every
     // shard's: they come from the same batch file), then the other shards' runs.
@@ -524,6 +535,9 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
   }
   try {
     ResultsDb merged = ResultsDb::openExisting(temporary);
+    // No journal file: a failed merge removes the temporary whole, and a journal beside it
+    // would be a second file for SIGINT's clean-up to miss.
+    merged.execute("PRAGMA journal_mode = MEMORY");
     double total = 0.0;
     for (std::size_t i = 1; i < paths.size(); ++i) {
       merged.execute("ATTACH DATABASE ? AS shard", paths[i]);
@@ -545,10 +559,11 @@ std::size_t mergeResults(const std::vector<std::string>& dirs, const std::string
     fs::remove(temporary, ec);
     throw;
   }
-  const auto st = fs::symlink_status(target, ec);
-  if (!ec && st.type() != fs::file_type::not_found && st.type() != fs::file_type::regular) {
+  try {
+    refuseToReplaceNonRegular(target, "");
+  } catch (...) {
     fs::remove(temporary, ec);
-    throw InputError(target, 0, "", "is not a regular file; not replacing it");
+    throw;
   }
   fs::rename(temporary, target);
   // The rendered frames go with their runs (safeplan_runs.frames is relative to the folder).

@@ -283,6 +283,43 @@ TEST(Outputs, SigintAndSigtermStopTheChildAndRemoveTheTemporaries) {
   }
 }
 
+// Item 15 for `batch replay`, which starts no workers (the batch runner's own SIGINT handling
+// is not there): SIGINT while ffmpeg encodes the replayed run's frames stops ffmpeg and
+// removes the frames' temporary folder. Before, the default action ended the tool silently
+// and left the folder.
+TEST(Outputs, SigintDuringABatchReplayRemovesItsTemporaries) {
+  TempDir dir;
+  // Two configurations of the detour scenario, 60 iterations: run 2 solves (as in
+  // BatchCli.ReplayWritesTheRunsScenarioPlanAndSimulationAgain), so it has a simulation to
+  // replay; its frames small and few.
+  const std::string batch = dir.write("r.yaml", "name: r\nscenarios: [" + kDetour +
+                                                    "]\nruns: 1\nseed: 5\nbudget: {iterations: 60}\nthreads: 1\n"
+                                                    "simulate: true\nframes: {runs: [], fps: 5, size: 32x24}\n"
+                                                    "configurations:\n"
+                                                    "  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}\n"
+                                                    "  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}\n");
+  const fs::path results = dir.path() / "results";
+  const RunResult b = run("batch " + batch + " --out " + results.string() + " --quiet");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const fs::path pid_file = dir.path() / "ffmpeg.pid";
+  const std::string bin = fakeFfmpeg(dir, "echo $$ > " + pid_file.string() + ".part\nmv " + pid_file.string() +
+                                              ".part " + pid_file.string() + "\nexec sleep 60\n");
+  const fs::path replayed = dir.path() / "run2";
+  const Started s = start(dir, "batch replay " + results.string() + " 2 --out " + replayed.string() + " --frames",
+                          std::nullopt, bin);
+  const pid_t ffmpeg = waitForPid(pid_file);
+  ASSERT_GT(ffmpeg, 0) << "the fake ffmpeg never ran";
+  EXPECT_EQ(entries(replayed / "frames").size(), 1u) << "the temporary folder, and only it";
+  ::kill(s.pid, SIGINT);
+  const RunResult r = finish(s);
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("interrupted by SIGINT: stopped; 1 unfinished output removed"), std::string::npos) << r.err;
+  EXPECT_TRUE(goneWithin10s(ffmpeg)) << "ffmpeg outlived the tool";
+  EXPECT_EQ(entries(replayed / "frames"), std::vector<std::string>{});
+  EXPECT_FALSE(fs::exists(replayed / "SIM.json"));
+}
+
 // Item 15: SIGKILL while ffmpeg encodes: ffmpeg dies with the tool (PR_SET_PDEATHSIG), and
 // the next run into the same folder removes the dead run's temporary folder.
 TEST(Outputs, FfmpegDiesWithAKilledToolAndTheNextRunRemovesItsLeftovers) {
