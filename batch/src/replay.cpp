@@ -7,6 +7,7 @@
 
 #include "safeplan/base/atomic_file.hpp"
 #include "safeplan/base/error.hpp"
+#include "safeplan/base/output_target.hpp"
 #include "safeplan/batch/batch_file.hpp"
 #include "safeplan/batch/results_db.hpp"
 #include "safeplan/batch/run.hpp"
@@ -27,6 +28,10 @@ ReplayResult replayRun(const std::string& dir, std::size_t run, const std::strin
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, 0, "--out", "cannot create the folder");
+  // Every output checked before the run is planned and simulated (issue 13, item 14).
+  for (const char* name : {"scenario.yaml", "PLAN.json", "SIM.json"}) {
+    checkOutputFile((fs::path(out_dir) / name).string(), "--out", false);
+  }
   writeFileAtomically((fs::path(out_dir) / "scenario.yaml").string(), *yaml, "--out");
 
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

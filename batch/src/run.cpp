@@ -262,14 +262,14 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
                                : batch.frames && std::find(batch.frames->samples.begin(), batch.frames->samples.end(),
                                                            key.sample) != batch.frames->samples.end();
     std::optional<sim::FrameRecording> recording;
+    std::optional<sim::FrameRecorder> recorder;
     if (render) {
       const FrameSpec spec = batch.frames.value_or(FrameSpec{});
       const std::string folder = replay ? std::string("frames") : framesFolder(batch, key);
-      sim::FrameRecorder recorder((std::filesystem::path(replay ? replay->dir : results_dir) / folder).string(),
-                                  sim::FrameOptions{spec.fps, spec.width, spec.height, false},
-                                  sim::plannedPaths(*scenario, outcome->path));
-      recording = recorder.record(simulation);
-      recorder.commit();
+      recorder.emplace((std::filesystem::path(replay ? replay->dir : results_dir) / folder).string(),
+                       sim::FrameOptions{spec.fps, spec.width, spec.height, false},
+                       sim::plannedPaths(*scenario, outcome->path));
+      recording = recorder->record(simulation);
       r["frames"] = folder;
     } else {
       simulation.run();
@@ -282,6 +282,9 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
                                              (std::filesystem::path(dir) / "PLAN.json").string(), recording),
                           "--out");
     }
+    // The frames move into their folder only once the run's report is written, as simulate's
+    // do (issue 13, item 14): a replay whose SIM.json fails leaves no frames.
+    if (recorder) recorder->commit();
     r["properties"]["sim wall time"] = secondsSince(ts);
   }
   return finished();

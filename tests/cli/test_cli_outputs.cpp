@@ -283,15 +283,11 @@ TEST(Outputs, SigintAndSigtermStopTheChildAndRemoveTheTemporaries) {
   }
 }
 
-// Item 15 for `batch replay`, which starts no workers (the batch runner's own SIGINT handling
-// is not there): SIGINT while ffmpeg encodes the replayed run's frames stops ffmpeg and
-// removes the frames' temporary folder. Before, the default action ended the tool silently
-// and left the folder.
-TEST(Outputs, SigintDuringABatchReplayRemovesItsTemporaries) {
-  TempDir dir;
-  // Two configurations of the detour scenario, 60 iterations: run 2 solves (as in
-  // BatchCli.ReplayWritesTheRunsScenarioPlanAndSimulationAgain), so it has a simulation to
-  // replay; its frames small and few.
+// A batch's results folder in `dir`/results whose run 2 can be replayed: two configurations
+// of the detour scenario, 60 iterations; run 2 solves (as in
+// BatchCli.ReplayWritesTheRunsScenarioPlanAndSimulationAgain), so it has a simulation; its
+// frames small and few.
+fs::path replayableResults(const TempDir& dir) {
   const std::string batch = dir.write("r.yaml", "name: r\nscenarios: [" + kDetour +
                                                     "]\nruns: 1\nseed: 5\nbudget: {iterations: 60}\nthreads: 1\n"
                                                     "simulate: true\nframes: {runs: [], fps: 5, size: 32x24}\n"
@@ -300,7 +296,46 @@ TEST(Outputs, SigintDuringABatchReplayRemovesItsTemporaries) {
                                                     "  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}\n");
   const fs::path results = dir.path() / "results";
   const RunResult b = run("batch " + batch + " --out " + results.string() + " --quiet");
-  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(b.status, 0) << b.err;
+  return results;
+}
+
+// Item 14 for `batch replay`: its outputs are checked before the run is planned and
+// simulated, and its frames reach their folder only with the rest (before, a replay whose
+// SIM.json failed left its frames in place).
+TEST(Outputs, BatchReplayChecksItsOutputsFirstAndPlacesItsFramesLast) {
+  TempDir dir;
+  const fs::path results = replayableResults(dir);
+  const fs::path replayed = dir.path() / "run2";
+  fs::create_directories(replayed / "SIM.json");
+  const RunResult r = run("batch replay " + results.string() + " 2 --out " + replayed.string() + " --frames");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find((replayed / "SIM.json").string() + ": --out: exists and is not a regular file"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(entries(replayed), std::vector<std::string>{"SIM.json"}) << "written before the check";
+  fs::remove(replayed / "SIM.json");
+
+  // A file-size limit of 200 kB: scenario.yaml (1.4 kB), PLAN.json (93 kB) and each frame
+  // (under 1 kB) fit, SIM.json (1.2 MB) does not. A stand-in ffmpeg writes a small video.
+  const std::string bin = fakeFfmpeg(dir, "for a; do last=$a; done\nprintf mp4 > \"$last\"\n");
+  const RunResult full =
+      finish(start(dir, "batch replay " + results.string() + " 2 --out " + replayed.string() + " --frames", 200000, bin));
+  EXPECT_EQ(full.status, 2) << full.err;
+  EXPECT_EQ(lineCount(full.err), 1) << full.err;
+  EXPECT_NE(full.err.find("SIM.json: --out: writing the output file failed: File too large"), std::string::npos)
+      << full.err;
+  EXPECT_EQ(entries(replayed / "frames"), std::vector<std::string>{}) << "frames left by a failed replay";
+  EXPECT_FALSE(fs::exists(replayed / "SIM.json"));
+}
+
+// Item 15 for `batch replay`, which starts no workers (the batch runner's own SIGINT handling
+// is not there): SIGINT while ffmpeg encodes the replayed run's frames stops ffmpeg and
+// removes the frames' temporary folder. Before, the default action ended the tool silently
+// and left the folder.
+TEST(Outputs, SigintDuringABatchReplayRemovesItsTemporaries) {
+  TempDir dir;
+  const fs::path results = replayableResults(dir);
   const fs::path pid_file = dir.path() / "ffmpeg.pid";
   const std::string bin = fakeFfmpeg(dir, "echo $$ > " + pid_file.string() + ".part\nmv " + pid_file.string() +
                                               ".part " + pid_file.string() + "\nexec sleep 60\n");
