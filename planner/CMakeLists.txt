@@ -50,8 +50,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # The paper's objectives: segment clearance (Algorithm 4), awareness (§4.3), costs (Eq. 2-7),
-# path costs, and the safety model that holds them together.
-safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp cost_profile.cpp path_cost.cpp safety_model.cpp)
+# path costs, shortening that keeps the cost (issue 14), and the safety model that holds
+# them together.
+safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp cost_profile.cpp path_cost.cpp path_shortening.cpp
+  safety_model.cpp)
 target_link_libraries(safeplan_safety PUBLIC safeplan_collision)
 
 # Scene and scenario files (above humans/, whose people a scenario holds).
