@@ -1,4 +1,5 @@
-# The physics harness (issue 5): time parameterization, the Bullet world, measurement,
+# The physics harness (issue 5): time parameterization (rest to rest, and time-optimal
+# along blends: issue 14), the Bullet world, measurement,
 # SIM.json, the OSMesa renderer, frames and stills. PLAN.json is read by safeplan_ompl.
 add_library(safeplan_sim STATIC
   src/frame_recorder.cpp
@@ -12,6 +13,7 @@ add_library(safeplan_sim STATIC
   src/sim_report.cpp
   src/simulation.cpp
   src/still_frame.cpp
+  src/time_optimal_trajectory.cpp
   src/time_parameterization.cpp
 )
 target_include_directories(safeplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -50,6 +50,7 @@ safeplan_test(ompl/test_planning_outcome safeplan_ompl)
 safeplan_test(ompl/test_independent_check safeplan_ompl urdfdom::urdfdom_model)  # own kinematics and closed-form distances (issue 13)
 
 safeplan_test(sim/test_time_parameterization safeplan_sim)
+safeplan_test(sim/test_time_optimal_trajectory safeplan_sim)  # issue 14
 safeplan_test(sim/test_sim_world safeplan_sim)
 
 safeplan_cli_test(cli/test_cli)

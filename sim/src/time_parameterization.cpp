@@ -8,21 +8,26 @@
 
 namespace safeplan::sim {
 
-Trajectory::Trajectory(std::vector<Eigen::VectorXd> waypoints, TrajectoryLimits limits)
-    : waypoints_(std::move(waypoints)), limits_(std::move(limits)) {
-  if (waypoints_.empty()) throw std::invalid_argument("time parameterization: the path has no waypoint");
-  const Eigen::Index n = limits_.velocity.size();
-  if (n == 0 || limits_.acceleration.size() != n) {
-    throw std::invalid_argument("time parameterization: velocity and acceleration limits must have one entry per joint");
+void checkTrajectoryLimits(const TrajectoryLimits& limits, const char* what) {
+  const Eigen::Index n = limits.velocity.size();
+  if (n == 0 || limits.acceleration.size() != n) {
+    throw std::invalid_argument(std::string(what) + ": velocity and acceleration limits must have one entry per joint");
   }
   for (Eigen::Index j = 0; j < n; ++j) {
-    for (const double v : {limits_.velocity[j], limits_.acceleration[j]}) {
+    for (const double v : {limits.velocity[j], limits.acceleration[j]}) {
       if (!std::isfinite(v) || !(v > 0.0)) {
-        throw std::invalid_argument("time parameterization: limit of joint " + std::to_string(j) +
+        throw std::invalid_argument(std::string(what) + ": limit of joint " + std::to_string(j) +
                                     " must be finite and positive");
       }
     }
   }
+}
+
+Trajectory::Trajectory(std::vector<Eigen::VectorXd> waypoints, TrajectoryLimits limits)
+    : waypoints_(std::move(waypoints)), limits_(std::move(limits)) {
+  if (waypoints_.empty()) throw std::invalid_argument("time parameterization: the path has no waypoint");
+  checkTrajectoryLimits(limits_, "time parameterization");
+  const Eigen::Index n = limits_.velocity.size();
   for (std::size_t i = 0; i < waypoints_.size(); ++i) {
     if (waypoints_[i].size() != n) {
       throw std::invalid_argument("time parameterization: waypoint " + std::to_string(i) + " has " +

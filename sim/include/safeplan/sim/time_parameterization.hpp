@@ -19,6 +19,10 @@ struct TrajectoryLimits {
   Eigen::VectorXd acceleration;  ///< [rad/s^2] per joint, > 0
 };
 
+/// Throws std::invalid_argument unless both limits have one entry per joint (as many, at
+/// least one), each finite and positive (`what` names the caller in the message).
+void checkTrajectoryLimits(const TrajectoryLimits& limits, const char* what);
+
 /// One point of the trajectory, joint order of the path.
 struct TrajectoryPoint {
   Eigen::VectorXd position;      ///< [rad]

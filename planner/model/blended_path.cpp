@@ -1,0 +1,117 @@
+#include "safeplan/model/blended_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace safeplan {
+namespace {
+
+// Below this angle between two segments [rad] the waypoint is taken as on a straight line
+// (no blend); within it of pi as a reversal (a cusp: no arc turns back on itself).
+constexpr double kStraightAngle = 1e-9;
+
+BlendedPath::Piece straightPiece(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double start) {
+  BlendedPath::Piece p;
+  p.start = start;
+  p.length = (to - from).norm();
+  p.origin = from;
+  p.direction = (to - from) / p.length;
+  return p;
+}
+
+}  // namespace
+
+BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double max_deviation) {
+  if (waypoints.empty()) throw std::invalid_argument("blended path: no waypoint");
+  if (!(max_deviation >= 0.0) || !std::isfinite(max_deviation)) {
+    throw std::invalid_argument("blended path: the blend deviation must be finite and >= 0");
+  }
+  const Eigen::Index n = waypoints.front().size();
+  std::vector<Eigen::VectorXd> q;  // without consecutive repeats
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    if (waypoints[i].size() != n || !waypoints[i].allFinite()) {
+      throw std::invalid_argument("blended path: waypoint " + std::to_string(i) + " is not " + std::to_string(n) +
+                                  " finite values");
+    }
+    if (q.empty() || (waypoints[i] - q.back()).norm() > 0.0) q.push_back(waypoints[i]);
+  }
+  first_ = q.front();
+  if (q.size() == 1) return;
+
+  // l_i at each waypoint (0 at the ends and wherever no arc is made), then the pieces.
+  std::vector<double> l(q.size(), 0.0);
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    const Eigen::VectorXd in = (q[i] - q[i - 1]).normalized(), out = (q[i + 1] - q[i]).normalized();
+    const double alpha = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+    if (alpha < kStraightAngle || alpha > M_PI - kStraightAngle || max_deviation == 0.0) continue;
+    l[i] = std::min({0.5 * (q[i] - q[i - 1]).norm(), 0.5 * (q[i + 1] - q[i]).norm(),
+                     max_deviation * std::sin(0.5 * alpha) / (1.0 - std::cos(0.5 * alpha))});
+  }
+  double s = 0.0;
+  for (std::size_t i = 0; i + 1 < q.size(); ++i) {
+    const Eigen::VectorXd y = (q[i + 1] - q[i]).normalized();
+    const Eigen::VectorXd from = q[i] + l[i] * y, to = q[i + 1] - l[i + 1] * y;
+    if ((to - from).norm() > 0.0) {
+      pieces_.push_back(straightPiece(from, to, s));
+      s += pieces_.back().length;
+    }
+    if (i + 2 == q.size()) break;
+    const Eigen::VectorXd next = (q[i + 2] - q[i + 1]).normalized();
+    const double alpha = std::acos(std::clamp(y.dot(next), -1.0, 1.0));
+    if (l[i + 1] > 0.0) {
+      Piece arc;
+      arc.arc = true;
+      arc.start = s;
+      arc.radius = l[i + 1] / std::tan(0.5 * alpha);
+      arc.center = q[i + 1] + (next - y).normalized() * (arc.radius / std::cos(0.5 * alpha));
+      arc.x = (to - arc.center).normalized();
+      arc.y = y;
+      arc.length = arc.radius * alpha;
+      pieces_.push_back(arc);
+      s += arc.length;
+    } else if (alpha >= kStraightAngle) {
+      stops_.push_back(s);  // a corner without an arc: the trajectory stops here
+    }
+  }
+  length_ = s;
+}
+
+std::size_t BlendedPath::pieceAt(double s) const {
+  if (pieces_.empty()) return 0;
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
+                                   [](double v, const Piece& p) { return v < p.start; });
+  return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
+}
+
+void BlendedPath::evaluate(std::size_t piece, double s, Eigen::VectorXd& q, Eigen::VectorXd& dq,
+                           Eigen::VectorXd& ddq) const {
+  if (pieces_.empty()) {
+    q = first_;
+    dq.setZero(first_.size());
+    ddq.setZero(first_.size());
+    return;
+  }
+  const Piece& p = pieces_[piece];
+  const double local = s - p.start;
+  if (!p.arc) {
+    q = p.origin + local * p.direction;
+    dq = p.direction;
+    ddq.setZero(p.direction.size());
+    return;
+  }
+  const double angle = local / p.radius, c = std::cos(angle), sn = std::sin(angle);
+  q = p.center + p.radius * (c * p.x + sn * p.y);
+  dq = -sn * p.x + c * p.y;
+  ddq = -(c * p.x + sn * p.y) / p.radius;
+}
+
+Eigen::VectorXd BlendedPath::position(double s) const {
+  Eigen::VectorXd q, dq, ddq;
+  const double clamped = std::clamp(s, 0.0, length_);
+  evaluate(pieceAt(clamped), clamped, q, dq, ddq);
+  return q;
+}
+
+}  // namespace safeplan
