@@ -136,6 +136,9 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
                    {"sphere_tolerance", s.sphere_tolerance}, {"exact_below", s.exact_below}, {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
                    {"awareness_resolution", scenario.awareness.resolution}};
   settings["reference"] = s.reference ? json({s.reference->first, s.reference->second}) : json(nullptr);
+  settings["shorten"] = s.shorten;
+  settings["shorten_attempts"] = s.shorten ? json(s.shorten_attempts) : json(nullptr);
+  settings["shorten_time"] = s.shorten ? json(s.shorten_time) : json(nullptr);
   if (s.planner == "birrtstar") {
     json features = json::object();
     for (const std::string& f : omplx::BiRRTStarFeatures::names()) features[f] = s.features.value(f);
@@ -143,8 +146,25 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
     settings["target_clearance"] = s.target_clearance ? json(*s.target_clearance) : json(nullptr);
     settings["target_awareness"] = s.target_awareness ? json(*s.target_awareness) : json(nullptr);
   }
-  json path = json::array();
-  for (const auto& q : r.path) path.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  const auto rows = [](const std::vector<Eigen::VectorXd>& waypoints) {
+    json out = json::array();
+    for (const auto& q : waypoints) out.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    return out;
+  };
+  // "path" is what a simulation executes (the shortened path when shortened); the planner's
+  // own path and its cost stay beside it.
+  json shortening = nullptr;
+  if (r.shortening) {
+    const Shortening& sh = *r.shortening;
+    shortening = {{"raw_path", rows(sh.raw_path)},
+                  {"raw_cost", pathCostJson(sh.raw_cost, r.model->engine())},
+                  {"raw_path_length", sh.raw_path_length},
+                  {"attempts", sh.attempts},
+                  {"accepted", sh.accepted},
+                  {"improving", sh.improving},
+                  {"clock_ended", sh.clock_ended},
+                  {"time", sh.time}};
+  }
   json timeline = json::array();
   for (const PlanSample& p : r.timeline) timeline.push_back(sampleJson(p));
   json profile = json::array();
@@ -161,7 +181,9 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
           {"cpu_time", r.cpu_time},
           {"joint_names", r.joint_names},
           {"tips", scenario.scene.group->tipLinks()},
-          {"path", path},
+          {"path", rows(r.path)},
+          {"executes", r.shortening ? "shortened path" : "planner's path"},
+          {"shortening", shortening},
           {"cost", r.solved ? pathCostJson(r.cost, r.model->engine()) : json(nullptr)},
           {"cost_from_goal", r.solved && !r.cost_from_goal.empty() ? costJson(r.cost_from_goal) : json(nullptr)},
           {"profile", profile},

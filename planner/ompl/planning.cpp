@@ -172,6 +172,14 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   s.sphere_tolerance = scenario.planner.sphere_tolerance;
   s.exact_below = scenario.planner.exact_below;
   s.seed = request.seed.value_or(scenario.planner.seed);
+  s.shorten = request.shorten;
+  if (s.shorten) {
+    if (request.shorten_attempts < 1 || request.shorten_attempts > 1000000) {
+      throw SettingError("shorten_attempts", "expected a count of candidate moves from 1 to 10^6");
+    }
+    s.shorten_attempts = request.shorten_attempts;
+    s.shorten_time = kShorteningTimeFraction * s.time;
+  }
   // A floor: at 1e-6 rad one connection attempt took millions of steps between two checks of
   // the time budget (issue 13, item 10).
   if (!(request.range >= 1e-3) || !std::isfinite(request.range)) {
@@ -488,10 +496,30 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
   if (out.solved) {
     const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
     for (std::size_t i = 0; i < path->getStateCount(); ++i) out.path.push_back(omplx::toVector(path->getState(i), dof));
-    for (std::size_t i = 0; i + 1 < out.path.size(); ++i) out.path_length += (out.path[i + 1] - out.path[i]).norm();
     // Every planner's path scored the same way, start to goal (Eq. 7), and from the goal.
     const auto ws = model->evaluator().makeWorkspace();
     out.cost = model->evaluator().pathCost(out.path, *ws);
+    if (s.shorten && out.cost.valid) {
+      const auto t_shorten = std::chrono::steady_clock::now();
+      ShorteningOptions options;
+      options.attempts = s.shorten_attempts;
+      options.time = s.shorten_time;
+      options.seed = s.seed;
+      ShorteningResult r = shortenPath(out.path, out.cost, model->evaluator(), *ws, options);
+      Shortening done;
+      done.raw_path = std::move(out.path);
+      done.raw_cost = std::move(out.cost);
+      done.raw_path_length = jointSpaceLength(done.raw_path);
+      done.attempts = r.attempts;
+      done.accepted = r.accepted;
+      done.improving = r.improving;
+      done.clock_ended = r.clock_ended;
+      done.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_shorten).count();
+      out.path = std::move(r.path);
+      out.cost = std::move(r.cost);
+      out.shortening = std::move(done);
+    }
+    out.path_length = jointSpaceLength(out.path);
     out.cost_from_goal = costFromGoal(out.cost);
     out.profile = costProfile(*model, out.path, scenario.awareness.resolution);  // Fig. 16
   }

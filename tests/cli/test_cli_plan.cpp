@@ -195,6 +195,32 @@ TEST(CliPlan, NoSolutionInTimeExitsWith3AndSaysSo) {
   fs::remove(out);
 }
 
+// --shorten (issue 14): PLAN.json's path is the shortened one, which simulate executes, and
+// the planner's own path and cost stay beside it; --no-shorten leaves the planner's path.
+TEST(CliPlan, ShortenKeepsThePlannersPathBesideTheShortenedOne) {
+  const std::string detour = sourcePath("scenarios/detour.yaml");
+  const fs::path out = tempFile("short.json");
+  const std::string args = "plan " + detour + " --threads 1 --iterations 200 --time 60 --seed 5 --out " + out.string();
+  ASSERT_EQ(run(args + " --shorten --shorten-attempts 100").status, 0);
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["executes"], "shortened path");
+  EXPECT_EQ(j["settings"]["shorten"], true);
+  EXPECT_EQ(j["settings"]["shorten_attempts"], 100);
+  const auto& sh = j["shortening"];
+  ASSERT_TRUE(sh.is_object());
+  EXPECT_LE(sh["attempts"].get<int>(), 100);
+  EXPECT_LT(j["path_length"].get<double>(), sh["raw_path_length"].get<double>());
+  EXPECT_GE(j["cost"]["weighted_clearance"].get<double>(), sh["raw_cost"]["weighted_clearance"].get<double>());
+  EXPECT_LE(j["cost"]["awareness"].get<double>(), sh["raw_cost"]["awareness"].get<double>());
+  ASSERT_EQ(run(args + " --no-shorten").status, 0);
+  const auto k = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(k["executes"], "planner's path");
+  EXPECT_TRUE(k["shortening"].is_null());
+  EXPECT_EQ(k["path"], sh["raw_path"]) << "the same seed and iterations: the planner's path is the same";
+  expectBadInput(args + " --shorten --shorten-attempts 0", "--shorten-attempts", "from 1 to 1e+06");
+  fs::remove(out);
+}
+
 TEST(CliPlan, BadInputExitsWith2NamingTheOption) {
   const std::string balloons = sourcePath("scenarios/balloons.yaml");
   const std::string out = tempFile("bad.json").string();

@@ -197,5 +197,39 @@ TEST(PlanSettings, AReferenceMustBeFinite) {
   EXPECT_THROW(plan(balloons(), r), SettingError);
 }
 
+// Issue 14's shortening after any planner: the path to execute is shorter and never worse
+// on layer 1 of either objective than the planner's own, which is kept as it was (the same
+// as planning without shortening, on an iteration budget); the same seed, the same path.
+TEST(PlanShortening, ShorterNeverLessSafeDeterministicAndThePlannersPathKept) {
+  for (const std::string planner : {"birrtstar", "rrtconnect"}) {
+    PlanRequest r = counted(planner, 300, 1);
+    const PlanOutcome raw = plan(detour(), r);
+    r.shorten = true;
+    const PlanOutcome a = plan(detour(), r), b = plan(detour(), r);
+    ASSERT_TRUE(raw.solved && a.solved) << planner;
+    EXPECT_FALSE(raw.shortening.has_value());
+    ASSERT_TRUE(a.shortening.has_value()) << planner;
+    const Shortening& sh = *a.shortening;
+    EXPECT_EQ(sh.raw_path, raw.path) << planner;
+    EXPECT_DOUBLE_EQ(sh.raw_path_length, raw.path_length);
+    EXPECT_DOUBLE_EQ(sh.raw_cost.total.clearance.layer1, raw.cost.total.clearance.layer1);
+    EXPECT_EQ(a.path.front(), raw.path.front());
+    EXPECT_EQ(a.path.back(), raw.path.back());
+    EXPECT_LT(a.path_length, raw.path_length) << planner;
+    EXPECT_GE(a.cost.total.clearance.layer1, raw.cost.total.clearance.layer1) << planner;
+    EXPECT_LE(a.cost.total.awareness.layer1, raw.cost.total.awareness.layer1) << planner;
+    EXPECT_LE(sh.attempts, 200u);
+    EXPECT_FALSE(sh.clock_ended) << "200 attempts take well under 0.2 x 60 s";
+    EXPECT_DOUBLE_EQ(a.settings.shorten_time, kShorteningTimeFraction * 60.0);
+    EXPECT_EQ(a.path, b.path) << planner;
+    ASSERT_FALSE(a.profile.empty());
+    EXPECT_NEAR(a.profile.back().s, b.profile.back().s, 1e-12);
+  }
+  PlanRequest bad = counted("birrtstar", 10, 1);
+  bad.shorten = true;
+  bad.shorten_attempts = 0;
+  EXPECT_THROW(plan(detour(), bad), SettingError);
+}
+
 }  // namespace
 }  // namespace safeplan::test

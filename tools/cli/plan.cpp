@@ -63,8 +63,9 @@ Runner addPlan(CLI::App& app) {
     std::string scenario, out, planner = "birrtstar", alpha, disable, reference;
     double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
     double exact_below = 0.0;
-    std::uint64_t iterations = 0, seed = 0;
+    std::uint64_t iterations = 0, seed = 0, shorten_attempts = 200;
     int threads = -1;
+    bool shorten = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "plan a scenario and write PLAN.json");
@@ -98,6 +99,11 @@ Runner addPlan(CLI::App& app) {
   auto* exact = cmd->add_option("--exact-below", a->exact_below,
                                 "pairs nearer than this [m] are measured with the exact model (0: spheres only; "
                                 "default: the scenario's)");
+  cmd->add_flag("--shorten,!--no-shorten", a->shorten,
+                "shorten the planner's path without making it less safe on either objective (issue 14; "
+                "off by default for now)");
+  cmd->add_option("--shorten-attempts", a->shorten_attempts, "candidate moves of the shortening (default 200)")
+      ->check(finiteWithin(1, 1e6));
   cmd->add_option("--out", a->out, "PLAN.json to write ('-': standard output)")->required();
   return [=]() -> int {
     if (!*cmd) return -1;
@@ -114,6 +120,8 @@ Runner addPlan(CLI::App& app) {
     if (*seed) request.seed = a->seed;
     request.disabled = splitCommas(a->disable);
     request.range = a->range;
+    request.shorten = a->shorten;
+    request.shorten_attempts = a->shorten_attempts;
     if (*target_c) request.target_clearance = a->target_clearance;
     if (*target_a) request.target_awareness = a->target_awareness;
     if (!a->reference.empty()) {
@@ -131,6 +139,9 @@ Runner addPlan(CLI::App& app) {
     if (r.solved) {
       summary << ", first solution " << r.first_solution_time << " s, weighted clearance "
                 << r.cost.total.clearance.layer1 << " m, awareness " << r.cost.total.awareness.layer1 << " rad";
+      if (r.shortening) {
+        summary << ", shortened from " << r.shortening->raw_path_length << " to " << r.path_length << " rad";
+      }
     }
     summary << "; wrote " << (isStandardOutput(a->out) ? "standard output" : a->out) << "\n";
     return r.solved ? kExitOk : kExitUnsolved;

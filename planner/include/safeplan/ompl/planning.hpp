@@ -17,6 +17,7 @@
 #include "safeplan/ompl/birrt_star.hpp"
 #include "safeplan/safety/cost_profile.hpp"
 #include "safeplan/safety/path_cost.hpp"
+#include "safeplan/safety/path_shortening.hpp"
 #include "safeplan/safety/safety_model.hpp"
 #include "safeplan/scenario/scenario.hpp"
 
@@ -65,7 +66,16 @@ struct PlanRequest {
   /// (weighted clearance [m], awareness deviation [rad]), both finite, the deviation >= 0.
   /// Unset: the run's first solution's cost.
   std::optional<std::pair<double, double>> reference;
+  /// Shorten the planner's path (shortenPath(): never worse on layer 1 of either objective)
+  /// after any planner, with `shorten_attempts` candidate moves and at most
+  /// kShorteningTimeFraction of the planning time. Off by default until issue 14 makes it
+  /// the default with its figures re-measured.
+  bool shorten = false;
+  std::size_t shorten_attempts = 200;  ///< 1 to 10^6
 };
+
+/// The share of the planning time the shortening may take at most (issue 14: at most 20 %).
+inline constexpr double kShorteningTimeFraction = 0.2;
 
 /// Every setting the run used, resolved (scenario defaults applied).
 struct PlanSettings {
@@ -83,6 +93,19 @@ struct PlanSettings {
   std::optional<double> target_clearance, target_awareness;  ///< birrtstar only
   std::size_t goal_states = 1;
   std::optional<std::pair<double, double>> reference;  ///< as requested; unset: the first solution's cost
+  bool shorten = false;
+  std::size_t shorten_attempts = 0;  ///< when shorten
+  double shorten_time = 0.0;         ///< [s] the cap, kShorteningTimeFraction * time, when shorten
+};
+
+/// What the shortening did, and the planner's own path and cost before it.
+struct Shortening {
+  std::vector<Eigen::VectorXd> raw_path;  ///< the planner's path, start to goal
+  PathCost raw_cost;                      ///< Eq. 7 on it
+  double raw_path_length = 0.0;           ///< [rad]
+  std::size_t attempts = 0, accepted = 0, improving = 0;  ///< ShorteningResult's counts
+  bool clock_ended = false;               ///< the time cap ended it, not the attempts
+  double time = 0.0;                      ///< [s] wall-clock time it took
 };
 
 /// One timeline sample. For birrtstar all fields, `birrt` the planner's own sample; for the
@@ -113,7 +136,9 @@ struct PlanOutcome {
   double first_solution_time = -1.0;      ///< [s], -1 when not solved
   double planning_time = 0.0;             ///< [s] the planner's solve() call
   std::vector<std::string> joint_names;   ///< group order
-  std::vector<Eigen::VectorXd> path;      ///< start to goal; empty when not solved
+  /// Start to goal, the path to execute (shortened when settings.shorten); empty when not
+  /// solved. `cost`, `cost_from_goal`, `profile` and `path_length` are of this path.
+  std::vector<Eigen::VectorXd> path;
   PathCost cost;                          ///< the path scored with the bi-objective cost (Eq. 7)
   Cost cost_from_goal = Cost::identity(); ///< Eq. 7 folded from the goal (costFromGoal(cost)); identity when not solved
   /// The state costs along the path (Fig. 16), at the scenario's awareness resolution of
@@ -124,6 +149,7 @@ struct PlanOutcome {
   std::vector<PlanSample> timeline;
   std::map<std::string, std::uint64_t> counters;
   std::shared_ptr<const SafetyModel> model;  ///< the model the path was planned and scored with
+  std::optional<Shortening> shortening;   ///< set when settings.shorten and solved
 };
 
 /// The scenario's safety model: obstacles and people's parts, the viewers, epsilon, the
