@@ -52,7 +52,7 @@ endif()
 # The paper's objectives: segment clearance (Algorithm 4), awareness (§4.3), costs (Eq. 2-7),
 # path costs, shortening that keeps the cost (issue 14), and the safety model that holds
 # them together.
-safeplan_layer(safety awareness.cpp clearance.cpp cost.cpp cost_profile.cpp path_cost.cpp path_shortening.cpp
+safeplan_layer(safety awareness.cpp blend_clearance.cpp clearance.cpp cost.cpp cost_profile.cpp path_cost.cpp path_shortening.cpp
   safety_model.cpp)
 target_link_libraries(safeplan_safety PUBLIC safeplan_collision)
 

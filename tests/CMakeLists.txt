@@ -38,6 +38,7 @@ safeplan_test(safety/test_awareness safeplan_safety)
 safeplan_test(safety/test_path_cost safeplan_safety)
 safeplan_test(safety/test_cost_profile safeplan_safety)
 safeplan_test(safety/test_path_shortening safeplan_safety)  # issue 14
+safeplan_test(safety/test_blend_clearance safeplan_safety)  # issue 14
 
 safeplan_test(humans/test_human_model safeplan_humans)
 

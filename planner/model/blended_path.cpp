@@ -23,19 +23,32 @@ BlendedPath::Piece straightPiece(const Eigen::VectorXd& from, const Eigen::Vecto
 
 }  // namespace
 
-BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double max_deviation) {
+BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double max_deviation)
+    : BlendedPath(waypoints, std::vector<double>(waypoints.size(), max_deviation)) {}
+
+BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, const std::vector<double>& deviations) {
   if (waypoints.empty()) throw std::invalid_argument("blended path: no waypoint");
-  if (!(max_deviation >= 0.0) || !std::isfinite(max_deviation)) {
-    throw std::invalid_argument("blended path: the blend deviation must be finite and >= 0");
+  if (deviations.size() != waypoints.size()) {
+    throw std::invalid_argument("blended path: " + std::to_string(deviations.size()) + " deviations for " +
+                                std::to_string(waypoints.size()) + " waypoints");
   }
   const Eigen::Index n = waypoints.front().size();
   std::vector<Eigen::VectorXd> q;  // without consecutive repeats
+  std::vector<double> deviation;
+  std::vector<std::size_t> given;  // the index in `waypoints` of each of q
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     if (waypoints[i].size() != n || !waypoints[i].allFinite()) {
       throw std::invalid_argument("blended path: waypoint " + std::to_string(i) + " is not " + std::to_string(n) +
                                   " finite values");
     }
-    if (q.empty() || (waypoints[i] - q.back()).norm() > 0.0) q.push_back(waypoints[i]);
+    if (!(deviations[i] >= 0.0) || !std::isfinite(deviations[i])) {
+      throw std::invalid_argument("blended path: the blend deviation must be finite and >= 0");
+    }
+    if (q.empty() || (waypoints[i] - q.back()).norm() > 0.0) {
+      q.push_back(waypoints[i]);
+      deviation.push_back(deviations[i]);
+      given.push_back(i);
+    }
   }
   first_ = q.front();
   if (q.size() == 1) return;
@@ -45,9 +58,9 @@ BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double m
   for (std::size_t i = 1; i + 1 < q.size(); ++i) {
     const Eigen::VectorXd in = (q[i] - q[i - 1]).normalized(), out = (q[i + 1] - q[i]).normalized();
     const double alpha = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
-    if (alpha < kStraightAngle || alpha > M_PI - kStraightAngle || max_deviation == 0.0) continue;
+    if (alpha < kStraightAngle || alpha > M_PI - kStraightAngle || deviation[i] == 0.0) continue;
     l[i] = std::min({0.5 * (q[i] - q[i - 1]).norm(), 0.5 * (q[i + 1] - q[i]).norm(),
-                     max_deviation * std::sin(0.5 * alpha) / (1.0 - std::cos(0.5 * alpha))});
+                     deviation[i] * std::sin(0.5 * alpha) / (1.0 - std::cos(0.5 * alpha))});
   }
   double s = 0.0;
   for (std::size_t i = 0; i + 1 < q.size(); ++i) {
@@ -55,6 +68,7 @@ BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double m
     const Eigen::VectorXd from = q[i] + l[i] * y, to = q[i + 1] - l[i + 1] * y;
     if ((to - from).norm() > 0.0) {
       pieces_.push_back(straightPiece(from, to, s));
+      blended_waypoint_.push_back(waypoints.size());
       s += pieces_.back().length;
     }
     if (i + 2 == q.size()) break;
@@ -70,6 +84,7 @@ BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double m
       arc.y = y;
       arc.length = arc.radius * alpha;
       pieces_.push_back(arc);
+      blended_waypoint_.push_back(given[i + 1]);
       s += arc.length;
     } else if (alpha >= kStraightAngle) {
       stops_.push_back(s);  // a corner without an arc: the trajectory stops here

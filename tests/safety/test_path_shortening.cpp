@@ -8,40 +8,13 @@
 
 #include "safeplan/model/self_collision.hpp"
 #include "safeplan/safety/path_shortening.hpp"
+#include "ball_scene.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
 namespace {
 
-// Baxter's right arm, a person's head it should keep away from and look-at viewer, and a
-// small ball where the neutral arm puts its gripper: sweeping the shoulder (right_s0) from
-// -0.6 to 0.6 rad at the neutral pose carries the gripper through the ball.
-struct BallScene {
-  test::BaxterRightArm arm;
-  std::vector<Obstacle> obstacles = [] {
-    Obstacle ball;
-    ball.name = "ball";
-    ball.shape = Shape::sphere(0.05);
-    ball.root_T_obstacle.translation() = Eigen::Vector3d(0.6359, -0.8309, 0.1945);
-    Obstacle head;
-    head.name = "head";
-    head.category = ObstacleCategory::HumanHead;
-    head.weight = defaultWeight(head.category);
-    head.shape = Shape::sphere(0.11);
-    head.root_T_obstacle.translation() = Eigen::Vector3d(1.25, -0.6, 0.72);
-    return std::vector<Obstacle>{ball, head};
-  }();
-  DistanceEngine engine{arm.model, arm.group, obstacles, arm.exemptions};
-  SegmentClearance clearance{engine};
-  SegmentAwareness awareness{arm.model, arm.group, {{"alice", Eigen::Vector3d(1.25, -0.6, 0.72), Eigen::Vector3d(-1, 0, -0.2)}}};
-  CostEvaluator evaluator{clearance, awareness};
-};
-
-Eigen::VectorXd q7(double s0, double s1, double e0, double e1, double w0, double w1, double w2) {
-  Eigen::VectorXd q(7);
-  q << s0, s1, e0, e1, w0, w1, w2;
-  return q;
-}
+using test::q7;
 
 // From s0 = -0.6 to s0 = 0.6 over the ball, the shoulder raised (s1 = -0.95) for the
 // crossing, with a zigzag of the elbow and wrist a planner's path might have: each detour
@@ -58,7 +31,7 @@ std::vector<Eigen::VectorXd> wanderingPathOverTheBall() {
 }
 
 TEST(PathShortening, ShorterWithTheSameEndsAndNeverLessSafeOnEitherObjective) {
-  const BallScene s;
+  const test::BallScene s;
   const auto ws = s.evaluator.makeWorkspace();
   const std::vector<Eigen::VectorXd> path = wanderingPathOverTheBall();
   const PathCost cost = s.evaluator.pathCost(path, *ws);
@@ -91,7 +64,7 @@ TEST(PathShortening, ShorterWithTheSameEndsAndNeverLessSafeOnEitherObjective) {
 // Every random choice comes from the seed: the same seed, the same path; the attempt budget
 // ends the run wherever the machine is slow.
 TEST(PathShortening, TheSameSeedGivesTheSamePath) {
-  const BallScene s;
+  const test::BallScene s;
   const auto ws = s.evaluator.makeWorkspace();
   const std::vector<Eigen::VectorXd> path = wanderingPathOverTheBall();
   const PathCost cost = s.evaluator.pathCost(path, *ws);
@@ -113,7 +86,7 @@ TEST(PathShortening, TheSameSeedGivesTheSamePath) {
 // With no obstacle near the way, the straight line is as safe as anything: a path of many
 // waypoints along a detour shortens to a few, close to the straight line's length.
 TEST(PathShortening, AFreeDetourShortensToNearlyTheStraightLine) {
-  const BallScene s;
+  const test::BallScene s;
   const auto ws = s.evaluator.makeWorkspace();
   // Behind the ball's reach: the shoulder swept from -1.0 to -0.6 rad, the elbow bent away.
   std::vector<Eigen::VectorXd> path;
@@ -140,7 +113,7 @@ TEST(PathShortening, AFreeDetourShortensToNearlyTheStraightLine) {
 }
 
 TEST(PathShortening, AStraightSegmentStaysAndBadArgumentsAreRefused) {
-  const BallScene s;
+  const test::BallScene s;
   const auto ws = s.evaluator.makeWorkspace();
   const std::vector<Eigen::VectorXd> straight{q7(-1.0, -0.55, 0, 1.2, 0, 1.0, 0), q7(-0.8, -0.55, 0, 1.2, 0, 1.0, 0)};
   const PathCost cost = s.evaluator.pathCost(straight, *ws);

@@ -36,6 +36,9 @@ class BlendedPath {
   /// curve is the polyline and stops at every inner waypoint). Throws std::invalid_argument
   /// otherwise.
   BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double max_deviation);
+  /// The same with a deviation [rad] of its own for each waypoint (`deviations` as many as
+  /// the waypoints; those of the first and last are not used), e.g. as limitBlends() chose.
+  BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, const std::vector<double>& deviations);
 
   double length() const { return length_; }
   std::size_t dof() const { return static_cast<std::size_t>(first_.size()); }
@@ -43,6 +46,10 @@ class BlendedPath {
   /// Arc lengths where the curve has a cusp and a trajectory must stop (0 and length() not
   /// included), increasing.
   const std::vector<double>& stops() const { return stops_; }
+
+  /// For each piece that is an arc, the index (into the waypoints given) of the waypoint it
+  /// blends; for a straight piece, the number of waypoints given (none).
+  const std::vector<std::size_t>& blendedWaypoint() const { return blended_waypoint_; }
 
   /// The index of the piece that holds s (clamped to [0, length()]); at a boundary, the
   /// later piece.
@@ -56,6 +63,7 @@ class BlendedPath {
   Eigen::VectorXd first_;
   std::vector<Piece> pieces_;
   std::vector<double> stops_;
+  std::vector<std::size_t> blended_waypoint_;
   double length_ = 0.0;
 };
 

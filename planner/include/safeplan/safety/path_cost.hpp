@@ -66,6 +66,8 @@ class CostEvaluator {
   /// waypoint has no segment and costs identity().
   PathCost pathCost(const std::vector<Eigen::VectorXd>& waypoints, CostWorkspace& ws) const;
 
+  const SegmentClearance& clearance() const { return clearance_; }
+
  private:
   const SegmentClearance& clearance_;
   const SegmentAwareness& awareness_;
