@@ -63,8 +63,7 @@ XRange xRange(const IntervalGeometry& g, double h, double u, double u_end_max, c
 
 TimeOptimalTrajectory::TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>& waypoints, TrajectoryLimits limits,
                                              TimeOptimalOptions options)
-    : path_(waypoints, options.max_deviation), limits_(std::move(limits)) {
-  checkTrajectoryLimits(limits_, "time-optimal trajectory");
+    : JointTrajectory(std::move(limits), "time-optimal trajectory"), path_(waypoints, options.max_deviation) {
   if (path_.dof() != static_cast<std::size_t>(limits_.velocity.size())) {
     throw std::invalid_argument("time-optimal trajectory: the waypoints have " + std::to_string(path_.dof()) +
                                 " values, the limits " + std::to_string(limits_.velocity.size()));

@@ -23,10 +23,13 @@ void checkTrajectoryLimits(const TrajectoryLimits& limits, const char* what) {
   }
 }
 
+JointTrajectory::JointTrajectory(TrajectoryLimits limits, const char* what) : limits_(std::move(limits)) {
+  checkTrajectoryLimits(limits_, what);
+}
+
 Trajectory::Trajectory(std::vector<Eigen::VectorXd> waypoints, TrajectoryLimits limits)
-    : waypoints_(std::move(waypoints)), limits_(std::move(limits)) {
+    : JointTrajectory(std::move(limits), "time parameterization"), waypoints_(std::move(waypoints)) {
   if (waypoints_.empty()) throw std::invalid_argument("time parameterization: the path has no waypoint");
-  checkTrajectoryLimits(limits_, "time parameterization");
   const Eigen::Index n = limits_.velocity.size();
   for (std::size_t i = 0; i < waypoints_.size(); ++i) {
     if (waypoints_[i].size() != n) {

@@ -3,6 +3,7 @@
 
 #include "safeplan/safety/path_cost.hpp"
 #include "safeplan/model/self_collision.hpp"
+#include "ball_scene.hpp"
 #include "test_support.hpp"
 
 namespace safeplan {
@@ -11,19 +12,7 @@ namespace {
 struct Scene2 {
   RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
   JointGroup group{model, "base", {"right_gripper"}};
-  std::vector<Obstacle> obstacles = [] {
-    Obstacle ball;
-    ball.name = "ball";
-    ball.shape = Shape::sphere(0.1);
-    ball.root_T_obstacle.translation() = Eigen::Vector3d(0.9, -1.15, 0.2);
-    Obstacle head;
-    head.name = "head";
-    head.category = ObstacleCategory::HumanHead;
-    head.weight = defaultWeight(head.category);
-    head.shape = Shape::sphere(0.11);
-    head.root_T_obstacle.translation() = Eigen::Vector3d(1.25, -0.6, 0.72);
-    return std::vector<Obstacle>{ball, head};
-  }();
+  std::vector<Obstacle> obstacles = test::ballAndHead(0.1, Eigen::Vector3d(0.9, -1.15, 0.2));
   DistanceEngine engine{model, group, obstacles, loadSelfCollisionExemptions(test::baxterExemptions(), model)};
   SegmentClearance clearance{engine};
   SegmentAwareness awareness{model, group, {{"alice", Eigen::Vector3d(1.25, -0.6, 0.72), Eigen::Vector3d(-1, 0, -0.2)}}};

@@ -11,27 +11,13 @@
 
 #include "safeplan/model/blended_path.hpp"
 #include "safeplan/sim/time_optimal_trajectory.hpp"
+#include "trajectory_support.hpp"
 
 namespace safeplan::sim {
 namespace {
 
-TrajectoryLimits baxterLikeLimits() {
-  TrajectoryLimits l;
-  l.velocity = (Eigen::VectorXd(7) << 1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0).finished();
-  l.acceleration = 2.0 * l.velocity;
-  return l;
-}
-
-std::vector<Eigen::VectorXd> randomPath(std::mt19937_64& rng, int waypoints, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  std::vector<Eigen::VectorXd> path;
-  for (int i = 0; i < waypoints; ++i) {
-    Eigen::VectorXd q(7);
-    for (int j = 0; j < 7; ++j) q[j] = u(rng);
-    path.push_back(q);
-  }
-  return path;
-}
+using test::baxterLikeLimits;
+using test::randomPath;
 
 // The distance from q to the polyline.
 double distanceToPolyline(const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& path) {

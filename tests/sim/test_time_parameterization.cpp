@@ -8,27 +8,13 @@
 #include <stdexcept>
 
 #include "safeplan/sim/time_parameterization.hpp"
+#include "trajectory_support.hpp"
 
 namespace safeplan::sim {
 namespace {
 
-TrajectoryLimits baxterLikeLimits() {
-  TrajectoryLimits l;
-  l.velocity = (Eigen::VectorXd(7) << 1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0).finished();
-  l.acceleration = 2.0 * l.velocity;
-  return l;
-}
-
-std::vector<Eigen::VectorXd> randomPath(std::mt19937_64& rng, int waypoints, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  std::vector<Eigen::VectorXd> path;
-  for (int i = 0; i < waypoints; ++i) {
-    Eigen::VectorXd q(7);
-    for (int j = 0; j < 7; ++j) q[j] = u(rng);
-    path.push_back(q);
-  }
-  return path;
-}
+using test::baxterLikeLimits;
+using test::randomPath;
 
 TEST(TimeParameterization, StaysWithinEveryJointsLimits) {
   std::mt19937_64 rng(5);

@@ -32,7 +32,7 @@ struct TimeOptimalOptions {
   double step = 1e-3;
 };
 
-class TimeOptimalTrajectory {
+class TimeOptimalTrajectory final : public JointTrajectory {
  public:
   /// Waypoints all of the limits' size (at least one, finite). Throws std::invalid_argument
   /// for bad waypoints, limits that are not finite and positive, options out of range, or a
@@ -40,22 +40,12 @@ class TimeOptimalTrajectory {
   TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>& waypoints, TrajectoryLimits limits,
                         TimeOptimalOptions options = {});
 
-  double duration() const { return times_.back(); }
-  std::size_t dof() const { return static_cast<std::size_t>(limits_.velocity.size()); }
+  double duration() const override { return times_.back(); }
   const BlendedPath& path() const { return path_; }
-  const TrajectoryLimits& limits() const { return limits_; }
-
-  /// The state at time t [s]; before 0 the first waypoint, after duration() the last, at rest.
-  void sample(double t, TrajectoryPoint& out) const;
-  TrajectoryPoint at(double t) const {
-    TrajectoryPoint p;
-    sample(t, p);
-    return p;
-  }
+  void sample(double t, TrajectoryPoint& out) const override;
 
  private:
   BlendedPath path_;
-  TrajectoryLimits limits_;
   // The grid: arc length, the piece each interval lies on, (ds/dt)^2, d2s/dt2 on the
   // interval that starts there, and the time at each grid point.
   std::vector<double> s_, u_, x_, times_;

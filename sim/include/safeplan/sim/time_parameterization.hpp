@@ -30,28 +30,46 @@ struct TrajectoryPoint {
   Eigen::VectorXd acceleration;  ///< [rad/s^2]
 };
 
-class Trajectory {
+/// A joint trajectory q(t) for the simulated motors to track, from rest at its first point
+/// to rest at its last: rest to rest along each segment (Trajectory, below), or time-optimal
+/// along circular blends (TimeOptimalTrajectory). Sampled once per physics step, so one
+/// virtual call there is nothing.
+class JointTrajectory {
+ public:
+  virtual ~JointTrajectory() = default;
+  virtual double duration() const = 0;
+  /// The state at time t [s]; before 0 the first point, after duration() the last, at rest.
+  virtual void sample(double t, TrajectoryPoint& out) const = 0;
+
+  std::size_t dof() const { return static_cast<std::size_t>(limits_.velocity.size()); }
+  const TrajectoryLimits& limits() const { return limits_; }
+  TrajectoryPoint at(double t) const {
+    TrajectoryPoint p;
+    sample(t, p);
+    return p;
+  }
+
+ protected:
+  /// Checks the limits (checkTrajectoryLimits, `what` naming the kind in its message).
+  JointTrajectory(TrajectoryLimits limits, const char* what);
+
+  TrajectoryLimits limits_;
+};
+
+class Trajectory final : public JointTrajectory {
  public:
   /// Waypoints all of the same size as the limits (at least one). Repeated waypoints are kept
   /// and take no time. Throws std::invalid_argument for an empty path, mismatched sizes, or a
   /// limit that is not finite and positive, or a waypoint value that is not finite.
   Trajectory(std::vector<Eigen::VectorXd> waypoints, TrajectoryLimits limits);
 
-  double duration() const { return times_.back(); }
-  std::size_t dof() const { return static_cast<std::size_t>(limits_.velocity.size()); }
+  double duration() const override { return times_.back(); }
   const std::vector<Eigen::VectorXd>& waypoints() const { return waypoints_; }
   /// Arrival time [s] at every waypoint; the first is 0.
   const std::vector<double>& waypointTimes() const { return times_; }
-  const TrajectoryLimits& limits() const { return limits_; }
 
-  /// The state at time t [s]; before 0 the first waypoint, after duration() the last, at rest.
   /// `out` is resized once; no allocation afterwards.
-  void sample(double t, TrajectoryPoint& out) const;
-  TrajectoryPoint at(double t) const {
-    TrajectoryPoint p;
-    sample(t, p);
-    return p;
-  }
+  void sample(double t, TrajectoryPoint& out) const override;
 
  private:
   // The rest-to-rest profile s(tau) of one segment, tau in [0, duration].
@@ -64,7 +82,6 @@ class Trajectory {
   static Profile profileFor(const Eigen::VectorXd& delta, const TrajectoryLimits& limits);
 
   std::vector<Eigen::VectorXd> waypoints_;
-  TrajectoryLimits limits_;
   std::vector<Profile> profiles_;  // one per segment
   std::vector<double> times_;      // one per waypoint
 };
