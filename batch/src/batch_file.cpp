@@ -8,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "safeplan/base/error.hpp"
 #include "safeplan/base/yaml_reader.hpp"
 #include "safeplan/ompl/birrt_star.hpp"
 #include "safeplan/ompl/planning.hpp"
@@ -405,10 +404,8 @@ BatchSpec loadBatchFile(const std::string& path) {
   const yaml::Field budget = root.at("budget");
   budget.requireMap({"time", "iterations"});
   if (budget.has("time")) {
-    b.time = readPositive(budget.at("time"));
-    if (*b.time > kLongestPlanningTime) {
-      budget.at("time").fail("expected a planning time of at most " + numberText(kLongestPlanningTime) + " s");
-    }
+    b.time = budget.at("time").asDouble();
+    if (!allowedPlanningTime(*b.time)) budget.at("time").fail(planningTimeExpected());
   }
   if (budget.has("iterations")) b.iterations = readCount(budget.at("iterations"), 1, (1ll << 40), "iterations");
   if (!b.time && b.iterations == 0) budget.fail("expected time, iterations or both");

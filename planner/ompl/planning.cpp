@@ -143,7 +143,7 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   PlanSettings s;
   s.planner = request.planner;
   s.time = request.time.value_or(scenario.planner.time);
-  if (!(s.time > 0.0 && s.time <= kLongestPlanningTime)) {
+  if (!allowedPlanningTime(s.time)) {
     throw SettingError("time", "expected a positive number of seconds, at most " + numberText(kLongestPlanningTime));
   }
   s.iterations = request.iterations;

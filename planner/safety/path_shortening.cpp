@@ -32,9 +32,11 @@ class WorkingPath {
   const std::vector<Eigen::VectorXd>& waypoints() const { return waypoints_; }
   double segmentLength(std::size_t k) const { return (waypoints_[k + 1] - waypoints_[k]).norm(); }
 
-  // Checks `move`'s new segments against the path's layer-1 cost; true when each is valid
-  // and no worse in either objective, with move.segments, total, gain and improving set.
-  bool check(Move& move, const CostEvaluator& evaluator, CostWorkspace& ws) const {
+  // Checks `move`'s new segments against the path's layer-1 cost; true when it shortens the
+  // path by at least `min_gain` (looked at first: it costs no segment check) and each new
+  // segment is valid and no worse in either objective, with move.segments, total, gain and
+  // improving set.
+  bool check(Move& move, double min_gain, const CostEvaluator& evaluator, CostWorkspace& ws) const {
     std::vector<const Eigen::VectorXd*> chain{&waypoints_[move.first]};
     for (const Eigen::VectorXd& q : move.inner) chain.push_back(&q);
     chain.push_back(&waypoints_[move.last]);
@@ -42,6 +44,7 @@ class WorkingPath {
     for (std::size_t k = move.first; k < move.last; ++k) old_length += segmentLength(k);
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) new_length += (*chain[k + 1] - *chain[k]).norm();
     move.gain = old_length - new_length;
+    if (move.gain < min_gain) return false;
     move.segments.clear();
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
       // Validity and clearance first: the awareness is computed only for a segment whose
@@ -159,7 +162,7 @@ ShorteningResult shortenPath(const std::vector<Eigen::VectorXd>& path, const Pat
     for (std::optional<Move>& c : candidates) {
       if (out.attempts >= options.attempts) break;
       ++out.attempts;  // a draw that makes no move (two points in one segment) counts too
-      if (!c || !working.check(*c, evaluator, ws) || c->gain < options.min_gain) continue;
+      if (!c || !working.check(*c, options.min_gain, evaluator, ws)) continue;
       // An improving move wins over one that is not; else the longer cut.
       if (!chosen || (c->improving && !chosen->improving) ||
           (c->improving == chosen->improving && c->gain > chosen->gain)) {
@@ -185,7 +188,7 @@ ShorteningResult shortenPath(const std::vector<Eigen::VectorXd>& path, const Pat
     drop.first = i;
     drop.last = i + 2;
     ++out.drops_tried;
-    if (working.check(drop, evaluator, ws) && drop.gain >= 0.0) {
+    if (working.check(drop, 0.0, evaluator, ws)) {
       ++out.accepted;
       if (drop.improving) ++out.improving;
       working.apply(std::move(drop));

@@ -313,9 +313,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
     }
     if (f.has("time")) {
       sc.planner.time = f.at("time").asDouble();
-      if (!(sc.planner.time > 0.0 && sc.planner.time <= kLongestPlanningTime)) {
-        f.at("time").fail("expected a planning time above 0 s and at most " + numberText(kLongestPlanningTime) + " s");
-      }
+      if (!allowedPlanningTime(sc.planner.time)) f.at("time").fail(planningTimeExpected());
     }
     if (f.has("threads")) {
       const long long t = f.at("threads").asInteger();
@@ -421,6 +419,10 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
 }
 
 }  // namespace
+
+std::string planningTimeExpected() {
+  return "expected a planning time above 0 s and at most " + numberText(kLongestPlanningTime) + " s";
+}
 
 Scenario loadScenario(const std::string& path) { return readScenario(yaml::loadFile(path), path); }
 

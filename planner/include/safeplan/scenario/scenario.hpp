@@ -65,6 +65,10 @@ struct GoalSpec {
 /// days). A budget is something a run ends by: infinity or 1e300 made `plan` run until killed,
 /// which the limits of issue 13 (item 10: "budgets must hold") rule out.
 inline constexpr double kLongestPlanningTime = 1e6;
+/// The one rule for a planning time, wherever it is read: above 0 s, at most kLongestPlanningTime.
+inline bool allowedPlanningTime(double seconds) { return seconds > 0.0 && seconds <= kLongestPlanningTime; }
+/// What a file's reader says of a planning time that breaks it.
+std::string planningTimeExpected();
 
 struct PlannerSettings {
   double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
