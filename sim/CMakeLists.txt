@@ -2,6 +2,7 @@
 # along blends: issue 14), the Bullet world, measurement,
 # SIM.json, the OSMesa renderer, frames and stills. PLAN.json is read by safeplan_ompl.
 add_library(safeplan_sim STATIC
+  src/commanded_trajectory.cpp
   src/frame_recorder.cpp
   src/measurement.cpp
   src/module_loader.cpp

@@ -69,6 +69,7 @@ set(SAFEPLAN_TEST_PROPERTIES
 safeplan_cli_test(cli/test_sim_cli)
 safeplan_cli_test(cli/test_cli_outputs)  # outputs: only regular files, '-', checked first, full disks, signals (issue 13)
 safeplan_test(sim/test_sim safeplan_sim)  # records frames too
+safeplan_test(sim/test_commanded_trajectory safeplan_sim)  # blends checked by the planner's model (issue 14)
 safeplan_test(sim/test_render safeplan_sim PNG::PNG)
 safeplan_test(sim/test_sim_mesh safeplan_sim)  # convex shapes: physics and a frame
 unset(SAFEPLAN_TEST_PROPERTIES)

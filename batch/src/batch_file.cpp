@@ -91,7 +91,7 @@ std::vector<YAML::Node> sequence(const YAML::Node& root, std::initializer_list<c
 
 Configuration readConfiguration(const yaml::Field& f) {
   f.requireMap({"name", "planner", "alpha", "disable", "range", "threads", "target_clearance", "target_awareness",
-                "simulate"});
+                "simulate", "shortening", "trajectory"});
   Configuration c;
   c.name = f.at("name").asString();
   if (c.name.empty() || c.name.find_first_of(" @;|\n\t") != std::string::npos) {
@@ -136,6 +136,22 @@ Configuration readConfiguration(const yaml::Field& f) {
   if (f.has("target_clearance")) c.target_clearance = f.at("target_clearance").asDouble();
   if (f.has("target_awareness")) c.target_awareness = f.at("target_awareness").asDouble();
   if (f.has("simulate")) c.simulate = f.at("simulate").asBool();
+  if (f.has("shortening")) {
+    const std::string name = f.at("shortening").asString();
+    try {
+      c.shortening = parseShortener(name, "shortening");
+    } catch (const SettingError&) {
+      f.at("shortening").fail("expected safe, none or ompl-simplify-max, not '" + name + "'");
+    }
+  }
+  if (f.has("trajectory")) {
+    const std::string name = f.at("trajectory").asString();
+    try {
+      c.trajectory = sim::parseTrajectoryKind(name, "trajectory");
+    } catch (const SettingError&) {
+      f.at("trajectory").fail("expected time-optimal or rest-to-rest, not '" + name + "'");
+    }
+  }
   return c;
 }
 
@@ -256,6 +272,8 @@ nlohmann::json BatchSpec::resolved() const {
     cj["target_clearance"] = c.target_clearance ? json(*c.target_clearance) : json(nullptr);
     cj["target_awareness"] = c.target_awareness ? json(*c.target_awareness) : json(nullptr);
     cj["simulate"] = c.simulate.value_or(simulate);
+    cj["shortening"] = shortenerName(c.shortening);
+    cj["trajectory"] = sim::trajectoryKindName(c.trajectory);
     j["configurations"].push_back(cj);
   }
   j["vary"] = json::array();
@@ -343,6 +361,9 @@ BatchSpec batchFromResolved(const nlohmann::json& j, const std::string& source) 
       x.target_clearance = optionalFromJson<double>(c.at("target_clearance"));
       x.target_awareness = optionalFromJson<double>(c.at("target_awareness"));
       x.simulate = c.at("simulate").get<bool>();
+      // A database made before issue 14 ran neither: its runs replay as they were made.
+      x.shortening = parseShortener(c.value("shortening", std::string("none")), "shortening");
+      x.trajectory = sim::parseTrajectoryKind(c.value("trajectory", std::string("rest-to-rest")), "trajectory");
       b.configurations.push_back(x);
     }
     for (const auto& v : j.at("vary")) {
@@ -356,6 +377,8 @@ BatchSpec batchFromResolved(const nlohmann::json& j, const std::string& source) 
       b.vary.push_back(x);
     }
     return b;
+  } catch (const SettingError& e) {
+    throw InputError(source, 0, "safeplan_batch.resolved", std::string("not a resolved batch: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, 0, "safeplan_batch.resolved", std::string("not a resolved batch: ") + e.what());
   }

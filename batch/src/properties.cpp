@@ -48,6 +48,11 @@ const std::vector<Property>& runProperties() {
         {"goal side weighted clearance layer2", "REAL"},
         {"goal side awareness layer2", "REAL"},
         {"g score", "REAL"},
+        // Issue 14: the planner's own path before the shortening, and what it took.
+        {"raw solution length", "REAL"},
+        {"raw weighted clearance", "REAL"},
+        {"raw awareness", "REAL"},
+        {"shortening time", "REAL"},
     };
     for (const std::string& c : counterNames()) p.push_back({counterProperty(c), "INTEGER"});
     const std::vector<Property> sim = {
@@ -66,6 +71,13 @@ const std::vector<Property>& runProperties() {
         {"sim max balloon displacement", "REAL"},
         {"sim tracking rms", "REAL"},
         {"sim tracking max", "REAL"},
+        // The plan's weighted clearance, the bound on the commanded curve's and the simulated
+        // arm's in the planned scene (the planner's model), and the waypoints passed without
+        // stopping (issue 14).
+        {"sim plan weighted clearance", "REAL"},
+        {"sim trajectory weighted clearance", "REAL"},
+        {"sim executed weighted clearance", "REAL"},
+        {"sim blends", "INTEGER"},
     };
     p.insert(p.end(), sim.begin(), sim.end());
     return p;

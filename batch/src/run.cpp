@@ -79,6 +79,7 @@ PlanRequest planRequest(const BatchSpec& batch, const Configuration& c, const Ru
   if (c.range) q.range = *c.range;
   q.target_clearance = c.target_clearance;
   q.target_awareness = c.target_awareness;
+  q.shortening = c.shortening;
   if (batch.reference) q.reference = std::pair<double, double>{(*batch.reference)[0], (*batch.reference)[1]};
   return q;
 }
@@ -139,6 +140,11 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
     p["g score"] = optionalJson(gScore(o.cost.total, batch, o.settings));
     p["goal side weighted clearance layer2"] = finiteOrNull(o.cost_from_goal.clearance.layer2);
     p["goal side awareness layer2"] = finiteOrNull(o.cost_from_goal.awareness.layer2);
+    const Shortening* sh = o.shortening ? &*o.shortening : nullptr;
+    p["raw solution length"] = sh ? sh->raw_path_length : o.path_length;
+    p["raw weighted clearance"] = finiteOrNull(sh ? sh->raw_cost.total.clearance.layer1 : o.cost.total.clearance.layer1);
+    p["raw awareness"] = finiteOrNull(sh ? sh->raw_cost.total.awareness.layer1 : o.cost.total.awareness.layer1);
+    p["shortening time"] = sh ? json(sh->time) : json(nullptr);
     for (const ProfilePoint& q : o.profile) {
       r["profile"].push_back({finiteOrNull(q.s), finiteOrNull(q.weighted_clearance), finiteOrNull(q.awareness)});
     }
@@ -185,6 +191,12 @@ void recordSimulation(json& r, const sim::Simulation& simulation) {
   p["sim max balloon displacement"] = s.balloons.empty() ? json(nullptr) : json(displacement);
   p["sim tracking rms"] = s.tracking_rms;
   p["sim tracking max"] = s.tracking_max;
+  p["sim plan weighted clearance"] = s.plan_weighted_clearance ? finiteOrNull(*s.plan_weighted_clearance) : json(nullptr);
+  p["sim trajectory weighted clearance"] =
+      s.trajectory_weighted_clearance ? finiteOrNull(*s.trajectory_weighted_clearance) : json(nullptr);
+  p["sim executed weighted clearance"] =
+      s.executed_weighted_clearance ? finiteOrNull(*s.executed_weighted_clearance) : json(nullptr);
+  p["sim blends"] = s.blends;
   r["sim"] = sim::summaryJson(simulation, s);
   r["outcome"]["sim"] = r["sim"];
 }
@@ -257,7 +269,9 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
   if (c.simulate.value_or(batch.simulate) && outcome->solved) {
     const auto ts = Clock::now();
     const PlanPath path{label, outcome->path};
-    sim::Simulation simulation(*scenario, path);
+    sim::SimulationOptions options;
+    options.trajectory.kind = c.trajectory;
+    sim::Simulation simulation(*scenario, path, options);
     const bool render = replay ? replay->frames
                                : batch.frames && std::find(batch.frames->samples.begin(), batch.frames->samples.end(),
                                                            key.sample) != batch.frames->samples.end();
@@ -268,7 +282,7 @@ json runScenario(const BatchSpec& batch, const RunKey& key, const std::string& s
       const std::string folder = replay ? std::string("frames") : framesFolder(batch, key);
       recorder.emplace((std::filesystem::path(replay ? replay->dir : results_dir) / folder).string(),
                        sim::FrameOptions{spec.fps, spec.width, spec.height, false},
-                       sim::plannedPaths(*scenario, outcome->path));
+                       sim::executedPaths(*scenario, simulation.trajectory()));
       recording = recorder->record(simulation);
       r["frames"] = folder;
     } else {

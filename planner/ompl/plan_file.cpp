@@ -136,9 +136,10 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
                    {"sphere_tolerance", s.sphere_tolerance}, {"exact_below", s.exact_below}, {"range", s.range},       {"goal_states", s.goal_states},       {"awareness_threshold", scenario.awareness.threshold},
                    {"awareness_resolution", scenario.awareness.resolution}};
   settings["reference"] = s.reference ? json({s.reference->first, s.reference->second}) : json(nullptr);
-  settings["shorten"] = s.shorten;
-  settings["shorten_attempts"] = s.shorten ? json(s.shorten_attempts) : json(nullptr);
-  settings["shorten_time"] = s.shorten ? json(s.shorten_time) : json(nullptr);
+  const bool safe = s.shortening == Shortener::SafetyPreserving;
+  settings["shortening"] = shortenerName(s.shortening);
+  settings["shorten_attempts"] = safe ? json(s.shorten_attempts) : json(nullptr);
+  settings["shorten_time"] = safe ? json(s.shorten_time) : json(nullptr);
   if (s.planner == "birrtstar") {
     json features = json::object();
     for (const std::string& f : omplx::BiRRTStarFeatures::names()) features[f] = s.features.value(f);
@@ -156,7 +157,8 @@ json planJson(const PlanOutcome& r, const Scenario& scenario, const std::string&
   json shortening = nullptr;
   if (r.shortening) {
     const Shortening& sh = *r.shortening;
-    shortening = {{"raw_path", rows(sh.raw_path)},
+    shortening = {{"by", shortenerName(sh.by)},
+                  {"raw_path", rows(sh.raw_path)},
                   {"raw_cost", pathCostJson(sh.raw_cost, r.model->engine())},
                   {"raw_path_length", sh.raw_path_length},
                   {"attempts", sh.attempts},

@@ -20,6 +20,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
@@ -42,6 +43,22 @@ const std::vector<std::string>& plannerNames() {
   static const std::vector<std::string> n = {"birrtstar",         "rrtconnect",      "rrtstar", "rrtstar-clearance",
                                              "bitrrt-clearance", "informedrrtstar", "bitstar"};
   return n;
+}
+
+const char* shortenerName(Shortener shortener) {
+  switch (shortener) {
+    case Shortener::None: return "none";
+    case Shortener::SafetyPreserving: return "safe";
+    case Shortener::OmplSimplifyMax: return "ompl-simplify-max";
+  }
+  return "safe";
+}
+
+Shortener parseShortener(const std::string& name, const std::string& field) {
+  for (Shortener s : {Shortener::SafetyPreserving, Shortener::None, Shortener::OmplSimplifyMax}) {
+    if (name == shortenerName(s)) return s;
+  }
+  throw SettingError(field, "expected safe, none or ompl-simplify-max, not '" + name + "'");
 }
 
 std::shared_ptr<SafetyModel> makeSafetyModel(const Scenario& scenario, double alpha_clearance) {
@@ -172,8 +189,8 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
   s.sphere_tolerance = scenario.planner.sphere_tolerance;
   s.exact_below = scenario.planner.exact_below;
   s.seed = request.seed.value_or(scenario.planner.seed);
-  s.shorten = request.shorten;
-  if (s.shorten) {
+  s.shortening = request.shortening;
+  if (s.shortening == Shortener::SafetyPreserving) {
     if (request.shorten_attempts < 1 || request.shorten_attempts > 1000000) {
       throw SettingError("shorten_attempts", "expected a count of candidate moves from 1 to 10^6");
     }
@@ -233,6 +250,15 @@ class SeededStateSampler : public ob::RealVectorStateSampler {
  public:
   SeededStateSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
+  }
+};
+
+// OMPL's PathSimplifier with its generator seeded by the plan (rng_ is protected), for the
+// same reason as the samplers'.
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(streamSeed(seed, 1u << 21));
   }
 };
 
@@ -499,24 +525,33 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
     // Every planner's path scored the same way, start to goal (Eq. 7), and from the goal.
     const auto ws = model->evaluator().makeWorkspace();
     out.cost = model->evaluator().pathCost(out.path, *ws);
-    if (s.shorten && out.cost.valid) {
+    if (s.shortening != Shortener::None && out.cost.valid) {
       const auto t_shorten = std::chrono::steady_clock::now();
-      ShorteningOptions options;
-      options.attempts = s.shorten_attempts;
-      options.time = s.shorten_time;
-      options.seed = s.seed;
-      ShorteningResult r = shortenPath(out.path, out.cost, model->evaluator(), *ws, options);
       Shortening done;
-      done.raw_path = std::move(out.path);
-      done.raw_cost = std::move(out.cost);
+      done.by = s.shortening;
+      done.raw_path = out.path;
+      done.raw_cost = out.cost;
       done.raw_path_length = jointSpaceLength(done.raw_path);
-      done.attempts = r.attempts;
-      done.accepted = r.accepted;
-      done.improving = r.improving;
-      done.clock_ended = r.clock_ended;
+      if (s.shortening == Shortener::SafetyPreserving) {
+        ShorteningOptions options;
+        options.attempts = s.shorten_attempts;
+        options.time = s.shorten_time;
+        options.seed = s.seed;
+        ShorteningResult r = shortenPath(out.path, out.cost, model->evaluator(), *ws, options);
+        done.attempts = r.attempts;
+        done.accepted = r.accepted;
+        done.improving = r.improving;
+        done.clock_ended = r.clock_ended;
+        out.path = std::move(r.path);
+        out.cost = std::move(r.cost);
+      } else {
+        og::PathGeometric simplified(*path);
+        SeededSimplifier(si, s.seed).simplifyMax(simplified);
+        out.path.clear();
+        for (std::size_t i = 0; i < simplified.getStateCount(); ++i) out.path.push_back(omplx::toVector(simplified.getState(i), dof));
+        out.cost = model->evaluator().pathCost(out.path, *ws);
+      }
       done.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_shorten).count();
-      out.path = std::move(r.path);
-      out.cost = std::move(r.cost);
       out.shortening = std::move(done);
     }
     out.path_length = jointSpaceLength(out.path);
@@ -575,9 +610,11 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
       if (!out.timeline.empty() && p.time <= out.timeline.back().time) out.timeline.pop_back();
       out.timeline.push_back(p);
     }
+    // The planner's own path, before any shortening: the timeline is the planner's.
+    const Cost returned = out.shortening ? out.shortening->raw_cost.total : out.cost.total;
     const std::optional<Cost> first =
         !reported_cost.empty() ? std::optional<Cost>(reported_cost.front())
-                               : (out.solved ? std::optional<Cost>(out.cost.total) : std::nullopt);
+                               : (out.solved ? std::optional<Cost>(returned) : std::nullopt);
     const std::optional<Cost> reference = s.reference ? std::optional<Cost>(Cost::of(s.reference->first, s.reference->second)) : first;
     std::size_t current = 0;  // reports up to the sample's time
     for (std::size_t i = 0; i < out.timeline.size(); ++i) {
@@ -587,7 +624,7 @@ PlanOutcome plan(const Scenario& scenario, const PlanRequest& request) {
       const bool at_end = i + 1 == out.timeline.size();
       // At the end, the path returned; before, the latest report, or (a planner that adds
       // its solution without reporting it) the path it returned.
-      p.best = !at_end && current > 0 ? reported_cost[current - 1] : out.cost.total;
+      p.best = !at_end && current > 0 ? reported_cost[current - 1] : returned;
       if (p.best->empty()) {  // no segment: nothing to compare
         p.best.reset();
         continue;

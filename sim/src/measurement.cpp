@@ -28,6 +28,8 @@ Measurement::Measurement(const Scenario& scenario, DistanceModel model)
 
 Measurement::~Measurement() { engine_->setObstaclePoses(scenario_poses_); }
 
+void Measurement::restoreScenarioPoses() const { engine_->setObstaclePoses(scenario_poses_); }
+
 void Measurement::moveObstacles(const PhysicsWorld& world) const {
   const auto& obstacles = world.obstacles();  // Scenario::allObstacles() order, as the engine's
   for (std::size_t o = 0; o < obstacles.size(); ++o) poses_[o] = obstacles[o].root_T_obstacle;

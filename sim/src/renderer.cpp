@@ -123,6 +123,22 @@ EndEffectorPaths plannedPaths(const Scenario& sc, const std::vector<Eigen::Vecto
   return out;
 }
 
+EndEffectorPaths executedPaths(const Scenario& sc, const JointTrajectory& trajectory, double dt) {
+  GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
+  const std::vector<int>& tips = sc.scene.group->tipLinkIndices();
+  EndEffectorPaths out(tips.size());
+  const double duration = trajectory.duration();
+  const double steps = dt > 0.0 ? std::clamp(std::ceil(duration / dt), 1.0, 5000.0) : 1.0;
+  const auto n = static_cast<int>(steps);
+  TrajectoryPoint point;
+  for (int k = 0; k <= n; ++k) {
+    trajectory.sample(duration * k / n, point);
+    fk.setConfiguration(point.position);
+    for (std::size_t t = 0; t < tips.size(); ++t) out[t].push_back(fk.rootTLink(tips[t]).translation());
+  }
+  return out;
+}
+
 struct Renderer::Impl {
   const SafeplanRenderModule* module = nullptr;
   void* context = nullptr;

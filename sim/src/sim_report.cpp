@@ -77,7 +77,16 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
           {"goal_reached", s.goal_reached},
           {"goal_error", s.goal_error},
           {"duration", s.duration},
-          {"trajectory_duration", s.trajectory_duration}};
+          {"trajectory_duration", s.trajectory_duration},
+          // The plan's clearance, the bound on the commanded curve's and the simulated arm's in
+          // the planned scene (all by the planner's model), and the blends (issue 14);
+          // min_weighted_clearance is what the arm measured in the scene as it moved.
+          {"plan_weighted_clearance", s.plan_weighted_clearance ? finiteOrNull(*s.plan_weighted_clearance) : json(nullptr)},
+          {"executed_weighted_clearance",
+           s.executed_weighted_clearance ? finiteOrNull(*s.executed_weighted_clearance) : json(nullptr)},
+          {"trajectory_weighted_clearance",
+           s.trajectory_weighted_clearance ? finiteOrNull(*s.trajectory_weighted_clearance) : json(nullptr)},
+          {"blends", {{"count", s.blends}, {"reduced", s.blends_reduced}, {"removed", s.blends_removed}}}};
 }
 
 json framesJson(const FrameRecording& frames) {
@@ -101,6 +110,9 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
                    {"settle_time", o.settle_time},
                    {"gravity", o.physics.gravity},
                    {"velocity_scale", o.velocity_scale},
+                   {"trajectory", trajectoryKindName(o.trajectory.kind)},
+                   {"max_deviation", o.trajectory.max_deviation},
+                   {"blend_margin", o.trajectory.blend_margin},
                    {"acceleration_per_velocity", o.acceleration_per_velocity},
                    {"motor_position_gain", o.physics.motor_position_gain},
                    {"motor_velocity_gain", o.physics.motor_velocity_gain},
@@ -115,6 +127,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
                    {"tips", sc.scene.group->tipLinks()}};
   if (frames) settings["frames"] = framesJson(*frames);
   json t = json::array(), q = json::array(), qd = json::array(), err = json::array(), weighted = json::array();
+  json executed = json::array();
   json per_category = json::object();
   for (const char* c : kCategories) per_category[c] = json::array();
   json awareness = json::object();
@@ -132,6 +145,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
     err.push_back(r.tracking_error);
     for (std::size_t c = 0; c < 4; ++c) per_category[kCategories[c]].push_back(finiteOrNull(r.measurement.category_min[c].distance));
     weighted.push_back(finiteOrNull(r.measurement.weighted.distance));
+    executed.push_back(finiteOrNull(r.executed_clearance));
     for (std::size_t h = 0; h < people.size(); ++h) awareness[people[h].name()].push_back(r.measurement.awareness[h]);
     for (std::size_t t = 0; t < tips.size(); ++t) awareness_per_tip[tips[t]].push_back(r.measurement.tip_awareness[t]);
     for (const ContactRecord& c : r.contacts) {
@@ -156,6 +170,7 @@ json simReportJson(const Simulation& sim, const std::string& scenario_path, cons
             {"tracking_error", err},
             {"min_distance", per_category},
             {"weighted_clearance", weighted},
+            {"executed_weighted_clearance", executed},
             {"awareness", awareness},
             {"awareness_per_tip", awareness_per_tip},
             {"contacts", contacts},

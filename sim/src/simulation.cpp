@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -9,6 +10,10 @@
 
 namespace safeplan::sim {
 namespace {
+
+// Simulated time is computed step by step: a URDF velocity limit of 1e-300 made the plan's
+// execution last forever (issue 13, item 12). The same hour as simulate --duration's cap.
+constexpr double kMaxSimulatedTime = 3600.0;  // [s]
 
 TrajectoryLimits limitsFor(const JointGroup& group, const SimulationOptions& o) {
   if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) throw SettingError("velocity_scale", "expected a share of the velocity limits in (0, 1]");
@@ -33,12 +38,35 @@ const PlanPath& checkedPlan(const PlanPath& plan, const Scenario& sc) {
   return plan;
 }
 
+// The commanded trajectory; a path the trajectories cannot take (a grid beyond its bound,
+// say) is the plan file's error, not a crash.
+CommandedTrajectory commandedFor(const Scenario& sc, const PlanPath& plan, const SimulationOptions& o) {
+  const TrajectoryOptions& t = o.trajectory;
+  if (!(t.max_deviation >= 0.0 && t.max_deviation <= 1.0)) throw SettingError("max_deviation", "expected a blend deviation in [0, 1] rad");
+  if (!(t.blend_margin >= 0.0 && t.blend_margin <= 1.0)) throw SettingError("blend_margin", "expected a margin in [0, 1] m");
+  const TrajectoryLimits limits = limitsFor(*sc.scene.group, o);
+  // Any trajectory takes at least max_j |goal_j - start_j| / v_j: refused before it is made,
+  // as simulated time is capped (issue 13, item 12) and limits that small underflow.
+  const std::vector<Eigen::VectorXd>& path = checkedPlan(plan, sc).path;
+  const double least = ((path.back() - path.front()).cwiseAbs().array() / limits.velocity.array()).maxCoeff();
+  if (!(least <= kMaxSimulatedTime)) {
+    throw InputError(plan.source, 0, "path",
+                     "executing the plan takes at least " + numberText(least) +
+                         " s at the URDF's velocity limits; a simulation lasts at most 3600 s");
+  }
+  try {
+    return commandedTrajectory(sc, path, limits, t);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(plan.source, 0, "path", e.what());
+  }
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, SimulationOptions options)
     : scenario_(scenario),
       options_(options),
-      trajectory_(checkedPlan(plan, scenario).path, limitsFor(*scenario.scene.group, options)),
+      commanded_(commandedFor(scenario, plan, options)),
       world_(scenario, options.physics),
       measurement_(scenario, options.distance_model) {
   if (!(options_.control_rate > 0.0) || options_.control_rate > options_.physics.physics_rate) {
@@ -50,16 +78,14 @@ Simulation::Simulation(const Scenario& scenario, const PlanPath& plan, Simulatio
   } else if (scenario.simulation.duration > 0.0) {
     duration_ = scenario.simulation.duration;
   } else {
-    duration_ = trajectory_.duration() + std::max(0.0, options_.settle_time);
+    duration_ = trajectory().duration() + std::max(0.0, options_.settle_time);
   }
-  // Simulated time is computed step by step: a URDF velocity limit of 1e-300 made the plan's
-  // execution last forever (issue 13, item 12). The same hour as simulate --duration's cap.
-  constexpr double kMaxSimulatedTime = 3600.0;  // [s]
   if (!(duration_ <= kMaxSimulatedTime)) {
     throw InputError(plan.source, 0, "path",
-                     "executing the plan takes " + numberText(trajectory_.duration()) +
+                     "executing the plan takes " + numberText(trajectory().duration()) +
                          " s at the URDF's velocity limits; a simulation lasts at most 3600 s");
   }
+  if (commanded_.model) plan_ws_ = commanded_.model->evaluator().makeWorkspace();
   max_balloon_displacement_.assign(scenario.simulation.balloons.size(), 0.0);
   world_.resetRobot(plan.path.front());
   record({});
@@ -78,7 +104,7 @@ void Simulation::advance() {
   while (physics_steps_ < target_steps) {
     ++physics_steps_;
     // Targets for the end of this physics step.
-    trajectory_.sample(static_cast<double>(physics_steps_) * world_.timeStep(), target_);
+    trajectory().sample(static_cast<double>(physics_steps_) * world_.timeStep(), target_);
     world_.setTargets(target_.position, target_.velocity);
     world_.step();
     for (const Contact& c : world_.contacts()) contacts[{c.link, c.other}] += c.impulse;
@@ -96,8 +122,15 @@ void Simulation::record(std::vector<ContactRecord> contacts) {
   StepRecord r;
   r.time = world_.time();
   r.q = world_.groupPositions();
-  r.q_desired = trajectory_.at(r.time).position;
+  r.q_desired = trajectory().at(r.time).position;
   r.tracking_error = (r.q - r.q_desired).lpNorm<Eigen::Infinity>();
+  r.executed_clearance = std::numeric_limits<double>::quiet_NaN();
+  if (commanded_.model) {
+    // The model shares the scenario's engine, whose obstacles the measurement moves to the
+    // world's poses: back to the planned scene first.
+    measurement_.restoreScenarioPoses();
+    r.executed_clearance = commanded_.model->evaluator().stateClearance(r.q.data(), *plan_ws_);
+  }
   measurement_.measure(world_, r.measurement);
   r.contacts = std::move(contacts);
   for (std::size_t b = 0; b < max_balloon_displacement_.size(); ++b) {
@@ -110,7 +143,17 @@ void Simulation::record(std::vector<ContactRecord> contacts) {
 SimulationSummary Simulation::summary() const {
   SimulationSummary s;
   s.duration = world_.time();
-  s.trajectory_duration = trajectory_.duration();
+  s.trajectory_duration = trajectory().duration();
+  s.plan_weighted_clearance = commanded_.plan_clearance;
+  s.trajectory_weighted_clearance = commanded_.curve_clearance;
+  if (commanded_.model) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const StepRecord& r : steps_) lowest = std::min(lowest, r.executed_clearance);
+    s.executed_weighted_clearance = lowest;
+  }
+  s.blends = commanded_.blends;
+  s.blends_reduced = commanded_.blends_reduced;
+  s.blends_removed = commanded_.blends_removed;
   s.max_awareness_per_human.assign(scenario_.humans.size(), 0.0);
   s.max_awareness_per_tip.assign(scenario_.scene.group->tipLinks().size(), 0.0);
   std::map<std::pair<std::string, std::string>, ContactSummary> contacts;

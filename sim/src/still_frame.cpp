@@ -20,7 +20,7 @@ double renderStill(const Scenario& scenario, const std::optional<PlanPath>& plan
   sim_options.duration = options.time;
   Simulation simulation(scenario, executed, sim_options);
   simulation.run();
-  const SceneView view = frameView(simulation, plan ? plannedPaths(scenario, plan->path) : EndEffectorPaths{},
+  const SceneView view = frameView(simulation, plan ? executedPaths(scenario, simulation.trajectory()) : EndEffectorPaths{},
                                    options.colour_by_clearance);
   Renderer renderer(options.width, options.height);
   writePng(out, renderer.render(view), out_field);

@@ -63,12 +63,15 @@ XRange xRange(const IntervalGeometry& g, double h, double u, double u_end_max, c
 
 TimeOptimalTrajectory::TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>& waypoints, TrajectoryLimits limits,
                                              TimeOptimalOptions options)
-    : JointTrajectory(std::move(limits), "time-optimal trajectory"), path_(waypoints, options.max_deviation) {
+    : TimeOptimalTrajectory(BlendedPath(waypoints, options.max_deviation), std::move(limits), options.step) {}
+
+TimeOptimalTrajectory::TimeOptimalTrajectory(BlendedPath path, TrajectoryLimits limits, double step)
+    : JointTrajectory(std::move(limits), "time-optimal trajectory"), path_(std::move(path)) {
   if (path_.dof() != static_cast<std::size_t>(limits_.velocity.size())) {
     throw std::invalid_argument("time-optimal trajectory: the waypoints have " + std::to_string(path_.dof()) +
                                 " values, the limits " + std::to_string(limits_.velocity.size()));
   }
-  if (!(options.step > 0.0) || !std::isfinite(options.step)) {
+  if (!(step > 0.0) || !std::isfinite(step)) {
     throw std::invalid_argument("time-optimal trajectory: the grid step must be finite and > 0");
   }
 
@@ -79,7 +82,7 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>&
   std::size_t next_stop = 0;
   const auto& pieces = path_.pieces();
   for (std::size_t p = 0; p < pieces.size(); ++p) {
-    const double n = std::max(2.0, std::ceil(pieces[p].length / options.step));
+    const double n = std::max(2.0, std::ceil(pieces[p].length / step));
     if (static_cast<double>(s_.size()) + n > static_cast<double>(kMaxGridPoints)) {
       throw std::invalid_argument("time-optimal trajectory: more than 10^7 grid points (the path is " +
                                   std::to_string(path_.length()) + " rad long); use a larger step");
@@ -138,7 +141,9 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>&
     x_[k] = (u_[k + 1] - u_[k]) / (2.0 * h);
     const double speeds = std::sqrt(u_[k]) + std::sqrt(u_[k + 1]);
     if (!(speeds > 0.0)) {
-      throw std::logic_error("time-optimal trajectory: the speed profile stalls at s = " + std::to_string(s_[k]));
+      // Limits so small that (ds/dt)^2 underflows (a URDF velocity of 1e-300): input, not a bug.
+      throw std::invalid_argument("time-optimal trajectory: the speed profile stalls at s = " + std::to_string(s_[k]) +
+                                  " rad (the joint limits are too small to time this path)");
     }
     times_[k + 1] = times_[k] + 2.0 * h / speeds;  // exact for a constant x
   }

@@ -89,7 +89,9 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
     EXPECT_TRUE(j["counters"].contains(counter)) << counter;
   }
   const auto& last = j["timeline"].back();
-  EXPECT_DOUBLE_EQ(last["cost"]["weighted_clearance"].get<double>(), j["cost"]["weighted_clearance"].get<double>());
+  // The timeline is the planner's, before the shortening (on by default).
+  EXPECT_DOUBLE_EQ(last["cost"]["weighted_clearance"].get<double>(),
+                   j["shortening"]["raw_cost"]["weighted_clearance"].get<double>());
   EXPECT_TRUE(last["g_score"].is_number());
   fs::remove(out);
 
@@ -104,7 +106,8 @@ TEST(CliPlan, WritesTheReferenceProfileCostFromTheGoalCpuTimeAndScoredTimelines)
     EXPECT_EQ(sample["cost"].is_object(), sample["solved"].get<bool>());
     EXPECT_EQ(sample["g_score"].is_number(), sample["solved"].get<bool>());
   }
-  EXPECT_DOUBLE_EQ(k["timeline"].back()["cost"]["awareness"].get<double>(), k["cost"]["awareness"].get<double>());
+  EXPECT_DOUBLE_EQ(k["timeline"].back()["cost"]["awareness"].get<double>(),
+                   k["shortening"]["raw_cost"]["awareness"].get<double>());
   fs::remove(base);
 }
 
@@ -204,7 +207,8 @@ TEST(CliPlan, ShortenKeepsThePlannersPathBesideTheShortenedOne) {
   ASSERT_EQ(run(args + " --shorten --shorten-attempts 100").status, 0);
   const auto j = nlohmann::json::parse(slurp(out));
   EXPECT_EQ(j["executes"], "shortened path");
-  EXPECT_EQ(j["settings"]["shorten"], true);
+  EXPECT_EQ(j["settings"]["shortening"], "safe");
+  EXPECT_EQ(j["shortening"]["by"], "safe");
   EXPECT_EQ(j["settings"]["shorten_attempts"], 100);
   const auto& sh = j["shortening"];
   ASSERT_TRUE(sh.is_object());
@@ -218,6 +222,16 @@ TEST(CliPlan, ShortenKeepsThePlannersPathBesideTheShortenedOne) {
   EXPECT_TRUE(k["shortening"].is_null());
   EXPECT_EQ(k["path"], sh["raw_path"]) << "the same seed and iterations: the planner's path is the same";
   expectBadInput(args + " --shorten --shorten-attempts 0", "--shorten-attempts", "from 1 to 1e+06");
+  // On by default; OMPL's simplifyMax as the baseline the issue compares with.
+  ASSERT_EQ(run(args).status, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out))["shortening"]["by"], "safe");
+  ASSERT_EQ(run(args + " --shortening ompl-simplify-max").status, 0);
+  const auto m = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(m["settings"]["shortening"], "ompl-simplify-max");
+  EXPECT_EQ(m["shortening"]["raw_path"], sh["raw_path"]);
+  EXPECT_LT(m["path_length"].get<double>(), sh["raw_path_length"].get<double>());
+  expectBadInput(args + " --shortening simplify", "--shortening", "simplify");
+  expectBadInput(args + " --no-shorten --shortening safe", "--shortening", "excludes");
   fs::remove(out);
 }
 

@@ -117,17 +117,19 @@ TEST_P(BaselineTimeline, EverySolvedSampleIsScoredAndTheLastIsThePathReturned) {
   }
   const PlanSample& last = out.timeline.back();
   EXPECT_DOUBLE_EQ(last.time, out.planning_time);
-  EXPECT_EQ(last.best->clearance.layer1, out.cost.total.clearance.layer1);
-  EXPECT_EQ(last.best->awareness.layer2, out.cost.total.awareness.layer2);
+  // The timeline is the planner's: its path, before the shortening that follows it.
+  const Cost& returned = out.shortening ? out.shortening->raw_cost.total : out.cost.total;
+  EXPECT_EQ(last.best->clearance.layer1, returned.clearance.layer1);
+  EXPECT_EQ(last.best->awareness.layer2, returned.awareness.layer2);
   if (GetParam() == "rrtstar" || GetParam() == "bitstar") {
     // The latest reported solution, rebuilt from what the callback gave (RRTstar: without
     // its start and goal, backwards; BITstar: backwards), is the path solve() returns.
     const PlanSample& before = out.timeline[out.timeline.size() - 2];
     ASSERT_TRUE(before.solved);
-    EXPECT_DOUBLE_EQ(before.best->clearance.layer1, out.cost.total.clearance.layer1);
-    EXPECT_DOUBLE_EQ(before.best->awareness.layer1, out.cost.total.awareness.layer1);
-    EXPECT_DOUBLE_EQ(before.best->clearance.layer2, out.cost.total.clearance.layer2);
-    EXPECT_DOUBLE_EQ(before.best->awareness.layer2, out.cost.total.awareness.layer2);
+    EXPECT_DOUBLE_EQ(before.best->clearance.layer1, returned.clearance.layer1);
+    EXPECT_DOUBLE_EQ(before.best->awareness.layer1, returned.awareness.layer1);
+    EXPECT_DOUBLE_EQ(before.best->clearance.layer2, returned.clearance.layer2);
+    EXPECT_DOUBLE_EQ(before.best->awareness.layer2, returned.awareness.layer2);
     EXPECT_DOUBLE_EQ(*before.g_score, g(*before.best, *first_best, w)) << "against the first solution";
   }
 }
@@ -203,8 +205,9 @@ TEST(PlanSettings, AReferenceMustBeFinite) {
 TEST(PlanShortening, ShorterNeverLessSafeDeterministicAndThePlannersPathKept) {
   for (const std::string planner : {"birrtstar", "rrtconnect"}) {
     PlanRequest r = counted(planner, 300, 1);
+    r.shortening = Shortener::None;
     const PlanOutcome raw = plan(detour(), r);
-    r.shorten = true;
+    r.shortening = Shortener::SafetyPreserving;
     const PlanOutcome a = plan(detour(), r), b = plan(detour(), r);
     ASSERT_TRUE(raw.solved && a.solved) << planner;
     EXPECT_FALSE(raw.shortening.has_value());
@@ -226,9 +229,30 @@ TEST(PlanShortening, ShorterNeverLessSafeDeterministicAndThePlannersPathKept) {
     EXPECT_NEAR(a.profile.back().s, b.profile.back().s, 1e-12);
   }
   PlanRequest bad = counted("birrtstar", 10, 1);
-  bad.shorten = true;
   bad.shorten_attempts = 0;
   EXPECT_THROW(plan(detour(), bad), SettingError);
+  EXPECT_EQ(PlanRequest{}.shortening, Shortener::SafetyPreserving) << "on by default (issue 14)";
+}
+
+// The baseline of issue 14's comparison: OMPL's simplifyMax after the planner keeps the path
+// valid and makes it shorter, with the same seed the same path; the planner's path is kept.
+TEST(PlanShortening, OmplSimplifyMaxIsTheSeededBaseline) {
+  PlanRequest r = counted("rrtconnect", 300, 1);
+  r.shortening = Shortener::None;
+  const PlanOutcome raw = plan(detour(), r);
+  r.shortening = Shortener::OmplSimplifyMax;
+  const PlanOutcome a = plan(detour(), r), b = plan(detour(), r);
+  ASSERT_TRUE(raw.solved && a.solved);
+  ASSERT_TRUE(a.shortening.has_value());
+  EXPECT_EQ(a.shortening->by, Shortener::OmplSimplifyMax);
+  EXPECT_EQ(a.shortening->raw_path, raw.path);
+  EXPECT_TRUE(a.cost.valid);
+  EXPECT_LT(a.path_length, raw.path_length);
+  EXPECT_EQ(a.path.front(), raw.path.front());
+  EXPECT_LT((a.path.back() - raw.path.back()).norm(), 1e-9);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(parseShortener("ompl-simplify-max", "x"), Shortener::OmplSimplifyMax);
+  EXPECT_THROW(parseShortener("simplify", "x"), SettingError);
 }
 
 }  // namespace

@@ -60,12 +60,12 @@ std::pair<double, double> parseAlpha(const std::string& text) {
 
 Runner addPlan(CLI::App& app) {
   struct Args {
-    std::string scenario, out, planner = "birrtstar", alpha, disable, reference;
+    std::string scenario, out, planner = "birrtstar", alpha, disable, reference, shortening = "safe";
     double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
     double exact_below = 0.0;
     std::uint64_t iterations = 0, seed = 0, shorten_attempts = 200;
     int threads = -1;
-    bool shorten = false;
+    bool shorten = true;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "plan a scenario and write PLAN.json");
@@ -99,9 +99,14 @@ Runner addPlan(CLI::App& app) {
   auto* exact = cmd->add_option("--exact-below", a->exact_below,
                                 "pairs nearer than this [m] are measured with the exact model (0: spheres only; "
                                 "default: the scenario's)");
-  cmd->add_flag("--shorten,!--no-shorten", a->shorten,
-                "shorten the planner's path without making it less safe on either objective (issue 14; "
-                "off by default for now)");
+  auto* shorten = cmd->add_flag("--shorten,!--no-shorten", a->shorten,
+                                "shorten the planner's path without making it less safe on either objective "
+                                "(default), or keep it as the planner made it");
+  cmd->add_option("--shortening", a->shortening,
+                  "safe (--shorten, the default), none (--no-shorten) or ompl-simplify-max (OMPL's "
+                  "PathSimplifier, path length only: a baseline that may lower the clearance)")
+      ->check(CLI::IsMember({"safe", "none", "ompl-simplify-max"}))
+      ->excludes(shorten);
   cmd->add_option("--shorten-attempts", a->shorten_attempts, "candidate moves of the shortening (default 200)")
       ->check(finiteWithin(1, 1e6));
   cmd->add_option("--out", a->out, "PLAN.json to write ('-': standard output)")->required();
@@ -120,7 +125,7 @@ Runner addPlan(CLI::App& app) {
     if (*seed) request.seed = a->seed;
     request.disabled = splitCommas(a->disable);
     request.range = a->range;
-    request.shorten = a->shorten;
+    request.shortening = a->shorten ? parseShortener(a->shortening, "--shortening") : Shortener::None;
     request.shorten_attempts = a->shorten_attempts;
     if (*target_c) request.target_clearance = a->target_clearance;
     if (*target_a) request.target_awareness = a->target_awareness;

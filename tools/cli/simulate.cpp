@@ -1,5 +1,6 @@
 // safeplan simulate SCENARIO --plan PLAN.json --out SIM.json [--frames DIR] [--fps F]
-//   [--size WxH] [--duration S]: executes a plan in the Bullet harness (issue 5), writes
+//   [--size WxH] [--duration S] [--trajectory time-optimal|rest-to-rest] [--max-deviation R]
+//   [--blend-margin M]: executes a plan in the Bullet harness (issue 5), writes
 // SIM.json (settings, per-step series, summary) whole or not at all, prints the summary.
 // The run, its frames and SIM.json are the library's (sim/); this only reads the options.
 #include <cstdio>
@@ -21,7 +22,8 @@ namespace safeplan::cli {
 
 Runner addSimulate(CLI::App& app) {
   struct Args {
-    std::string scenario, plan, out, model = "exact", frames, size = "640x480";
+    std::string scenario, plan, out, model = "exact", frames, size = "640x480", trajectory = "time-optimal";
+    double max_deviation = 0.05, blend_margin = 0.005;
     double duration = -1.0, control_rate = 240.0, physics_rate = 1000.0, velocity_scale = 1.0, threshold = 0.2;
     double fps = 25.0;
     bool clearance_colours = false;
@@ -37,6 +39,14 @@ Runner addSimulate(CLI::App& app) {
   cmd->add_option("--physics-rate", a->physics_rate, "physics rate [Hz] (default 1000)");
   cmd->add_option("--velocity-scale", a->velocity_scale, "share of the URDF velocity limits, (0, 1] (default 1)");
   cmd->add_option("--threshold", a->threshold, "proximity threshold for the time near people [m] (default 0.2)");
+  cmd->add_option("--trajectory", a->trajectory,
+                  "time-optimal (along blends checked by the planner's model; default) or rest-to-rest "
+                  "(stops at every waypoint)")
+      ->check(CLI::IsMember({"time-optimal", "rest-to-rest"}));
+  cmd->add_option("--max-deviation", a->max_deviation, "largest blend deviation [rad] (default 0.05)")->check(finiteWithin(0, 1));
+  cmd->add_option("--blend-margin", a->blend_margin,
+                  "how far the blended curve's weighted clearance may fall below the plan's [m] (default 0.005)")
+      ->check(finiteWithin(0, 1));
   cmd->add_option("--frames", a->frames, "folder for PNG frames (and video.mp4 when ffmpeg is present)");
   cmd->add_option("--fps", a->fps, "frame rate [1/s] (default 25)");
   cmd->add_option("--size", a->size, "frame size WxH in pixels (default 640x480)");
@@ -55,6 +65,7 @@ Runner addSimulate(CLI::App& app) {
     options.velocity_scale = a->velocity_scale;
     options.proximity_threshold = a->threshold;
     options.distance_model = modelFrom(a->model);
+    options.trajectory = {sim::parseTrajectoryKind(a->trajectory, "--trajectory"), a->max_deviation, a->blend_margin};
     sim::Simulation simulation(scenario, plan, options);
     std::optional<sim::FrameRecording> frames;
     std::optional<sim::FrameRecorder> recorder;
@@ -62,7 +73,7 @@ Runner addSimulate(CLI::App& app) {
       simulation.run();
     } else {
       recorder.emplace(a->frames, sim::FrameOptions{a->fps, width, height, a->clearance_colours},
-                       sim::plannedPaths(scenario, plan.path));
+                       sim::executedPaths(scenario, simulation.trajectory()));
       frames = recorder->record(simulation);
     }
     const json report = sim::simReportJson(simulation, a->scenario, a->plan, frames);

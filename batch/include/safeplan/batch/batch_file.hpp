@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "safeplan/base/error.hpp"
+#include "safeplan/ompl/planning.hpp"
+#include "safeplan/sim/commanded_trajectory.hpp"
 
 namespace safeplan::batch {
 
@@ -26,6 +28,10 @@ struct Configuration {
   std::optional<int> threads;                  ///< overrides the batch's threads
   std::optional<double> target_clearance, target_awareness;
   std::optional<bool> simulate;                ///< overrides the batch's simulate
+  /// What follows the planner (issue 14): `shortening: safe | none | ompl-simplify-max`.
+  Shortener shortening = Shortener::SafetyPreserving;
+  /// How the simulation executes the plan: `trajectory: time-optimal | rest-to-rest`.
+  sim::TrajectoryKind trajectory = sim::TrajectoryKind::TimeOptimal;
 };
 
 /// A uniform draw over a box [lo, hi] (scalars: size 1), either the value itself or an

@@ -47,6 +47,19 @@ class RootError : public InputError {
   Root root_;
 };
 
+/// What follows the planner, whichever it is (issue 14).
+enum class Shortener {
+  None,              ///< "none": the planner's path as it is
+  SafetyPreserving,  ///< "safe": shortenPath(), never worse on layer 1 of either objective (the default)
+  /// "ompl-simplify-max": OMPL's PathSimplifier::simplifyMax on the same validity checker and
+  /// motion validator, path length only (as MoveIt simplifies). A baseline for the
+  /// comparison: it keeps the path valid, not its clearance or awareness.
+  OmplSimplifyMax,
+};
+const char* shortenerName(Shortener shortener);
+/// The shortener called `name`; throws SettingError naming `field` and the names expected.
+Shortener parseShortener(const std::string& name, const std::string& field);
+
 struct PlanRequest {
   std::string planner = "birrtstar";
   std::optional<double> time;               ///< [s]; unset: the scenario's planner.time
@@ -66,12 +79,11 @@ struct PlanRequest {
   /// (weighted clearance [m], awareness deviation [rad]), both finite, the deviation >= 0.
   /// Unset: the run's first solution's cost.
   std::optional<std::pair<double, double>> reference;
-  /// Shorten the planner's path (shortenPath(): never worse on layer 1 of either objective)
-  /// after any planner, with `shorten_attempts` candidate moves and at most
-  /// kShorteningTimeFraction of the planning time. Off by default until issue 14 makes it
-  /// the default with its figures re-measured.
-  bool shorten = false;
-  std::size_t shorten_attempts = 200;  ///< 1 to 10^6
+  /// After any planner: the safety-preserving shortening (shortenPath(), `shorten_attempts`
+  /// candidate moves and at most kShorteningTimeFraction of the planning time), none, or
+  /// OMPL's simplifyMax as a baseline.
+  Shortener shortening = Shortener::SafetyPreserving;
+  std::size_t shorten_attempts = 200;  ///< 1 to 10^6 (SafetyPreserving)
 };
 
 /// The share of the planning time the shortening may take at most (issue 14: at most 20 %).
@@ -93,9 +105,9 @@ struct PlanSettings {
   std::optional<double> target_clearance, target_awareness;  ///< birrtstar only
   std::size_t goal_states = 1;
   std::optional<std::pair<double, double>> reference;  ///< as requested; unset: the first solution's cost
-  bool shorten = false;
-  std::size_t shorten_attempts = 0;  ///< when shorten
-  double shorten_time = 0.0;         ///< [s] the cap, kShorteningTimeFraction * time, when shorten
+  Shortener shortening = Shortener::SafetyPreserving;
+  std::size_t shorten_attempts = 0;  ///< SafetyPreserving only
+  double shorten_time = 0.0;         ///< [s] the cap, kShorteningTimeFraction * time; SafetyPreserving only
 };
 
 /// What the shortening did, and the planner's own path and cost before it.
@@ -103,7 +115,8 @@ struct Shortening {
   std::vector<Eigen::VectorXd> raw_path;  ///< the planner's path, start to goal
   PathCost raw_cost;                      ///< Eq. 7 on it
   double raw_path_length = 0.0;           ///< [rad]
-  std::size_t attempts = 0, accepted = 0, improving = 0;  ///< ShorteningResult's counts
+  Shortener by = Shortener::SafetyPreserving;
+  std::size_t attempts = 0, accepted = 0, improving = 0;  ///< ShorteningResult's counts (SafetyPreserving)
   bool clock_ended = false;               ///< the time cap ended it, not the attempts
   double time = 0.0;                      ///< [s] wall-clock time it took
 };
@@ -136,7 +149,7 @@ struct PlanOutcome {
   double first_solution_time = -1.0;      ///< [s], -1 when not solved
   double planning_time = 0.0;             ///< [s] the planner's solve() call
   std::vector<std::string> joint_names;   ///< group order
-  /// Start to goal, the path to execute (shortened when settings.shorten); empty when not
+  /// Start to goal, the path to execute (shortened unless settings.shortening is None); empty when not
   /// solved. `cost`, `cost_from_goal`, `profile` and `path_length` are of this path.
   std::vector<Eigen::VectorXd> path;
   PathCost cost;                          ///< the path scored with the bi-objective cost (Eq. 7)
@@ -149,7 +162,7 @@ struct PlanOutcome {
   std::vector<PlanSample> timeline;
   std::map<std::string, std::uint64_t> counters;
   std::shared_ptr<const SafetyModel> model;  ///< the model the path was planned and scored with
-  std::optional<Shortening> shortening;   ///< set when settings.shorten and solved
+  std::optional<Shortening> shortening;   ///< set when solved and settings.shortening is not None
 };
 
 /// The scenario's safety model: obstacles and people's parts, the viewers, epsilon, the

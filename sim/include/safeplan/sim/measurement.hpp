@@ -54,6 +54,9 @@ class Measurement {
   /// `scenario` must outlive this; its engine must match it (checkedEngine()).
   explicit Measurement(const Scenario& scenario, DistanceModel model = DistanceModel::Exact);
   ~Measurement();  ///< the engine's obstacles back at the scenario's poses
+  /// The engine's obstacles back at the scenario's poses, for a model that shares the engine
+  /// to look at the scene as it was planned; measure() moves them again.
+  void restoreScenarioPoses() const;
   Measurement(const Measurement&) = delete;
   Measurement& operator=(const Measurement&) = delete;
 

@@ -16,6 +16,7 @@
 #include "safeplan/geometry/obstacle.hpp"
 #include "safeplan/model/robot_model.hpp"
 #include "safeplan/scenario/scenario.hpp"
+#include "safeplan/sim/time_parameterization.hpp"
 
 namespace safeplan::sim {
 
@@ -85,6 +86,11 @@ SceneView viewOf(const PhysicsWorld& world);
 /// drawn for the planned end-effector paths (both arms: both grippers'). An empty `path`
 /// gives no polyline.
 EndEffectorPaths plannedPaths(const Scenario& scenario, const std::vector<Eigen::VectorXd>& path, int samples = 20);
+
+/// Every tip's path (root frame) along the trajectory the motors are commanded to follow,
+/// sampled every `dt` seconds (at most 5000 points, and its end): with blends, the curve the
+/// arm executes rather than the plan's polyline (issue 14).
+EndEffectorPaths executedPaths(const Scenario& scenario, const JointTrajectory& trajectory, double dt = 0.01);
 
 class Renderer {
  public:

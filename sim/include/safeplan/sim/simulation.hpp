@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "safeplan/scenario/scenario.hpp"
+#include "safeplan/sim/commanded_trajectory.hpp"
 #include "safeplan/sim/measurement.hpp"
 #include "safeplan/sim/physics_world.hpp"
 #include "safeplan/ompl/plan_file.hpp"
@@ -34,6 +35,8 @@ struct SimulationOptions {
   /// (2: full speed within half a second).
   double acceleration_per_velocity = 2.0;
   double goal_tolerance = 0.02;       ///< [rad] every group joint this near the goal at the end
+  /// Time-optimal along blends the planner's model checked (default), or rest to rest.
+  TrajectoryOptions trajectory;
   DistanceModel distance_model = DistanceModel::Exact;
 };
 
@@ -52,6 +55,10 @@ struct StepRecord {
   StepMeasurement measurement;
   std::vector<ContactRecord> contacts;
   double tracking_error = 0.0;  ///< [rad] max over joints of |q - q_desired|
+  /// [m] the simulated arm's weighted clearance (Eq. 3) in the scene the plan was made for:
+  /// the planner's model, its obstacles and people where they were planned (issue 14: is the
+  /// executed trajectory as safe as the plan says?). NaN without a model (one waypoint).
+  double executed_clearance = 0.0;
 };
 
 struct ContactSummary {
@@ -93,6 +100,13 @@ struct SimulationSummary {
   double goal_error = 0.0;                     ///< [rad] max over joints at the end
   double duration = 0.0;                       ///< [s] simulated
   double trajectory_duration = 0.0;            ///< [s]
+  /// [m] the plan's weighted clearance (Eq. 7, layer 1) and a lower bound on the commanded
+  /// curve's, both by the planner's model (CommandedTrajectory); min_weighted is what the
+  /// simulated arm measured. Unset for a plan the model finds invalid.
+  std::optional<double> plan_weighted_clearance, trajectory_weighted_clearance;
+  /// [m] the smallest StepRecord::executed_clearance; unset without a model.
+  std::optional<double> executed_weighted_clearance;
+  std::size_t blends = 0, blends_reduced = 0, blends_removed = 0;
 };
 
 class Simulation {
@@ -102,7 +116,9 @@ class Simulation {
   Simulation(const Scenario& scenario, const PlanPath& plan, SimulationOptions options = {});
 
   const SimulationOptions& options() const { return options_; }
-  const Trajectory& trajectory() const { return trajectory_; }
+  const JointTrajectory& trajectory() const { return *commanded_.trajectory; }
+  /// The trajectory with the plan's and the curve's clearance and what was blended.
+  const CommandedTrajectory& commanded() const { return commanded_; }
   const PhysicsWorld& world() const { return world_; }
   const Measurement& measurement() const { return measurement_; }
   double duration() const { return duration_; }
@@ -119,7 +135,8 @@ class Simulation {
   void record(std::vector<ContactRecord> contacts);
   const Scenario& scenario_;
   SimulationOptions options_;
-  Trajectory trajectory_;
+  CommandedTrajectory commanded_;
+  std::unique_ptr<CostWorkspace> plan_ws_;  // for commanded_.model
   PhysicsWorld world_;
   Measurement measurement_;
   double duration_ = 0.0;

@@ -39,6 +39,9 @@ class TimeOptimalTrajectory final : public JointTrajectory {
   /// grid beyond 10^7 points.
   TimeOptimalTrajectory(const std::vector<Eigen::VectorXd>& waypoints, TrajectoryLimits limits,
                         TimeOptimalOptions options = {});
+  /// Along `path` as given (e.g. with the per-waypoint deviations limitBlends() chose), grid
+  /// steps of at most `step` [rad]. Throws as above.
+  TimeOptimalTrajectory(BlendedPath path, TrajectoryLimits limits, double step = 1e-3);
 
   double duration() const override { return times_.back(); }
   const BlendedPath& path() const { return path_; }
