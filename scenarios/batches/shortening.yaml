@@ -14,7 +14,7 @@ seed: 1
 budget: {time: 1.0}
 threads: 1
 simulate: true
-frames: {samples: [1], fps: 10, size: [640, 480]}
+frames: {runs: [1], fps: 10, size: 640x480}
 configurations:
   - {name: birrtstar-raw, planner: birrtstar, shortening: none, trajectory: rest-to-rest}
   - {name: birrtstar, planner: birrtstar}

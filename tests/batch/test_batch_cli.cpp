@@ -377,6 +377,14 @@ TEST(BatchCli, BadBatchFilesExitWith2NamingTheFileLineAndField) {
     expectBadInput("batch " + path + " --out " + dir / "out", path + ":6: configurations[0].planner",
                    "unknown planner 'rrtsharp'");
   }
+  for (const auto& [key, says] : {std::pair<std::string, std::string>{"shortening: simplify", "expected safe, none or ompl-simplify-max"},
+                                  {"trajectory: smooth", "expected time-optimal or rest-to-rest"}}) {
+    const std::string path = dir / "keys.yaml";
+    std::ofstream(path) << "name: p\nscenarios: [" << balloonsPath() << "]\nruns: 1\nbudget: {iterations: 10}\n"
+                        << "configurations:\n  - {name: x, " << key << "}\n";
+    expectBadInput("batch " + path + " --out " + dir / "out", path + ":6: configurations[0]." + key.substr(0, key.find(':')),
+                   says);
+  }
   const std::string good = writeBatch(dir, "good", 1);
   expectBadInput("batch " + good + " --out " + dir / "out" + " --shard 3/2", "--shard", "1 <= I <= N");
   expectBadInput("batch " + dir / "missing.yaml" + " --out " + dir / "out", "missing.yaml", "cannot open");

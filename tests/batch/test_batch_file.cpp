@@ -83,5 +83,36 @@ TEST(BatchFile, TheHashChangesWithWhatDecidesTheResultsOnly) {
   EXPECT_EQ(batch::batchFromResolved(a.resolved(), "db").hash(), a.hash());
 }
 
+// Issue 14's keys: on by default, each switchable per configuration, part of the hash; a
+// database made before them replays its runs as they ran (no shortening, rest to rest).
+TEST(BatchFile, ShorteningAndTrajectoryArePerConfigurationAndOldDatabasesKeepTheirMeaning) {
+  TempDir dir("keys");
+  const batch::BatchSpec a = batch::loadBatchFile(writeBatch(dir, "k", 1));
+  for (const batch::Configuration& c : a.configurations) {
+    EXPECT_EQ(c.shortening, Shortener::SafetyPreserving);
+    EXPECT_EQ(c.trajectory, sim::TrajectoryKind::TimeOptimal);
+  }
+  const std::string path = dir / "off.yaml";
+  std::ofstream(path) << "name: k\nscenarios: [" << balloonsPath() << "]\nruns: 1\nbudget: {iterations: 10}\n"
+                      << "configurations:\n  - {name: x, shortening: none, trajectory: rest-to-rest}\n"
+                      << "  - {name: y, planner: rrtconnect, shortening: ompl-simplify-max}\n";
+  const batch::BatchSpec off = batch::loadBatchFile(path);
+  EXPECT_EQ(off.configurations[0].shortening, Shortener::None);
+  EXPECT_EQ(off.configurations[0].trajectory, sim::TrajectoryKind::RestToRest);
+  EXPECT_EQ(off.configurations[1].shortening, Shortener::OmplSimplifyMax);
+  EXPECT_EQ(off.configurations[1].trajectory, sim::TrajectoryKind::TimeOptimal);
+  const batch::BatchSpec back = batch::batchFromResolved(off.resolved(), "db");
+  EXPECT_EQ(back.hash(), off.hash());
+  nlohmann::json old = a.resolved();
+  for (auto& c : old["configurations"]) {
+    c.erase("shortening");
+    c.erase("trajectory");
+  }
+  const batch::BatchSpec before = batch::batchFromResolved(old, "db");
+  EXPECT_EQ(before.configurations[0].shortening, Shortener::None);
+  EXPECT_EQ(before.configurations[0].trajectory, sim::TrajectoryKind::RestToRest);
+  EXPECT_NE(before.hash(), a.hash());
+}
+
 }  // namespace
 }  // namespace safeplan::test

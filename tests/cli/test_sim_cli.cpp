@@ -116,6 +116,45 @@ TEST_F(SimCli, WritesTheSeriesAndTheSummary) {
   EXPECT_TRUE(strayFiles({"plan.json", "SIM.json", "stdout", "stderr"}).empty());
 }
 
+// Issue 14: simulate plays the time-optimal trajectory along checked blends by default and
+// rest to rest on request; SIM.json says which, and reports the plan's clearance, the bound on
+// the commanded curve's and the executed arm's in the planned scene.
+TEST_F(SimCli, TheTrajectoryIsTimeOptimalAlongCheckedBlendsOrRestToRest) {
+  const std::string detour = safeplan::test::sourcePath("scenarios/detour.yaml");
+  const std::string plan = (dir_ / "plan.json").string();
+  ASSERT_EQ(run("plan " + detour + " --threads 1 --iterations 300 --time 60 --seed 1 --out " + plan).status, 0);
+  const std::string out = (dir_ / "SIM.json").string();
+  const auto simulate = [&](const std::string& extra) {
+    const RunResult r = run("simulate " + detour + " --plan " + plan + " --out " + out + extra);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(slurp(out));
+  };
+  const auto blended = simulate("");
+  EXPECT_EQ(blended["settings"]["trajectory"], "time-optimal");
+  EXPECT_EQ(blended["settings"]["max_deviation"], 0.05);
+  EXPECT_EQ(blended["settings"]["blend_margin"], 0.005);
+  const auto& b = blended["summary"];
+  const double planned = nlohmann::json::parse(slurp(plan))["cost"]["weighted_clearance"].get<double>();
+  EXPECT_DOUBLE_EQ(b["plan_weighted_clearance"].get<double>(), planned);
+  EXPECT_GE(b["trajectory_weighted_clearance"].get<double>(), planned - 0.005);
+  EXPECT_GE(b["executed_weighted_clearance"].get<double>(), planned - 0.005);
+  EXPECT_GT(b["blends"]["count"].get<int>(), 0);
+  EXPECT_EQ(blended["series"]["executed_weighted_clearance"].size(), blended["series"]["t"].size());
+  const auto rest = simulate(" --trajectory rest-to-rest");
+  EXPECT_EQ(rest["settings"]["trajectory"], "rest-to-rest");
+  EXPECT_EQ(rest["summary"]["blends"]["count"], 0);
+  EXPECT_LT(b["trajectory_duration"].get<double>(), rest["summary"]["trajectory_duration"].get<double>());
+  const auto none = simulate(" --max-deviation 0");
+  EXPECT_EQ(none["summary"]["blends"]["count"], 0) << "no deviation: the arm stops at every waypoint";
+  for (const std::string bad : {" --trajectory smooth", " --blend-margin -1", " --max-deviation 2"}) {
+    fs::remove(out);
+    const RunResult r = run("simulate " + detour + " --plan " + plan + " --out " + out + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find(bad.substr(1, bad.find(' ', 1) - 1)), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+}
+
 TEST_F(SimCli, WritesFramesAtTheRateAndSizeAndAVideo) {
   const std::string plan = writePlan("plan.json", R"({"joint_names": )" + kNames + R"(, "path": [)" + kStart + "," + kGoal + "]}");
   const fs::path frames = dir_ / "frames";

@@ -186,6 +186,9 @@ class Batch:
             c["disable"] = sorted(str(x) for x in d)
             if c.get("threads") is None:
                 c["threads"] = used.get(c["name"], {}).get("threads", batch_threads)
+            # Issue 14's keys; a batch resolved before them ran neither (batch_file.cpp).
+            c["shortening"] = str(c.get("shortening", "none"))
+            c["trajectory"] = str(c.get("trajectory", "rest-to-rest"))
         self.configurations = confs
 
     def _read_tips(self, con):

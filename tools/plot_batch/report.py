@@ -22,6 +22,8 @@ METRICS = [
     ("awareness", "awareness deviation", "rad", "solved"),
     ("first_solution_time", "first-solution time", "s", "solved"),
     ("solution_length", "path length (joint space)", "rad", "solved"),
+    ("raw_solution_length", "the planner's path length, before shortening", "rad", "solved"),
+    ("shortening_time", "shortening time", "s", "solved"),
     ("time", "planning time", "s", "solved"),
     ("sim_goal_reached", "sim: goal reached", "", "simrate"),
     ("sim_min_clearance_object", "sim: min clearance, objects", "m", "sim"),
@@ -29,6 +31,8 @@ METRICS = [
     ("sim_min_clearance_torso", "sim: min clearance, torsos", "m", "sim"),
     ("sim_min_clearance_head", "sim: min clearance, heads", "m", "sim"),
     ("sim_min_weighted_clearance", "sim: min weighted clearance", "m", "sim"),
+    ("sim_execution_time", "sim: execution time", "s", "sim"),
+    ("sim_executed_weighted_clearance", "sim: the arm's weighted clearance in the planned scene", "m", "sim"),
     ("sim_max_awareness", "sim: max awareness deviation", "rad", "sim"),
     ("sim_time_near_humans", "sim: time near people", "s", "sim"),
     ("sim_contacts", "sim: contacts", "", "sim"),
@@ -102,14 +106,15 @@ def blocks(ctx, figures, argv_dir):
     out.append(("table", ["", ""], [[k, str(v)] for k, v in info]))
 
     out.append(("h", 2, "Configurations"))
-    out.append(("p", "Roles are read from each configuration's planner, alpha, disabled features and threads "
+    out.append(("p", "Roles are read from each configuration's planner, alpha, disabled features, threads, shortening and trajectory "
                      "(`safeplan_batch.resolved`, `plannerConfigs.settings`), not from its name."))
     rows = []
     for c in b.configurations:
         rows.append([c["name"], c["planner"], f"{c['alpha'][0]:g}, {c['alpha'][1]:g}" if c["alpha"] else "–",
                      ("all seven" if set(FEATURES) <= set(c["disable"]) else ", ".join(c["disable"]) or "none"),
-                     str(c.get("threads", "?")), role(ctx, c)])
-    out.append(("table", ["configuration", "planner", "alpha", "disabled", "threads", "role"], rows))
+                     str(c.get("threads", "?")), c.get("shortening", "?"), c.get("trajectory", "?"), role(ctx, c)])
+    out.append(("table", ["configuration", "planner", "alpha", "disabled", "threads", "shortening", "trajectory", "role"],
+                rows))
 
     out.append(("h", 2, "Run counts"))
     rows = []

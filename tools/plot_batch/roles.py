@@ -8,7 +8,7 @@ features, threads), never from its name.
 - baselines: configurations of another planner (OMPL's RRT* and the like).
 
 Comparisons pair configurations that differ only in their disabled features: same planner,
-alpha and threads per run (the signature).
+alpha, threads per run, shortening and trajectory (the signature).
 """
 from .data import FEATURES
 
@@ -16,13 +16,14 @@ OURS = "birrtstar"
 
 
 def signature(c):
-    return (c["planner"], tuple(c["alpha"]) if c["alpha"] else None, c.get("threads"))
+    return (c["planner"], tuple(c["alpha"]) if c["alpha"] else None, c.get("threads"),
+            c.get("shortening"), c.get("trajectory"))
 
 
 def describe(c):
     """A short description of a configuration from its content, for legends and tables."""
     if c["planner"] != OURS:
-        return c["planner"]
+        return c["planner"] + execution(c)
     d = c["disable"]
     if not d:
         what = "all on"
@@ -33,7 +34,17 @@ def describe(c):
     else:
         what = "off: " + ", ".join(d)
     a = f", alpha {c['alpha'][0]:g}/{c['alpha'][1]:g}" if c["alpha"] else ""
-    return what + a
+    return what + a + execution(c)
+
+
+def execution(c):
+    """The shortening and trajectory when not the defaults, for descriptions."""
+    out = ""
+    if c.get("shortening", "safe") != "safe":
+        out += f", shortening {c['shortening']}"
+    if c.get("trajectory", "time-optimal") != "time-optimal":
+        out += f", {c['trajectory']}"
+    return out
 
 
 def is_all_on(c):
