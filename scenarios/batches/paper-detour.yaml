@@ -17,16 +17,18 @@ threads: 2
 simulate: false
 reference: [0.085, 0.70]
 configurations:
-  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
-  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}
-  - {name: rrtstar, planner: rrtstar}
-  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all}
-  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection]}
-  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation]}
-  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing]}
-  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime]}
-  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2]}
-  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest]}
-  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning]}
-  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1}
-  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1}
+  # The planners' own paths (shortening: none): these claims are about the planners; issue 14's
+  # shortening, which can also improve a path's cost, is measured by shortening.yaml.
+  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3], shortening: none}
+  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7], shortening: none}
+  - {name: rrtstar, planner: rrtstar, shortening: none}
+  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all, shortening: none}
+  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection], shortening: none}
+  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation], shortening: none}
+  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing], shortening: none}
+  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], shortening: none}
+  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2], shortening: none}
+  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest], shortening: none}
+  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning], shortening: none}
+  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1, shortening: none}
+  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1, shortening: none}

@@ -23,16 +23,18 @@ simulate: true
 frames: {runs: [1], fps: 10, size: 320x240}
 reference: [0.08, 0.86]
 configurations:
-  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3]}
-  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7]}
-  - {name: rrtstar, planner: rrtstar}
-  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all}
-  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection], simulate: false}
-  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation], simulate: false}
-  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing], simulate: false}
-  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], simulate: false}
-  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2], simulate: false}
-  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest], simulate: false}
-  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning], simulate: false}
-  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1, simulate: false}
-  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1, simulate: false}
+  # The planners' own paths (shortening: none): these claims are about the planners; issue 14's
+  # shortening, which can also improve a path's cost, is measured by shortening.yaml.
+  - {name: alpha1, planner: birrtstar, alpha: [0.7, 0.3], shortening: none}
+  - {name: alpha2, planner: birrtstar, alpha: [0.3, 0.7], shortening: none}
+  - {name: rrtstar, planner: rrtstar, shortening: none}
+  - {name: all-off, planner: birrtstar, alpha: [0.7, 0.3], disable: all, shortening: none}
+  - {name: no-rejection, planner: birrtstar, alpha: [0.7, 0.3], disable: [rejection], simulate: false, shortening: none}
+  - {name: no-fast-estimation, planner: birrtstar, alpha: [0.7, 0.3], disable: [fast_estimation], simulate: false, shortening: none}
+  - {name: no-local-biasing, planner: birrtstar, alpha: [0.7, 0.3], disable: [local_biasing], simulate: false, shortening: none}
+  - {name: no-anytime, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], simulate: false, shortening: none}
+  - {name: no-layer2, planner: birrtstar, alpha: [0.7, 0.3], disable: [layer2], simulate: false, shortening: none}
+  - {name: no-cforest, planner: birrtstar, alpha: [0.7, 0.3], disable: [cforest], simulate: false, shortening: none}
+  - {name: no-pruning, planner: birrtstar, alpha: [0.7, 0.3], disable: [pruning], simulate: false, shortening: none}
+  - {name: alpha1-1thread, planner: birrtstar, alpha: [0.7, 0.3], threads: 1, simulate: false, shortening: none}
+  - {name: no-anytime-1thread, planner: birrtstar, alpha: [0.7, 0.3], disable: [anytime], threads: 1, simulate: false, shortening: none}

@@ -9,8 +9,10 @@ seed: 1
 budget: {time: 1.0}
 threads: 1
 configurations:
-  - {name: birrtstar, planner: birrtstar, threads: 2}
-  - {name: rrtstar, planner: rrtstar}
-  - {name: rrtstar-clearance, planner: rrtstar-clearance}
-  - {name: bitrrt-clearance, planner: bitrrt-clearance}
-  - {name: rrtconnect, planner: rrtconnect}
+  # The planners' own paths (shortening: none): these claims are about the planners; issue 14's
+  # shortening, which can also improve a path's cost, is measured by shortening.yaml.
+  - {name: birrtstar, planner: birrtstar, threads: 2, shortening: none}
+  - {name: rrtstar, planner: rrtstar, shortening: none}
+  - {name: rrtstar-clearance, planner: rrtstar-clearance, shortening: none}
+  - {name: bitrrt-clearance, planner: bitrrt-clearance, shortening: none}
+  - {name: rrtconnect, planner: rrtconnect, shortening: none}
