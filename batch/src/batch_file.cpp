@@ -140,16 +140,16 @@ Configuration readConfiguration(const yaml::Field& f) {
     const std::string name = f.at("shortening").asString();
     try {
       c.shortening = parseShortener(name, "shortening");
-    } catch (const SettingError&) {
-      f.at("shortening").fail("expected safe, none or ompl-simplify-max, not '" + name + "'");
+    } catch (const SettingError& e) {
+      f.at("shortening").fail(e.problem());
     }
   }
   if (f.has("trajectory")) {
     const std::string name = f.at("trajectory").asString();
     try {
       c.trajectory = sim::parseTrajectoryKind(name, "trajectory");
-    } catch (const SettingError&) {
-      f.at("trajectory").fail("expected time-optimal or rest-to-rest, not '" + name + "'");
+    } catch (const SettingError& e) {
+      f.at("trajectory").fail(e.problem());
     }
   }
   return c;
