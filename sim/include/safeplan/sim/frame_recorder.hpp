@@ -33,16 +33,16 @@ struct FrameRecording {
   std::optional<std::string> video;  ///< folder/video.mp4, when ffmpeg made one
 };
 
-/// The scene of `sim` as it is now, with the planned end-effector `paths` drawn (one per tip,
-/// plannedPaths()) and, when `colour_by_clearance`, the robot coloured by the latest weighted
+/// The scene of `sim` as it is now, with the end-effector `paths` drawn (one per tip,
+/// executedPaths()) and, when `colour_by_clearance`, the robot coloured by the latest weighted
 /// clearance: what a frame shows.
 SceneView frameView(const Simulation& sim, EndEffectorPaths paths, bool colour_by_clearance);
 
 class FrameRecorder {
  public:
   /// Creates `folder` if needed, and the temporary folder the frames go to until record()
-  /// ends (InputError naming it when either cannot be made). `paths` are the planned
-  /// end-effector paths drawn as lines (root frame, one per tip: plannedPaths()).
+  /// ends (InputError naming it when either cannot be made). `paths` are the
+  /// end-effector paths drawn as lines (root frame, one per tip: executedPaths()).
   FrameRecorder(std::string folder, FrameOptions options, EndEffectorPaths paths);
 
   /// The whole recording: runs `sim` to its end, writing every frame due (frame k at k / fps)

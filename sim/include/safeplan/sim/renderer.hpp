@@ -1,8 +1,8 @@
 #pragma once
 // Off-screen rendering of the simulated scene (issue 5) with OSMesa (software OpenGL, no
 // display, no X server): the floor, the robot's collision primitives, rods and balloons, the
-// people part by part, the planned end-effector path of every tip of the group as a line
-// (both arms: one per gripper); the robot optionally coloured by its current weighted
+// people part by part, the end-effector path of every tip of the group as a line (both arms:
+// one per gripper; the executed one, executedPaths(), in the simulation's frames); the robot optionally coloured by its current weighted
 // clearance. Camera and every position in the robot's root frame.
 #include <array>
 #include <cstdint>
@@ -73,7 +73,7 @@ struct SceneView {
   std::vector<Eigen::Isometry3d> link_poses;  ///< every URDF link, root frame
   std::vector<DrawnObstacle> obstacles;       ///< objects, balloons, rods, people's parts
   double floor_z = -0.92;
-  EndEffectorPaths paths;                     ///< planned end-effector paths, each a line
+  EndEffectorPaths paths;                     ///< end-effector paths, each a line
   std::optional<double> weighted_clearance;   ///< set: the robot is coloured by it
   Camera camera;
 };
@@ -82,9 +82,9 @@ struct SceneView {
 SceneView viewOf(const PhysicsWorld& world);
 
 /// Every tip's path (root frame) along the straight joint-space segments of `path`,
-/// `samples` points per segment, one polyline per tip in the group's tip order: the lines
-/// drawn for the planned end-effector paths (both arms: both grippers'). An empty `path`
-/// gives no polyline.
+/// `samples` points per segment, one polyline per tip in the group's tip order (both arms:
+/// both grippers'): a plan's polyline as the grippers see it. An empty `path` gives no
+/// polyline.
 EndEffectorPaths plannedPaths(const Scenario& scenario, const std::vector<Eigen::VectorXd>& path, int samples = 20);
 
 /// Every tip's path (root frame) along the trajectory the motors are commanded to follow,
