@@ -113,7 +113,7 @@ class Simulation {
  public:
   /// `scenario` must outlive this, and no other Simulation of it may live meanwhile: the
   /// measurement moves the scenario's engine's obstacles to the world's poses while it lives
-  /// (a second one would find the engine not matching the scenario: std::logic_error).
+  /// (a second one may find the engine not matching the scenario: std::logic_error).
   /// Throws InputError (naming the plan file) when the plan's first waypoint is not the
   /// scenario's start or the plan cannot be timed, or std::invalid_argument for bad options.
   Simulation(const Scenario& scenario, const PlanPath& plan, SimulationOptions options = {});
