@@ -21,6 +21,21 @@ BlendedPath::Piece straightPiece(const Eigen::VectorXd& from, const Eigen::Vecto
   return p;
 }
 
+// The angle between unit vectors a and b, accurate at small angles too (acos(a . b) is not:
+// near 1 it rounds an angle of 1e-8 to 0 or 1.5e-8).
+double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const double along = a.dot(b);
+  return std::atan2((b - along * a).norm(), along);
+}
+
+// An arc's point at `angle` [rad] from its beginning, the one formula of BlendedPath::Piece:
+// 1 - cos(angle) as 2 sin^2(angle / 2), no cancellation at small angles. No allocation once
+// `q` is sized.
+void arcPoint(const BlendedPath::Piece& p, double angle, Eigen::VectorXd& q) {
+  const double half = std::sin(0.5 * angle);
+  q = p.origin + p.radius * (std::sin(angle) * p.y + 2.0 * half * half * p.x);
+}
+
 }  // namespace
 
 BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, double max_deviation)
@@ -57,7 +72,7 @@ BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, const st
   std::vector<double> l(q.size(), 0.0);
   for (std::size_t i = 1; i + 1 < q.size(); ++i) {
     const Eigen::VectorXd in = (q[i] - q[i - 1]).normalized(), out = (q[i + 1] - q[i]).normalized();
-    const double alpha = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+    const double alpha = angleBetween(in, out);
     if (alpha < kStraightAngle || alpha > M_PI - kStraightAngle || deviation[i] == 0.0) continue;
     l[i] = std::min({0.5 * (q[i] - q[i - 1]).norm(), 0.5 * (q[i + 1] - q[i]).norm(),
                      deviation[i] * std::sin(0.5 * alpha) / (1.0 - std::cos(0.5 * alpha))});
@@ -73,15 +88,16 @@ BlendedPath::BlendedPath(const std::vector<Eigen::VectorXd>& waypoints, const st
     }
     if (i + 2 == q.size()) break;
     const Eigen::VectorXd next = (q[i + 2] - q[i + 1]).normalized();
-    const double alpha = std::acos(std::clamp(y.dot(next), -1.0, 1.0));
+    const double alpha = angleBetween(y, next);
     if (l[i + 1] > 0.0) {
       Piece arc;
       arc.arc = true;
       arc.start = s;
       arc.radius = l[i + 1] / std::tan(0.5 * alpha);
-      arc.center = q[i + 1] + (next - y).normalized() * (arc.radius / std::cos(0.5 * alpha));
-      arc.x = (to - arc.center).normalized();
+      arc.origin = to;
       arc.y = y;
+      // The unit normal towards the centre: next's part across y (|.| = sin(alpha)).
+      arc.x = (next - next.dot(y) * y).normalized();
       arc.length = arc.radius * alpha;
       pieces_.push_back(arc);
       blended_waypoint_.push_back(given[i + 1]);
@@ -117,9 +133,16 @@ void BlendedPath::evaluate(std::size_t piece, double s, Eigen::VectorXd& q, Eige
     return;
   }
   const double angle = local / p.radius, c = std::cos(angle), sn = std::sin(angle);
-  q = p.center + p.radius * (c * p.x + sn * p.y);
-  dq = -sn * p.x + c * p.y;
-  ddq = -(c * p.x + sn * p.y) / p.radius;
+  arcPoint(p, angle, q);
+  dq = c * p.y + sn * p.x;
+  ddq = (c * p.x - sn * p.y) / p.radius;
+}
+
+Eigen::VectorXd BlendedPath::Piece::pointAt(double local) const {
+  if (!arc) return origin + local * direction;
+  Eigen::VectorXd q(origin.size());
+  arcPoint(*this, local / radius, q);
+  return q;
 }
 
 Eigen::VectorXd BlendedPath::position(double s) const {

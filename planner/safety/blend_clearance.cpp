@@ -31,16 +31,16 @@ double weightedMotionPerRadian(const DistanceEngine& engine) {
 
 // A lower bound on the weighted clearance of an arc piece, -inf when a chord is invalid.
 double arcClearance(const BlendedPath::Piece& arc, double motion, const CostEvaluator& evaluator, CostWorkspace& ws) {
-  // Chords of angle theta have the sagitta r (1 - cos(theta / 2)); at most kSlack / motion.
+  // Chords of angle theta have the sagitta r (1 - cos(theta / 2)) = 2 r sin^2(theta / 4); at
+  // most kSlack / motion. (Through asin, not acos(1 - sagitta / r): a nearly straight
+  // waypoint's huge radius would round that to acos(1) = 0 chords' angle.)
   const double sagitta = motion > 0.0 ? kSlack / motion : arc.radius;
-  const double theta = sagitta >= arc.radius ? M_PI : 2.0 * std::acos(1.0 - sagitta / arc.radius);
+  const double theta = sagitta >= arc.radius ? M_PI : 4.0 * std::asin(std::sqrt(0.5 * sagitta / arc.radius));
   const double angle = arc.length / arc.radius;
   const int chords = std::clamp(static_cast<int>(std::ceil(angle / theta)), 1, 100000);
-  const auto point = [&](int k) {
-    const double a = angle * k / chords;
-    return Eigen::VectorXd(arc.center + arc.radius * (std::cos(a) * arc.x + std::sin(a) * arc.y));
-  };
-  const double slack = motion * arc.radius * (1.0 - std::cos(0.5 * angle / chords));
+  const auto point = [&](int k) { return arc.pointAt(arc.length * k / chords); };
+  const double quarter = std::sin(0.25 * angle / chords);
+  const double slack = motion * arc.radius * 2.0 * quarter * quarter;  // each chord's sagitta, moved
   double lowest = std::numeric_limits<double>::infinity();
   Eigen::VectorXd from = point(0);
   for (int k = 1; k <= chords; ++k) {

@@ -72,6 +72,72 @@ TEST(BlendedPath, StaysWithinItsDeviationOfThePolylineAndIsC1) {
   }
 }
 
+// A waypoint on a nearly straight line (a planner's states along one steering step lie on
+// it up to rounding): the arc's radius is huge, l / tan(alpha / 2). Written from its centre,
+// the arc cancelled that radius to nothing and the paper batch's run 144 commanded the arm to
+// 10^7 rad; it must stay on the polyline and join its neighbours.
+TEST(BlendedPath, ANearlyStraightWaypointKeepsTheArcOnThePolyline) {
+  for (const double bend : {3e-9, 1e-8, 1e-6, 1e-4}) {
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(7), b = a, c = a;
+    b[0] = 0.8;
+    b[1] = 0.3;
+    c[0] = 1.6;
+    c[1] = 0.6;
+    b[2] = bend;  // the angle at b is about 2.3 bend
+    const std::vector<Eigen::VectorXd> polyline = {a, b, c};
+    const BlendedPath path(polyline, 0.05);
+    ASSERT_EQ(path.pieces().size(), 3u) << bend;
+    EXPECT_TRUE(path.pieces()[1].arc);
+    EXPECT_GT(path.pieces()[1].radius, 1e3) << bend;
+    Eigen::VectorXd q, dq, ddq, q_before, dq_before, ddq_before;
+    for (std::size_t p = 0; p < 3; ++p) {
+      const auto& piece = path.pieces()[p];
+      for (int i = 0; i <= 50; ++i) {
+        path.evaluate(p, piece.start + piece.length * i / 50.0, q, dq, ddq);
+        // An arc cuts its corner by about l alpha / 2 (here at most 0.43 x 2.3e-4 / 2).
+        EXPECT_LE(distanceToPolyline(q, polyline), 1e-4) << bend;
+        EXPECT_NEAR(dq.norm(), 1.0, 1e-9) << bend;
+        EXPECT_LT((piece.pointAt(piece.length * i / 50.0) - q).norm(), 1e-15) << "one formula";
+      }
+      if (p > 0) {
+        path.evaluate(p - 1, piece.start, q_before, dq_before, ddq_before);
+        path.evaluate(p, piece.start, q, dq, ddq);
+        EXPECT_LT((q - q_before).norm(), 1e-12) << "piece " << p << ", bend " << bend;
+        EXPECT_LT((dq - dq_before).norm(), 1e-9) << "piece " << p << ", bend " << bend;
+      }
+    }
+    EXPECT_LT((path.position(path.length()) - c).norm(), 1e-12) << bend;
+    const TimeOptimalTrajectory trajectory(polyline, baxterLikeLimits());
+    for (double t = 0.0; t <= trajectory.duration(); t += 1e-3) {
+      EXPECT_LE(distanceToPolyline(trajectory.at(t).position, polyline), 1e-4) << "t = " << t << ", bend " << bend;
+    }
+  }
+}
+
+// The last three waypoints of that run's plan (the middle one halfway along the connection to
+// the goal): acos of their directions' dot product, a rounding below 1, made an angle of
+// about 1e-8 and a radius of 10^7 out of a straight line, and the target of one joint reached
+// 1.8e7 rad.
+TEST(BlendedPath, CollinearWaypointsOfARealPlanAreAStraightLine) {
+  const std::vector<Eigen::VectorXd> polyline = [] {
+    const double rows[3][7] = {
+        {-1.1251505700562698, -0.8048852012562225, 0.4478112363972446, 2.0655004905704875, -0.8633802558216581,
+         -0.8494861903253821, -1.8510026203922876},
+        {-1.3159252850281349, -0.8273386006281113, 0.4947926181986223, 2.1757352452852436, -0.9500101279108291,
+         -1.028233095162691, -2.114226310196144},
+        {-1.5067, -0.849792, 0.541774, 2.28597, -1.03664, -1.20698, -2.37745}};
+    std::vector<Eigen::VectorXd> out;
+    for (const auto& r : rows) out.push_back(Eigen::Map<const Eigen::VectorXd>(r, 7));
+    return out;
+  }();
+  const BlendedPath path(polyline, 0.05);
+  for (const auto& piece : path.pieces()) EXPECT_FALSE(piece.arc) << "a straight line has nothing to blend";
+  const TimeOptimalTrajectory trajectory(polyline, baxterLikeLimits());
+  for (double t = 0.0; t <= trajectory.duration(); t += 1e-3) {
+    EXPECT_LE(distanceToPolyline(trajectory.at(t).position, polyline), 1e-12) << "t = " << t;
+  }
+}
+
 TEST(BlendedPath, AReversalOrNoDeviationIsAStopAndBadInputIsRefused) {
   const Eigen::VectorXd a = Eigen::VectorXd::Zero(2), b = (Eigen::VectorXd(2) << 1, 0).finished(),
                         c = (Eigen::VectorXd(2) << 1, 1).finished();

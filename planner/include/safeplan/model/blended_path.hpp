@@ -24,11 +24,19 @@ class BlendedPath {
     bool arc = false;
     double start = 0.0;   ///< [rad] arc length at the piece's beginning
     double length = 0.0;  ///< [rad]
-    // Straight: origin + s' direction. Arc: center + radius (cos(s'/radius) x + sin(s'/radius) y),
-    // s' = s - start, x and y orthonormal (y the tangent at the arc's beginning).
+    // Straight: origin + s' direction. Arc, at the angle theta = s'/radius from its beginning
+    // `origin`: origin + radius (sin(theta) y + (1 - cos(theta)) x), s' = s - start, y the
+    // tangent at the beginning and x the unit normal towards the centre. Written from the
+    // beginning, not as centre + radius (cos x + sin y): at a nearly straight waypoint the
+    // radius is huge (l / tan(alpha / 2)) and the centre form cancels it to nothing, which
+    // once sent a simulated arm's target to 10^7 rad (issue 14's paper batch, run 144).
     Eigen::VectorXd origin, direction;
-    Eigen::VectorXd center, x, y;
+    Eigen::VectorXd x, y;
     double radius = 0.0;
+
+    /// The point at s' = `local` [rad] from the piece's beginning (the formula extended
+    /// beyond the piece). Allocates: for checks, not for the trajectory's inner loop.
+    Eigen::VectorXd pointAt(double local) const;
   };
 
   /// `waypoints`: at least one, all of one size, finite. Consecutive repeats are dropped.
