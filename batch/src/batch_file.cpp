@@ -89,6 +89,17 @@ std::vector<YAML::Node> sequence(const YAML::Node& root, std::initializer_list<c
   return out;
 }
 
+// A name the library parses (parse(name, field), SettingError when unknown), its error at the
+// field's line.
+template <class Parse>
+auto readNamed(const yaml::Field& f, Parse parse) {
+  try {
+    return parse(f.asString(), "");
+  } catch (const SettingError& e) {
+    f.fail(e.problem());
+  }
+}
+
 Configuration readConfiguration(const yaml::Field& f) {
   f.requireMap({"name", "planner", "alpha", "disable", "range", "threads", "target_clearance", "target_awareness",
                 "simulate", "shortening", "trajectory"});
@@ -136,22 +147,8 @@ Configuration readConfiguration(const yaml::Field& f) {
   if (f.has("target_clearance")) c.target_clearance = f.at("target_clearance").asDouble();
   if (f.has("target_awareness")) c.target_awareness = f.at("target_awareness").asDouble();
   if (f.has("simulate")) c.simulate = f.at("simulate").asBool();
-  if (f.has("shortening")) {
-    const std::string name = f.at("shortening").asString();
-    try {
-      c.shortening = parseShortener(name, "shortening");
-    } catch (const SettingError& e) {
-      f.at("shortening").fail(e.problem());
-    }
-  }
-  if (f.has("trajectory")) {
-    const std::string name = f.at("trajectory").asString();
-    try {
-      c.trajectory = sim::parseTrajectoryKind(name, "trajectory");
-    } catch (const SettingError& e) {
-      f.at("trajectory").fail(e.problem());
-    }
-  }
+  if (f.has("shortening")) c.shortening = readNamed(f.at("shortening"), parseShortener);
+  if (f.has("trajectory")) c.trajectory = readNamed(f.at("trajectory"), sim::parseTrajectoryKind);
   return c;
 }
 

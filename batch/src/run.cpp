@@ -95,15 +95,13 @@ std::optional<double> gScore(const Cost& c, const BatchSpec& batch, const PlanSe
   return scalarKey(c, Cost::of((*batch.reference)[0], (*batch.reference)[1]), w);
 }
 
-json optionalJson(const std::optional<double>& v) { return v ? finiteOrNull(*v) : json(nullptr); }
-
 json progressRow(const PlanSample& s, const BatchSpec& batch, const PlanSettings& settings) {
   json row = {{"time", s.time}, {"solved", s.solved}};
   if (s.solved) row["ompl cost"] = finiteOrNull(s.ompl_cost);
   // Every planner's best solution so far in the bi-objective cost (plan() scores the OMPL
   // baselines' intermediate solutions with it too).
   if (s.best) {
-    row["best cost"] = optionalJson(gScore(*s.best, batch, settings));
+    row["best cost"] = finiteOrNull(gScore(*s.best, batch, settings));
     row["g score"] = row["best cost"];
     row["best weighted clearance"] = finiteOrNull(s.best->clearance.layer1);
     row["best awareness"] = finiteOrNull(s.best->awareness.layer1);
@@ -137,14 +135,15 @@ void recordPlan(json& r, const PlanOutcome& o, const Scenario& scenario, const s
     p["awareness"] = cost.at("awareness");
     p["weighted clearance layer2"] = cost.at("weighted_clearance_layer2");
     p["awareness layer2"] = cost.at("awareness_layer2");
-    p["g score"] = optionalJson(gScore(o.cost.total, batch, o.settings));
+    p["g score"] = finiteOrNull(gScore(o.cost.total, batch, o.settings));
     p["goal side weighted clearance layer2"] = finiteOrNull(o.cost_from_goal.clearance.layer2);
     p["goal side awareness layer2"] = finiteOrNull(o.cost_from_goal.awareness.layer2);
-    const Shortening* sh = o.shortening ? &*o.shortening : nullptr;
-    p["raw solution length"] = sh ? sh->raw_path_length : o.path_length;
-    p["raw weighted clearance"] = finiteOrNull(sh ? sh->raw_cost.total.clearance.layer1 : o.cost.total.clearance.layer1);
-    p["raw awareness"] = finiteOrNull(sh ? sh->raw_cost.total.awareness.layer1 : o.cost.total.awareness.layer1);
-    p["shortening time"] = sh ? json(sh->time) : json(nullptr);
+    // The planner's own path: the shortening's raw path, or the path itself without one.
+    const Cost& raw = o.shortening ? o.shortening->raw_cost.total : o.cost.total;
+    p["raw solution length"] = o.shortening ? o.shortening->raw_path_length : o.path_length;
+    p["raw weighted clearance"] = finiteOrNull(raw.clearance.layer1);
+    p["raw awareness"] = finiteOrNull(raw.awareness.layer1);
+    p["shortening time"] = o.shortening ? json(o.shortening->time) : json(nullptr);
     for (const ProfilePoint& q : o.profile) {
       r["profile"].push_back({finiteOrNull(q.s), finiteOrNull(q.weighted_clearance), finiteOrNull(q.awareness)});
     }
@@ -191,11 +190,9 @@ void recordSimulation(json& r, const sim::Simulation& simulation) {
   p["sim max balloon displacement"] = s.balloons.empty() ? json(nullptr) : json(displacement);
   p["sim tracking rms"] = s.tracking_rms;
   p["sim tracking max"] = s.tracking_max;
-  p["sim plan weighted clearance"] = s.plan_weighted_clearance ? finiteOrNull(*s.plan_weighted_clearance) : json(nullptr);
-  p["sim trajectory weighted clearance"] =
-      s.trajectory_weighted_clearance ? finiteOrNull(*s.trajectory_weighted_clearance) : json(nullptr);
-  p["sim executed weighted clearance"] =
-      s.executed_weighted_clearance ? finiteOrNull(*s.executed_weighted_clearance) : json(nullptr);
+  p["sim plan weighted clearance"] = finiteOrNull(s.plan_weighted_clearance);
+  p["sim trajectory weighted clearance"] = finiteOrNull(s.trajectory_weighted_clearance);
+  p["sim executed weighted clearance"] = finiteOrNull(s.executed_weighted_clearance);
   p["sim blends"] = s.blends;
   r["sim"] = sim::summaryJson(simulation, s);
   r["outcome"]["sim"] = r["sim"];

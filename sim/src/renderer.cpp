@@ -106,37 +106,40 @@ SceneView viewOf(const PhysicsWorld& world) {
   return v;
 }
 
-EndEffectorPaths plannedPaths(const Scenario& sc, const std::vector<Eigen::VectorXd>& path, int samples) {
+namespace {
+
+// Every tip's position (root frame) at each of `configurations`, one polyline per tip.
+EndEffectorPaths tipPaths(const Scenario& sc, const std::vector<Eigen::VectorXd>& configurations) {
   GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
   const std::vector<int>& tips = sc.scene.group->tipLinkIndices();
   EndEffectorPaths out;
-  if (path.empty()) return out;
+  if (configurations.empty()) return out;
   out.resize(tips.size());
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const int n = i + 1 < path.size() ? samples : 1;
-    for (int k = 0; k < n; ++k) {
-      const Eigen::VectorXd q = i + 1 < path.size() ? Eigen::VectorXd(path[i] + (path[i + 1] - path[i]) * (double(k) / n)) : path[i];
-      fk.setConfiguration(q);
-      for (std::size_t t = 0; t < tips.size(); ++t) out[t].push_back(fk.rootTLink(tips[t]).translation());
-    }
+  for (const Eigen::VectorXd& q : configurations) {
+    fk.setConfiguration(q);
+    for (std::size_t t = 0; t < tips.size(); ++t) out[t].push_back(fk.rootTLink(tips[t]).translation());
   }
   return out;
 }
 
+}  // namespace
+
+EndEffectorPaths plannedPaths(const Scenario& sc, const std::vector<Eigen::VectorXd>& path, int samples) {
+  std::vector<Eigen::VectorXd> configurations;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    for (int k = 0; k < samples; ++k) configurations.push_back(path[i] + (path[i + 1] - path[i]) * (double(k) / samples));
+  }
+  if (!path.empty()) configurations.push_back(path.back());
+  return tipPaths(sc, configurations);
+}
+
 EndEffectorPaths executedPaths(const Scenario& sc, const JointTrajectory& trajectory, double dt) {
-  GroupKinematics fk(*sc.scene.robot, *sc.scene.group, sc.reference);
-  const std::vector<int>& tips = sc.scene.group->tipLinkIndices();
-  EndEffectorPaths out(tips.size());
   const double duration = trajectory.duration();
   const double steps = dt > 0.0 ? std::clamp(std::ceil(duration / dt), 1.0, 5000.0) : 1.0;
   const auto n = static_cast<int>(steps);
-  TrajectoryPoint point;
-  for (int k = 0; k <= n; ++k) {
-    trajectory.sample(duration * k / n, point);
-    fk.setConfiguration(point.position);
-    for (std::size_t t = 0; t < tips.size(); ++t) out[t].push_back(fk.rootTLink(tips[t]).translation());
-  }
-  return out;
+  std::vector<Eigen::VectorXd> configurations;
+  for (int k = 0; k <= n; ++k) configurations.push_back(trajectory.at(duration * k / n).position);
+  return tipPaths(sc, configurations);
 }
 
 struct Renderer::Impl {

@@ -81,11 +81,9 @@ json summaryJson(const Simulation& sim, const SimulationSummary& s) {
           // The plan's clearance, the bound on the commanded curve's and the simulated arm's in
           // the planned scene (all by the planner's model), and the blends (issue 14);
           // min_weighted_clearance is what the arm measured in the scene as it moved.
-          {"plan_weighted_clearance", s.plan_weighted_clearance ? finiteOrNull(*s.plan_weighted_clearance) : json(nullptr)},
-          {"executed_weighted_clearance",
-           s.executed_weighted_clearance ? finiteOrNull(*s.executed_weighted_clearance) : json(nullptr)},
-          {"trajectory_weighted_clearance",
-           s.trajectory_weighted_clearance ? finiteOrNull(*s.trajectory_weighted_clearance) : json(nullptr)},
+          {"plan_weighted_clearance", finiteOrNull(s.plan_weighted_clearance)},
+          {"executed_weighted_clearance", finiteOrNull(s.executed_weighted_clearance)},
+          {"trajectory_weighted_clearance", finiteOrNull(s.trajectory_weighted_clearance)},
           {"blends", {{"count", s.blends}, {"reduced", s.blends_reduced}, {"removed", s.blends_removed}}}};
 }
 
