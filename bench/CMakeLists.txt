@@ -27,3 +27,8 @@ target_link_libraries(bench_startup PRIVATE benchmark::benchmark safeplan_warnin
 target_compile_definitions(bench_startup PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SAFEPLAN_CLI="$<TARGET_FILE:safeplan>")
 add_dependencies(bench_startup safeplan)
+# bench_checking: checking at VAMP's pace (issue 15): a free state's self-collision and
+# validity, and the time to a first solution, right arm and both arms on balloons.
+add_executable(bench_checking bench_checking.cpp)
+target_link_libraries(bench_checking PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
+target_compile_definitions(bench_checking PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

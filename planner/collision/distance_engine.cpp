@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include "safeplan/collision/sphere_cover.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
 #include "lanes/sphere_lanes.hpp"
+#include "sphere_tree.hpp"
 
 namespace safeplan {
 
@@ -166,14 +168,27 @@ struct DistanceEngine::Impl {
     }
   } lanes;
 
-  // Self pairs with one link that does not move with the group: that link's primitives as
-  // obstacle kernels (root frame, at the reference configuration), so that the moving
-  // link's spheres give a cheap lower bound on the pair's distance. Pair p owns
-  // static_kernels[static_begin[p], static_begin[p + 1]) and moves slot static_slot[p]
-  // (-1 when both links move or neither does).
-  std::vector<ObstacleKernel> static_kernels;
-  std::vector<std::size_t> static_begin;
-  std::vector<int> static_slot;
+  // Self-collision by the sphere model (issue 15, sphere_tree.hpp): each slot's spheres as a
+  // tree (link frame). A self pair with one link that does not move with the group has that
+  // link's primitives, placed at the reference configuration (root frame): pair p owns
+  // fixed_primitives[fixed_begin[p], fixed_begin[p + 1]), enclosed by the axis-aligned box
+  // [fixed_lower[p], fixed_upper[p]], and moves slot fixed_slot[p] (-1 when both links move).
+  std::vector<internal::SphereTree> slot_trees;
+  std::vector<internal::FixedPrimitive> fixed_primitives;
+  std::vector<std::size_t> fixed_begin;
+  std::vector<int> fixed_slot;
+  std::vector<Eigen::Vector3d> fixed_lower, fixed_upper;
+  // The first screen of selfCollision(), structure of arrays: pairs of two slots (indices a,
+  // b, the squared sum of their trees' radii), pairs of a slot and a fixed link (the slot, the
+  // box round the fixed link, the squared tree radius), and the rest (no sphere model: always
+  // looked at); each with its self pair's index.
+  struct SelfScreen {
+    std::vector<std::uint32_t> a, b, pair;
+    std::vector<double> reach2;
+    std::vector<std::uint32_t> fixed_slot, fixed_pair;
+    std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach2;
+    std::vector<std::uint32_t> other_pair;
+  } screen;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
   struct Primitive {
@@ -202,6 +217,16 @@ struct DistanceWorkspace::Data {
   std::vector<std::uint64_t> placed_version;
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
+  // primitive_version[link]: the kinematics version a moving link's primitives were placed
+  // at (0: at some other pose), so that the exact self checks place a link once per state.
+  std::vector<std::uint64_t> primitive_version;
+  // The centres of the slots' sphere trees in the root frame, at kinematics version
+  // tree_version; the traversals' scratch space.
+  std::vector<Eigen::Vector3d> tree_centre;
+  std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
+  std::uint64_t tree_version = 0;
+  std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair, padded to 8
+  internal::Traversal traversal;
 };
 
 namespace {
@@ -416,6 +441,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       }
     }
     appendMotionCoefficients(model, group, li, spheres, motion_coefficients_);
+    im.slot_trees.push_back(internal::makeSphereTree(spheres));
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const LocalSphere& s : spheres) centre += s.center;
     centre /= static_cast<double>(std::max<std::size_t>(spheres.size(), 1));
@@ -486,19 +512,46 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   {
     GroupKinematics reference(model, group, options_.reference);
     for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-      im.static_begin.push_back(im.static_kernels.size());
+      im.fixed_begin.push_back(im.fixed_primitives.size());
       const auto [sa, sb] = self_pair_slots_[p];
       const int fixed_link = sa >= 0 && sb < 0 ? self_pairs_[p].second : (sb >= 0 && sa < 0 ? self_pairs_[p].first : -1);
-      im.static_slot.push_back(fixed_link < 0 ? -1 : (sa >= 0 ? sa : sb));
-      if (fixed_link < 0) continue;
-      for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(fixed_link)].collisions) {
-        Obstacle o;
-        o.shape = prim.shape;
-        o.root_T_obstacle = reference.rootTLink(fixed_link) * prim.link_T_shape;
-        im.static_kernels.push_back(makeKernel(o));
+      im.fixed_slot.push_back(fixed_link < 0 ? -1 : (sa >= 0 ? sa : sb));
+      // The box round the fixed link (root frame, axis-aligned): round its primitives' boxes.
+      Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+      if (fixed_link >= 0) {
+        for (const CollisionPrimitive& prim : links[static_cast<std::size_t>(fixed_link)].collisions) {
+          im.fixed_primitives.push_back(internal::makeFixedPrimitive(prim.shape, reference.rootTLink(fixed_link) * prim.link_T_shape));
+          const internal::FixedPrimitive& f = im.fixed_primitives.back();
+          const bool first = im.fixed_primitives.size() == im.fixed_begin.back() + 1;
+          lo = first ? f.root_lower : lo.cwiseMin(f.root_lower);
+          hi = first ? f.root_upper : hi.cwiseMax(f.root_upper);
+        }
       }
+      im.fixed_lower.push_back(lo);
+      im.fixed_upper.push_back(hi);
     }
-    im.static_begin.push_back(im.static_kernels.size());
+    im.fixed_begin.push_back(im.fixed_primitives.size());
+  }
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    auto& sc = im.screen;
+    const auto [sa, sb] = self_pair_slots_[p];
+    if (sa >= 0 && sb >= 0 && !im.slot_trees[static_cast<std::size_t>(sa)].empty() &&
+        !im.slot_trees[static_cast<std::size_t>(sb)].empty()) {
+      const double reach = im.slot_trees[static_cast<std::size_t>(sa)].radius() + im.slot_trees[static_cast<std::size_t>(sb)].radius();
+      sc.a.push_back(static_cast<std::uint32_t>(sa));
+      sc.b.push_back(static_cast<std::uint32_t>(sb));
+      sc.reach2.push_back(reach * reach);
+      sc.pair.push_back(static_cast<std::uint32_t>(p));
+    } else if (const int slot = im.fixed_slot[p]; slot >= 0 && !im.slot_trees[static_cast<std::size_t>(slot)].empty()) {
+      const double reach = im.slot_trees[static_cast<std::size_t>(slot)].radius();
+      sc.fixed_slot.push_back(static_cast<std::uint32_t>(slot));
+      sc.lx.push_back(im.fixed_lower[p].x()), sc.ly.push_back(im.fixed_lower[p].y()), sc.lz.push_back(im.fixed_lower[p].z());
+      sc.ux.push_back(im.fixed_upper[p].x()), sc.uy.push_back(im.fixed_upper[p].y()), sc.uz.push_back(im.fixed_upper[p].z());
+      sc.fixed_reach2.push_back(reach * reach);
+      sc.fixed_pair.push_back(static_cast<std::uint32_t>(p));
+    } else {
+      sc.other_pair.push_back(static_cast<std::uint32_t>(p));
+    }
   }
   im.obstacle_objects.reserve(obstacles_.size());
   for (const Obstacle& o : obstacles_) {
@@ -555,6 +608,14 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->primitives.reserve(im.primitives.size());
   for (const auto& p : im.primitives) data_->primitives.emplace_back(p.geometry);
   data_->primitive_centre.resize(im.primitives.size());
+  data_->primitive_version.assign(engine.model().links().size(), 0);
+  data_->tree_centre.resize(engine.linkSlots().size());
+  data_->tree_x.resize(engine.linkSlots().size());
+  data_->tree_y.resize(engine.linkSlots().size());
+  data_->tree_z.resize(engine.linkSlots().size());
+  data_->near_pairs.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
+  data_->traversal.pairs.reserve(256);
+  data_->traversal.nodes.reserve(256);
   // Links that do not move with the group keep these poses (the reference configuration).
   for (std::size_t p = 0; p < im.primitives.size(); ++p) {
     const Eigen::Isometry3d pose = kinematics_.rootTLink(im.primitives[p].link) * im.primitives[p].link_T_shape;
@@ -584,6 +645,7 @@ double exactLinkDistance(const DistanceEngine::Impl& im, const Eigen::Isometry3d
                          std::size_t obstacle, DistanceWorkspace::Data& d) {
   const auto li = static_cast<std::size_t>(link);
   double m = kInf;
+  d.primitive_version[li] = 0;  // placed at the caller's pose
   for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
     d.primitives[p].setTransform(root_T_link * im.primitives[p].link_T_shape);
     m = std::min(m, fclSignedDistance(d.primitives[p], im.obstacle_objects[obstacle]));
@@ -593,6 +655,8 @@ double exactLinkDistance(const DistanceEngine::Impl& im, const Eigen::Isometry3d
 
 void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, DistanceWorkspace::Data& d, int link) {
   const auto li = static_cast<std::size_t>(link);
+  if (d.primitive_version[li] == fk.version()) return;
+  d.primitive_version[li] = fk.version();
   for (std::size_t p = im.link_prim_begin[li]; p < im.link_prim_end[li]; ++p) {
     const Eigen::Isometry3d pose = fk.rootTLink(link) * im.primitives[p].link_T_shape;
     d.primitives[p].setTransform(pose);
@@ -665,17 +729,6 @@ double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, cons
   return overConvexSpheres(im, slot, k, d, [&](const Eigen::Vector3d& p, double r, double best) {
     return polytope.planeDistance(p) - r >= best ? best : polytope.signedDistance(p) - r;
   });
-}
-
-// A lower bound of convexSlotDistance(): per sphere the polytope's plane distance (exact in
-// front of a face, smaller near edges and corners) minus its radius, one dot product per face
-// and no triangle search. For the fixed partners of a self pair, whose bound needs only to be
-// a lower one (a bound <= 0 goes on to FCL's exact decision).
-double convexSlotLowerBound(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
-                            const DistanceWorkspace::Data& d) {
-  const ConvexPolytope& polytope = *k.polytope;
-  return overConvexSpheres(im, slot, k, d,
-                           [&](const Eigen::Vector3d& p, double r, double) { return polytope.planeDistance(p) - r; });
 }
 
 // A lower bound of a whole slot's distance to a convex polytope: the face planes' distance of
@@ -851,79 +904,155 @@ bool apartByPlanes(const DistanceEngine::Impl& im, const DistanceWorkspace::Data
 }
 }  // namespace
 
+namespace {
+// The exact verdict on one self pair (links a, b) at the kinematics' configuration: each pair
+// of their primitives whose bounding spheres meet, FCL's collision check. Places the moving
+// links' primitives (once per configuration).
+bool exactSelfContact(const DistanceEngine::Impl& im, const JointGroup& group, const GroupKinematics& fk,
+                      DistanceWorkspace::Data& d, int a, int b) {
+  if (group.moves(a)) placePrimitives(im, fk, d, a);  // links that do not move stay where the workspace put them
+  if (group.moves(b)) placePrimitives(im, fk, d, b);
+  for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+    for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+      const double reach = im.primitives[pa].bounding_radius + im.primitives[pb].bounding_radius;
+      if ((d.primitive_centre[pa] - d.primitive_centre[pb]).squaredNorm() > reach * reach) continue;
+      // A convex piece (the torso's trunk reaches 0.6 m from its origin, so its bounding sphere
+      // screens little): the other primitive's bounding sphere against its face planes first.
+      if (apartByPlanes(im, d, pa, pb) || apartByPlanes(im, d, pb, pa)) continue;
+      if (fclCollide(d.primitives[pa], d.primitives[pb])) return true;
+    }
+  }
+  return false;
+}
+
+// The exact model's lower bound on one self pair's distance: per primitive pair the distance
+// of their bounding spheres when positive, else FCL's signed distance (<= 0: contact, exact).
+double exactSelfBound(const DistanceEngine::Impl& im, const JointGroup& group, const GroupKinematics& fk,
+                      DistanceWorkspace::Data& d, int a, int b) {
+  if (group.moves(a)) placePrimitives(im, fk, d, a);
+  if (group.moves(b)) placePrimitives(im, fk, d, b);
+  double bound = kInf;
+  for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
+    for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
+      const Eigen::Vector3d gap = d.primitive_centre[pb] - d.primitive_centre[pa];
+      const double spheres = sd::sphereTo<sd::Sphere<>>(gap.x(), gap.y(), gap.z(), im.primitives[pb].bounding_radius,
+                                                        im.primitives[pa].bounding_radius, 0.0, 0.0);
+      bound = std::min(bound, spheres > 0.0 ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
+    }
+  }
+  return bound;
+}
+}  // namespace
+
+void DistanceEngine::placeTreeCentres(DistanceWorkspace& ws) const {
+  const GroupKinematics& fk = ws.kinematics();
+  DistanceWorkspace::Data& d = ws.data();
+  if (d.tree_version == fk.version()) return;
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    d.tree_centre[s] = fk.rootTLink(link_slots_[s]) * impl_->slot_trees[s].centre();
+    d.tree_x[s] = d.tree_centre[s].x(), d.tree_y[s] = d.tree_centre[s].y(), d.tree_z[s] = d.tree_centre[s].z();
+  }
+  d.tree_version = fk.version();
+}
+
+double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const {
+  const Impl& im = *impl_;
+  const GroupKinematics& fk = ws.kinematics();
+  DistanceWorkspace::Data& d = ws.data();
+  placeTreeCentres(ws);
+  const auto [sa, sb] = self_pair_slots_[pair];
+  if (sa >= 0 && sb >= 0) {
+    // Both links move: their roots' spheres, then the trees in link b's frame.
+    const auto a = static_cast<std::size_t>(sa), b = static_cast<std::size_t>(sb);
+    const double whole = (d.tree_centre[a] - d.tree_centre[b]).norm() - im.slot_trees[a].radius() - im.slot_trees[b].radius();
+    if (whole > need) return whole;
+    const Eigen::Isometry3d b_T_a = fk.rootTLink(link_slots_[b]).inverse(Eigen::Isometry) * fk.rootTLink(link_slots_[a]);
+    return internal::treeTreeBound(im.slot_trees[a], internal::Placement::of(b_T_a), im.slot_trees[b], need, d.traversal);
+  }
+  const int slot = im.fixed_slot[pair];
+  if (slot < 0) return -kInf;  // neither link is a slot: no sphere model, the exact one decides
+  // One link fixed: the moving tree against the box round the fixed link, then against each of
+  // its primitives (their boxes, then their exact shapes).
+  const auto s = static_cast<std::size_t>(slot);
+  const internal::SphereTree& tree = im.slot_trees[s];
+  const double whole = internal::sphereToBox(d.tree_centre[s], tree.radius(), im.fixed_lower[pair], im.fixed_upper[pair]);
+  if (whole > need) return whole;
+  double bound = kInf;
+  for (std::size_t k = im.fixed_begin[pair]; k < im.fixed_begin[pair + 1]; ++k) {
+    bound = std::min(bound, internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), d.tree_centre[s],
+                                                     im.fixed_primitives[k], need, d.traversal));
+    if (bound <= 0.0) break;
+  }
+  return bound;
+}
+
 template <class OnContact>
 void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
   const Impl& im = *impl_;
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
   DistanceWorkspace::Data& d = ws.data();
-  // Only the links that move: the others were placed once, with the workspace.
-  for (int li : link_slots_) placePrimitives(im, fk, d, li);
-  for (const auto& [a, b] : self_pairs_) {
-    bool contact = false;
-    for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)];
-         !contact && pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
-      for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)];
-           !contact && pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
-        // Bounding spheres screen out the far pairs; FCL decides the rest exactly.
-        const double reach = im.primitives[pa].bounding_radius + im.primitives[pb].bounding_radius;
-        if ((d.primitive_centre[pa] - d.primitive_centre[pb]).squaredNorm() > reach * reach) continue;
-        // A convex piece (the torso's trunk reaches 0.6 m from its origin, so the spheres screen
-        // little): the other primitive's bounding sphere against its face planes, a lower bound
-        // of their distance, before GJK.
-        if (apartByPlanes(im, d, pa, pb) || apartByPlanes(im, d, pb, pa)) continue;
-        contact = fclCollide(d.primitives[pa], d.primitives[pb]);
-      }
+  placeTreeCentres(ws);
+  // First screen: the spheres round the links' trees (and the boxes round fixed links), squared
+  // distances in plain loops over the pairs, no root and no call; a pair they do not settle
+  // gets a flag (stores only: no chain of read-modify-writes through one word).
+  const auto& sc = im.screen;
+  std::uint8_t* near = d.near_pairs.data();
+  std::fill(d.near_pairs.begin(), d.near_pairs.end(), 0);
+  // Every array through a local pointer: a store through std::uint8_t* may alias anything, so
+  // the vectors' own pointers would be reloaded at every pair.
+  const double* x = d.tree_x.data();
+  const double* y = d.tree_y.data();
+  const double* z = d.tree_z.data();
+  {
+    const std::uint32_t* a = sc.a.data();
+    const std::uint32_t* b = sc.b.data();
+    const std::uint32_t* pair = sc.pair.data();
+    const double* reach2 = sc.reach2.data();
+    const std::size_t n = sc.pair.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[a[i]] - x[b[i]], dy = y[a[i]] - y[b[i]], dz = z[a[i]] - z[b[i]];
+      near[pair[i]] = dx * dx + dy * dy + dz * dz <= reach2[i] ? 1 : 0;
     }
-    if (contact && !on_contact(a, b)) return;
+  }
+  {
+    const std::uint32_t* slot = sc.fixed_slot.data();
+    const std::uint32_t* pair = sc.fixed_pair.data();
+    const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
+    const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
+    const double* reach2 = sc.fixed_reach2.data();
+    const std::size_t n = sc.fixed_pair.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = slot[i];
+      const double ox = std::max(std::max(lx[i] - x[k], x[k] - ux[i]), 0.0);
+      const double oy = std::max(std::max(ly[i] - y[k], y[k] - uy[i]), 0.0);
+      const double oz = std::max(std::max(lz[i] - z[k], z[k] - uz[i]), 0.0);
+      near[pair[i]] = ox * ox + oy * oy + oz * oz <= reach2[i] ? 1 : 0;
+    }
+  }
+  for (const std::uint32_t p : sc.other_pair) near[p] = 1;
+  // The pairs left, in pair order (so that the first contact reported is the first pair's):
+  // the spheres' trees, and where the spheres touch, FCL on the real geometry.
+  for (std::size_t w = 0; w < d.near_pairs.size(); w += 8) {
+    std::uint64_t flags;
+    std::memcpy(&flags, near + w, sizeof flags);
+    for (; flags != 0; flags &= flags - 1) {
+      const std::size_t p = w + static_cast<std::size_t>(__builtin_ctzll(flags)) / 8;  // flags are 0 or 1
+      if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
+      const auto [a, b] = self_pairs_[p];
+      if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
+    }
   }
 }
 
 double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
-                                             double near) const {
-  const Impl& im = *impl_;
+                                             double need) const {
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
-  DistanceWorkspace::Data& d = ws.data();
+  const double bound = selfSphereBound(pair, ws, std::max(need, 0.0));
+  if (bound > 0.0) return bound;
   const auto [a, b] = self_pairs_[pair];
-  if (const int slot = im.static_slot[pair]; slot >= 0) {
-    // One link is fixed (torso, pedestal, head, the other arm at its reference): the
-    // moving link's spheres enclose it, so their distance to the fixed primitives is a lower
-    // bound on the pair's distance, cheaper than FCL. Only when it cannot prove the pair
-    // apart does FCL decide below.
-    const auto s = static_cast<std::size_t>(slot);
-    if (d.placed_version[s] != fk.version()) {  // a slot's fixed partners share one placement
-      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
-      d.placed_version[s] = fk.version();
-    }
-    double bound = kInf;
-    const Eigen::Vector3d centre = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
-    for (std::size_t k = im.static_begin[pair]; k < im.static_begin[pair + 1]; ++k) {
-      const ObstacleKernel& kernel = im.static_kernels[k];
-      if (kernel.type != ShapeType::Convex) {
-        bound = std::min(bound, slotDistance(im, s, kernel, d));
-        continue;
-      }
-      // A convex piece (the torso's, the pedestal's): the sphere enclosing all of the slot's
-      // spheres first; only when it reaches the piece, each sphere.
-      const double whole = convexEnclosingBound(kernel, centre, im.slot_bound_radius[s]);
-      bound = std::min(bound, whole > 0.0 ? whole : convexSlotLowerBound(im, s, kernel, d));
-    }
-    if (bound > 0.0) return bound;
-  }
-  if (group_.moves(a)) placePrimitives(im, fk, d, a);  // static links stay where the workspace put them
-  if (group_.moves(b)) placePrimitives(im, fk, d, b);
-  double bound = kInf;
-  for (std::size_t pa = im.link_prim_begin[static_cast<std::size_t>(a)]; pa < im.link_prim_end[static_cast<std::size_t>(a)]; ++pa) {
-    for (std::size_t pb = im.link_prim_begin[static_cast<std::size_t>(b)]; pb < im.link_prim_end[static_cast<std::size_t>(b)]; ++pb) {
-      // The primitives' bounding spheres: the distance of sphere b to sphere a.
-      const Eigen::Vector3d gap = d.primitive_centre[pb] - d.primitive_centre[pa];
-      const double spheres = sd::sphereTo<sd::Sphere<>>(gap.x(), gap.y(), gap.z(), im.primitives[pb].bounding_radius,
-                                                        im.primitives[pa].bounding_radius, 0.0, 0.0);
-      bound = std::min(bound, spheres > near ? spheres : fclSignedDistance(d.primitives[pa], d.primitives[pb]));
-    }
-  }
-  return bound;
+  return exactSelfBound(*impl_, group_, fk, ws.data(), a, b);
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {

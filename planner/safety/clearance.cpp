@@ -244,16 +244,20 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   auto& pool = d.self_pool;
   pool.clear();
   d.self_stack.clear();
-  // The ends: every pair at qa, then every pair at qb (one forward kinematics each).
+  // The ends: every pair at qa, then every pair at qb (one forward kinematics each). Each bound
+  // is refined only as far as Eq. 10 needs it: eta_a + eta_b > lambda proves the pair, so qa's
+  // bound needs to exceed lambda and qb's lambda - eta_a (the sphere model stops refining
+  // there: a far pair costs its links' enclosing spheres).
   for (std::size_t pair = 0; pair < pairs; ++pair) {
-    const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance);
+    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
+    const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance, lambda);
     if (eta_a <= 0.0) return false;
-    pool.push_back({pair, eta_a, 0.0, engine_.selfPairMotionBound(pair, qa, qb)});
+    pool.push_back({pair, eta_a, 0.0, lambda});
   }
   std::size_t unproven = 0;
   for (std::size_t i = 0; i < pairs; ++i) {
     ClearanceWorkspace::Data::SelfRecord r = pool[i];
-    r.eta_b = engine_.selfPairDistanceBound(qb, r.pair, *d.distance);
+    r.eta_b = engine_.selfPairDistanceBound(qb, r.pair, *d.distance, r.lambda - r.eta_a);
     if (r.eta_b <= 0.0) return false;
     if (r.eta_a + r.eta_b <= r.lambda) pool[unproven++] = r;  // Eq. 10 does not hold yet
   }
@@ -269,7 +273,9 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
     d.self_eta_m.resize(iv.end - iv.begin);
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
       if (pool[i].lambda < kSmallestMotion) return false;
-      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance);
+      // Both halves are proven when eta_m > lambda / 2 - min(eta_a, eta_b).
+      const double need = 0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b);
+      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance, need);
       if (eta_m <= 0.0) return false;
       d.self_eta_m[i - iv.begin] = eta_m;
     }

@@ -147,7 +147,8 @@ class DistanceEngine {
   void obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
                          DistanceReport& report) const;
 
-  /// Self-collision only, decided exactly (the sphere model screens, FCL confirms).
+  /// Self-collision only, decided exactly: the sphere model proves the pairs apart that it
+  /// can (their spheres' trees, sphere_tree.hpp), FCL decides the rest.
   bool selfCollision(const double* q, DistanceWorkspace& ws,
                      std::pair<int, int>* colliding_pair = nullptr) const;
 
@@ -172,12 +173,14 @@ class DistanceEngine {
   double motionBound(std::size_t slot, const double* qa, const double* qb) const;
 
   /// A lower bound on the distance of checked self pair `pair` (selfCollisionPairs() index)
-  /// at q; <= 0 means contact (decided exactly). For a pair with one link fixed to the base
-  /// (at the reference configuration), the moving link's spheres against the fixed link's
-  /// primitives when that is positive; otherwise, per primitive pair, the bounding-sphere
-  /// distance when it exceeds `near` [m], else the FCL signed distance. For the continuous
-  /// self-collision check.
-  double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double near = 0.05) const;
+  /// at q; <= 0 means contact (decided exactly). The sphere model (issue 15): the moving links'
+  /// sphere trees against each other, or against the primitives of a link fixed to the base
+  /// (at the reference configuration), refined only where a bound is at most `need` [m], so
+  /// the result is either above `need` or the spheres' own distance. Where the spheres touch,
+  /// the exact model: per primitive pair the bounding-sphere distance when positive, else the
+  /// FCL signed distance. For the continuous self-collision check, which needs a bound above
+  /// what Eq. 10 asks of it and no more.
+  double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double need = 0.0) const;
 
   /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
   /// segment, from the joints below the two links' common ancestor only (a joint above both
@@ -194,6 +197,12 @@ class DistanceEngine {
   // Calls on_contact(a, b) for each checked pair in contact until it returns false.
   template <class OnContact>
   void forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const;
+  // The sphere model's lower bound on self pair `pair` at the workspace kinematics' current
+  // configuration (see selfPairDistanceBound()); -inf when it has no spheres for the pair.
+  double selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const;
+  // The centres of the slots' sphere trees in the root frame, at the workspace kinematics'
+  // configuration (once per configuration).
+  void placeTreeCentres(DistanceWorkspace& ws) const;
   const RobotModel& model_;
   const JointGroup& group_;
   std::vector<Obstacle> obstacles_;
