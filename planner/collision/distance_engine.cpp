@@ -178,6 +178,11 @@ struct DistanceEngine::Impl {
   std::vector<std::size_t> fixed_begin;
   std::vector<int> fixed_slot;
   std::vector<Eigen::Vector3d> fixed_lower, fixed_upper;
+  // The obstacles as fixed primitives (at their current poses, placeObstacles()), for the
+  // validity-only screen provesObstaclesApart(), and the boxes round them in the root frame,
+  // structure of arrays padded to whole D4s with boxes far away.
+  std::vector<internal::FixedPrimitive> obstacle_primitives;
+  std::vector<double> obstacle_lx, obstacle_ly, obstacle_lz, obstacle_ux, obstacle_uy, obstacle_uz;
   // The first screen of selfCollision(), structure of arrays: pairs of two slots (indices a,
   // b, the squared sum of their trees' radii), pairs of a slot and a fixed link (the slot, the
   // box round the fixed link, the squared tree radius), and the rest (no sphere model: always
@@ -349,6 +354,10 @@ void placeObstacles(const std::vector<Obstacle>& obstacles, DistanceEngine::Impl
     im.kernels[o] = makeKernel(obstacles[o]);
     im.obstacle_objects[o].setTransform(obstacles[o].root_T_obstacle);
     im.obstacle_objects[o].computeAABB();
+    im.obstacle_primitives[o] = internal::makeFixedPrimitive(obstacles[o].shape, obstacles[o].root_T_obstacle);
+    const internal::FixedPrimitive& f = im.obstacle_primitives[o];
+    im.obstacle_lx[o] = f.root_lower.x(), im.obstacle_ly[o] = f.root_lower.y(), im.obstacle_lz[o] = f.root_lower.z();
+    im.obstacle_ux[o] = f.root_upper.x(), im.obstacle_uy[o] = f.root_upper.y(), im.obstacle_uz[o] = f.root_upper.z();
   }
   auto& ln = im.lanes;
   auto marginFor = [&](double extent) { return kMarginFactor * kUnitRoundoff * (ln.reach + extent) + 1e-9; };
@@ -554,6 +563,12 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
   }
   im.obstacle_objects.reserve(obstacles_.size());
+  im.obstacle_primitives.resize(obstacles_.size());
+  {
+    const std::size_t padded = (obstacles_.size() + 3) / 4 * 4;  // far boxes pad to whole D4s
+    for (auto* v : {&im.obstacle_lx, &im.obstacle_ly, &im.obstacle_lz}) v->assign(padded, 1e6);
+    for (auto* v : {&im.obstacle_ux, &im.obstacle_uy, &im.obstacle_uz}) v->assign(padded, 1e6 + 1.0);
+  }
   for (const Obstacle& o : obstacles_) {
     im.kernels.push_back(makeKernel(o));
     im.obstacle_geometry.push_back(makeFclGeometry(o.shape));
@@ -984,6 +999,43 @@ double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, 
     if (bound <= 0.0) break;
   }
   return bound;
+}
+
+bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws) const {
+  using simd::load, simd::splat, simd::vmax;
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  placeTreeCentres(ws);
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t padded = im.obstacle_lx.size();
+  const double *lx = im.obstacle_lx.data(), *ly = im.obstacle_ly.data(), *lz = im.obstacle_lz.data();
+  const double *ux = im.obstacle_ux.data(), *uy = im.obstacle_uy.data(), *uz = im.obstacle_uz.data();
+  // Below this the tree's double-precision bound and obstacleDistances()' sphere loop (whose
+  // groups round radii equal to 1e-12 m up) could disagree on the sign: not a proof.
+  constexpr double kProof = 1e-9;
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    const internal::SphereTree& tree = im.slot_trees[s];
+    if (tree.empty()) return false;
+    // The tree's root sphere against the boxes round four obstacles at a time: a squared
+    // distance beyond the radius settles the pair.
+    const Eigen::Vector3d& c = d.tree_centre[s];
+    const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
+    const D4 reach2 = splat<D4>(tree.radius() * tree.radius());
+    for (std::size_t o = 0; o < padded; o += 4) {
+      const D4 ox = vmax(vmax(load<D4>(lx + o) - cx, cx - load<D4>(ux + o)), D4{});
+      const D4 oy = vmax(vmax(load<D4>(ly + o) - cy, cy - load<D4>(uy + o)), D4{});
+      const D4 oz = vmax(vmax(load<D4>(lz + o) - cz, cz - load<D4>(uz + o)), D4{});
+      const D4 d2 = ox * ox + oy * oy + oz * oz;
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (d2[k] > reach2[k]) continue;  // padding lanes are always beyond
+        const double bound = internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), c, im.obstacle_primitives[o + k],
+                                                      kProof, d.traversal);
+        if (!(bound > kProof)) return false;
+      }
+    }
+  }
+  return true;
 }
 
 template <class OnContact>

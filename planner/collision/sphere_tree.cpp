@@ -233,21 +233,21 @@ FixedPrimitive makeFixedPrimitive(const Shape& shape, const Eigen::Isometry3d& r
     case ShapeType::Capsule: f.a = shape.radius, f.b = 0.5 * shape.length; break;
     case ShapeType::Convex: f.polytope = shape.polytope.get(); break;
   }
-  // The corners of the shape's own box (a convex piece: its vertices) in the root frame.
-  std::vector<Eigen::Vector3d> corners;
+  // The box round the shape in the root frame: round its vertices (a convex piece), or round
+  // the corners of its own box. No allocation (setObstaclePoses() places obstacles with this).
+  f.root_lower = Eigen::Vector3d::Constant(kInf), f.root_upper = Eigen::Vector3d::Constant(-kInf);
+  auto add = [&](const Eigen::Vector3d& local) {
+    const Eigen::Vector3d w = root_T_shape * local;
+    f.root_lower = f.root_lower.cwiseMin(w), f.root_upper = f.root_upper.cwiseMax(w);
+  };
   if (shape.type == ShapeType::Convex) {
-    corners = shape.polytope->vertices();
+    for (const Eigen::Vector3d& v : shape.polytope->vertices()) add(v);
   } else {
     Eigen::Vector3d h(f.a, f.a, f.a);  // sphere
     if (shape.type == ShapeType::Box) h = Eigen::Vector3d(f.a, f.b, f.c);
     if (shape.type == ShapeType::Cylinder) h = Eigen::Vector3d(f.a, f.a, f.b);
     if (shape.type == ShapeType::Capsule) h = Eigen::Vector3d(f.a, f.a, f.b + f.a);
-    for (int k = 0; k < 8; ++k) corners.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
-  }
-  f.root_lower = f.root_upper = root_T_shape * corners.front();
-  for (const Eigen::Vector3d& c : corners) {
-    const Eigen::Vector3d w = root_T_shape * c;
-    f.root_lower = f.root_lower.cwiseMin(w), f.root_upper = f.root_upper.cwiseMax(w);
+    for (int k = 0; k < 8; ++k) add(Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
   }
   return f;
 }

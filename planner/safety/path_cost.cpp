@@ -49,9 +49,13 @@ bool CostEvaluator::stateValid(const double* q, CostWorkspace& ws) const {
     if (!(q[j] >= group.lowerLimits()[e] && q[j] <= group.upperLimits()[e])) return false;
   }
   CostWorkspace::Data& d = ws.data();
-  engine.obstacleDistances(q, clearance_.options().model, *d.distance, d.report);
-  if (d.report.in_collision) return false;
-  return !engine.selfCollision(q, *d.distance);
+  if (engine.selfCollision(q, *d.distance)) return false;
+  // Most states are far from every obstacle: the sphere trees prove that at a fraction of the
+  // cost of every pair's distance (issue 15); only a state they cannot prove free is measured.
+  const DistanceModel model = clearance_.options().model;
+  if (model == DistanceModel::Spheres && engine.provesObstaclesApart(q, *d.distance)) return true;
+  engine.obstacleDistances(q, model, *d.distance, d.report);
+  return !d.report.in_collision;
 }
 
 SegmentCost CostEvaluator::segmentValidity(const double* qa, const double* qb, CostWorkspace& ws) const {

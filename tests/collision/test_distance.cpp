@@ -466,6 +466,7 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
   constexpr int kScenes = 20;
   constexpr int kConfigurationsPerScene = 500;  // 10,000 configurations
   std::size_t pairs = 0, colliding = 0, near = 0, convex_pairs = 0, self_contacts = 0, self_pairs_seen = 0;
+  std::size_t proven_states = 0, clear_states = 0;
   double worst_gap = 0.0, worst_excess = -1.0;
   const auto& links = model.links();
   for (int scene = 0; scene < kScenes; ++scene) {
@@ -502,6 +503,18 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
       engine.obstacleDistances(q.data(), DistanceModel::Spheres, *ws, fast);
       engine.obstacleDistances(q.data(), DistanceModel::Exact, *ws, exact);
       engine.obstacleDistanceBounds(q.data(), *ws, bounds);
+      // The validity-only screen (issue 15): a proof only where the sphere model finds no
+      // contact, and a proof wherever every pair keeps 2 cm (its enclosing spheres then settle
+      // the far pairs and its descents the near ones).
+      const bool proven = engine.provesObstaclesApart(q.data(), *ws);
+      if (proven) {
+        ASSERT_FALSE(fast.in_collision) << "a proof of freedom at a contact of the sphere model: scene " << scene;
+        ++proven_states;
+      }
+      if (fast.min_distance > 0.02) {
+        ++clear_states;
+        ASSERT_TRUE(proven) << "no proof with every pair 2 cm apart: scene " << scene << " configuration " << c;
+      }
       for (std::size_t i = 0; i < fast.pair_distance.size(); ++i) {
         const double f = fast.pair_distance[i], e = exact.pair_distance[i];
         const bool convex = obstacles[i % obstacles.size()].shape.type == ShapeType::Convex;
@@ -557,6 +570,19 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
         expected = expected || contact;
         ++self_pairs_seen;
         const double bound = engine.selfPairDistanceBound(q.data(), p, *ws);
+        // Refined only as far as asked (issue 15): every answer stays a lower bound with the
+        // exact verdict, and one that is not above what was asked is the tightest.
+        const double tightest = engine.selfPairDistanceBound(q.data(), p, *ws, 1e9);
+        for (const double need : {0.01, 0.05, 0.3}) {
+          const double asked = engine.selfPairDistanceBound(q.data(), p, *ws, need);
+          ASSERT_EQ(asked <= 0.0, bound <= 0.0) << "self pair " << p << " need " << need << " scene " << scene;
+          if (!contact) {
+            ASSERT_LE(asked, distance + 1e-6) << "self pair " << p << " need " << need << " scene " << scene;
+          }
+          if (asked <= need) {
+            ASSERT_EQ(asked, tightest) << "self pair " << p << " need " << need << " scene " << scene;
+          }
+        }
         if (contact) {
           ++self_contacts;
           ASSERT_LE(bound, 0.0) << "self pair " << p << " (" << links[static_cast<std::size_t>(la)].name
@@ -576,9 +602,11 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
   EXPECT_GT(convex_pairs, pairs / 10);
   EXPECT_GT(self_contacts, 0u);
   EXPECT_LT(self_contacts, self_pairs_seen);
+  EXPECT_GT(clear_states, static_cast<std::size_t>(kScenes * kConfigurationsPerScene / 20));
   std::printf("pairs %zu (convex %zu), colliding %zu, within 5 cm %zu, max(fast-exact) %.3g, max(exact-fast) %.4f; "
-              "self pairs %zu, in contact %zu\n",
-              pairs, convex_pairs, colliding, near, worst_excess, worst_gap, self_pairs_seen, self_contacts);
+              "self pairs %zu, in contact %zu; states proven free by the screen %zu (every pair 2 cm apart: %zu)\n",
+              pairs, convex_pairs, colliding, near, worst_excess, worst_gap, self_pairs_seen, self_contacts, proven_states,
+              clear_states);
 }
 
 

@@ -147,6 +147,14 @@ class DistanceEngine {
   void obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
                          DistanceReport& report) const;
 
+  /// Validity only (issue 15): true when the Spheres model proves every (link slot, obstacle)
+  /// pair apart at q, by the slots' sphere trees (sphere_tree.hpp) against the obstacles'
+  /// exact shapes, descending only where a bound is not yet positive. False when it cannot,
+  /// which is not a contact: obstacleDistances() then decides. A true answer agrees with
+  /// obstacleDistances(q, Spheres).in_collision == false, exact_below included (an exact
+  /// distance is never below the spheres'). No allocation.
+  bool provesObstaclesApart(const double* q, DistanceWorkspace& ws) const;
+
   /// Self-collision only, decided exactly: the sphere model proves the pairs apart that it
   /// can (their spheres' trees, sphere_tree.hpp), FCL decides the rest.
   bool selfCollision(const double* q, DistanceWorkspace& ws,
