@@ -189,9 +189,9 @@ struct DistanceEngine::Impl {
   // looked at); each with its self pair's index.
   struct SelfScreen {
     std::vector<std::uint32_t> a, b, pair;
-    std::vector<double> reach2;
+    std::vector<double> reach, reach2;
     std::vector<std::uint32_t> fixed_slot, fixed_pair;
-    std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach2;
+    std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach, fixed_reach2;
     std::vector<std::uint32_t> other_pair;
   } screen;
 
@@ -549,6 +549,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       const double reach = im.slot_trees[static_cast<std::size_t>(sa)].radius() + im.slot_trees[static_cast<std::size_t>(sb)].radius();
       sc.a.push_back(static_cast<std::uint32_t>(sa));
       sc.b.push_back(static_cast<std::uint32_t>(sb));
+      sc.reach.push_back(reach);
       sc.reach2.push_back(reach * reach);
       sc.pair.push_back(static_cast<std::uint32_t>(p));
     } else if (const int slot = im.fixed_slot[p]; slot >= 0 && !im.slot_trees[static_cast<std::size_t>(slot)].empty()) {
@@ -556,6 +557,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       sc.fixed_slot.push_back(static_cast<std::uint32_t>(slot));
       sc.lx.push_back(im.fixed_lower[p].x()), sc.ly.push_back(im.fixed_lower[p].y()), sc.lz.push_back(im.fixed_lower[p].z());
       sc.ux.push_back(im.fixed_upper[p].x()), sc.uy.push_back(im.fixed_upper[p].y()), sc.uz.push_back(im.fixed_upper[p].z());
+      sc.fixed_reach.push_back(reach);
       sc.fixed_reach2.push_back(reach * reach);
       sc.fixed_pair.push_back(static_cast<std::uint32_t>(p));
     } else {
@@ -1105,6 +1107,49 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   if (bound > 0.0) return bound;
   const auto [a, b] = self_pairs_[pair];
   return exactSelfBound(*impl_, group_, fk, ws.data(), a, b);
+}
+
+void DistanceEngine::selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, const double* need, double* out) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  placeTreeCentres(ws);
+  const DistanceWorkspace::Data& d = ws.data();
+  const auto& sc = im.screen;
+  // The spheres round the trees (and the boxes round fixed links) for every pair, in plain
+  // loops over the structure of arrays; then the pairs they leave at or below what is needed.
+  const double* x = d.tree_x.data();
+  const double* y = d.tree_y.data();
+  const double* z = d.tree_z.data();
+  {
+    const std::uint32_t* a = sc.a.data();
+    const std::uint32_t* b = sc.b.data();
+    const std::uint32_t* pair = sc.pair.data();
+    const double* reach = sc.reach.data();
+    for (std::size_t i = 0; i < sc.pair.size(); ++i) {
+      const double dx = x[a[i]] - x[b[i]], dy = y[a[i]] - y[b[i]], dz = z[a[i]] - z[b[i]];
+      out[pair[i]] = std::sqrt(dx * dx + dy * dy + dz * dz) - reach[i];
+    }
+  }
+  {
+    const std::uint32_t* slot = sc.fixed_slot.data();
+    const std::uint32_t* pair = sc.fixed_pair.data();
+    const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
+    const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
+    const double* reach = sc.fixed_reach.data();
+    for (std::size_t i = 0; i < sc.fixed_pair.size(); ++i) {
+      const std::uint32_t k = slot[i];
+      const double ox = std::max(std::max(lx[i] - x[k], x[k] - ux[i]), 0.0);
+      const double oy = std::max(std::max(ly[i] - y[k], y[k] - uy[i]), 0.0);
+      const double oz = std::max(std::max(lz[i] - z[k], z[k] - uz[i]), 0.0);
+      out[pair[i]] = std::sqrt(ox * ox + oy * oy + oz * oz) - reach[i];
+    }
+  }
+  for (const std::uint32_t p : sc.other_pair) out[p] = -kInf;
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    const double wanted = need == nullptr ? 0.0 : std::max(need[p], 0.0);
+    if (!(out[p] > wanted)) out[p] = selfPairDistanceBound(q, p, ws, wanted);
+  }
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {

@@ -37,6 +37,12 @@ inline Eigen::Vector3d placedPoint(const Placement& p, double x, double y, doubl
 
 inline double smallest(D4 v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
 
+// The 13 directions of a 26-DOP, unit length: the axes, the face diagonals, the body diagonals.
+constexpr double kR2 = 0.70710678118654752440, kR3 = 0.57735026918962576451;
+constexpr double kDopDirections[13][3] = {{1, 0, 0},     {0, 1, 0},      {0, 0, 1},     {kR2, kR2, 0},   {kR2, -kR2, 0},
+                                          {kR2, 0, kR2}, {kR2, 0, -kR2}, {0, kR2, kR2}, {0, kR2, -kR2}, {kR3, kR3, kR3},
+                                          {kR3, kR3, -kR3}, {kR3, -kR3, kR3}, {-kR3, kR3, kR3}};
+
 // Distances from four sphere centres (in the shape's frame) minus their radii to a shape: the
 // closed forms of sphere_distance.hpp with the depth kept, or a convex piece's face planes
 // (ConvexPolytope::planeDistance(), one plane at a time over the four centres).
@@ -46,17 +52,23 @@ struct ClosedForm {
   explicit ClosedForm(const FixedPrimitive& s) : a(simd::splat<D4>(s.a)), b(simd::splat<D4>(s.b)), c(simd::splat<D4>(s.c)) {}
   D4 operator()(const Points4& p, D4 r, double) const { return sd::sphereTo<Shape>(p.x, p.y, p.z, r, a, b, c); }
 };
-// A convex piece: first the box round its vertices (local frame; the closed form, a lower
-// bound because the piece lies inside it), and only where that is at most `need` the face
-// planes, one at a time over the four centres. Both are lower bounds: their maximum is one.
+// A convex piece, in three tiers of lower bounds, each asked only where the one before is at
+// most `need`: the face planes of its 26-DOP (it encloses the piece), the face plane that
+// settled the last evaluation, and every face plane of the piece, one at a time over the four
+// centres. Their maximum is again a lower bound.
 struct FacePlanes {
   const ConvexPolytope* polytope;
-  D4 cx, cy, cz, hx, hy, hz;  // the box's centre and half extents
-  explicit FacePlanes(const ConvexPolytope* p) : polytope(p) {
-    using simd::splat;
-    const Eigen::Vector3d c = 0.5 * (p->lower() + p->upper()), h = 0.5 * (p->upper() - p->lower());
-    cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
-    hx = splat<D4>(h.x()), hy = splat<D4>(h.y()), hz = splat<D4>(h.z());
+  const FixedPrimitive* shape;
+  explicit FacePlanes(const FixedPrimitive& s) : polytope(s.polytope), shape(&s) {}
+  D4 dop(const Points4& p) const {
+    using simd::splat, simd::vmax;
+    D4 best = splat<D4>(-kInf);
+    for (int k = 0; k < 13; ++k) {
+      const double* n = kDopDirections[k];
+      const D4 along = splat<D4>(n[0]) * p.x + splat<D4>(n[1]) * p.y + splat<D4>(n[2]) * p.z;
+      best = vmax(best, vmax(along - splat<D4>(shape->dop_hi[k]), splat<D4>(shape->dop_lo[k]) - along));
+    }
+    return best;
   }
   // The plane that last separated the nearest of four centres: in a descent, siblings and
   // children face the same side of the piece, so that one plane settles most of them without
@@ -69,7 +81,7 @@ struct FacePlanes {
   }
   D4 operator()(const Points4& p, D4 r, double need) const {
     using simd::vmax;
-    const D4 box = sd::sphereTo<sd::Box<>>(p.x - cx, p.y - cy, p.z - cz, r, hx, hy, hz);
+    const D4 box = dop(p) - r;
     if (!(smallest(box) <= need)) return box;
     const D4 hinted = vmax(box, plane(p, hint) - r);
     if (!(smallest(hinted) <= need)) return hinted;
@@ -241,7 +253,14 @@ FixedPrimitive makeFixedPrimitive(const Shape& shape, const Eigen::Isometry3d& r
     f.root_lower = f.root_lower.cwiseMin(w), f.root_upper = f.root_upper.cwiseMax(w);
   };
   if (shape.type == ShapeType::Convex) {
-    for (const Eigen::Vector3d& v : shape.polytope->vertices()) add(v);
+    for (int k = 0; k < 13; ++k) f.dop_lo[k] = kInf, f.dop_hi[k] = -kInf;
+    for (const Eigen::Vector3d& v : shape.polytope->vertices()) {
+      add(v);
+      for (int k = 0; k < 13; ++k) {
+        const double along = kDopDirections[k][0] * v.x() + kDopDirections[k][1] * v.y() + kDopDirections[k][2] * v.z();
+        f.dop_lo[k] = std::min(f.dop_lo[k], along), f.dop_hi[k] = std::max(f.dop_hi[k], along);
+      }
+    }
   } else {
     Eigen::Vector3d h(f.a, f.a, f.a);  // sphere
     if (shape.type == ShapeType::Box) h = Eigen::Vector3d(f.a, f.b, f.c);
@@ -340,7 +359,7 @@ double treeShapeBound(const SphereTree& a, const Eigen::Isometry3d& root_T_a, co
     case ShapeType::Capsule: return descendAgainstShape(a, p, ClosedForm<sd::Capsule<>>(shape), need, ws);
     case ShapeType::Convex: break;
   }
-  return descendAgainstShape(a, p, FacePlanes(shape.polytope), need, ws);
+  return descendAgainstShape(a, p, FacePlanes(shape), need, ws);
 }
 
 }  // namespace safeplan::internal

@@ -68,6 +68,11 @@ struct FixedPrimitive {
   Placement shape_T_root{};
   double a = 0.0, b = 0.0, c = 0.0;
   const ConvexPolytope* polytope = nullptr;
+  /// A convex piece's 26-DOP, its frame: the slab lo[k] <= n_k . x <= hi[k] round its
+  /// vertices for the 13 directions n_k of kDopDirections (axes, face and body diagonals),
+  /// a polytope of 26 faces that encloses the piece, so that its face-plane distance is a
+  /// lower bound at a sixth of the planes of Baxter's largest torso piece (167).
+  double dop_lo[13] = {}, dop_hi[13] = {};
   /// The box round it in the root frame (axis-aligned), whose distance is a lower bound on its own.
   Eigen::Vector3d root_lower = Eigen::Vector3d::Zero(), root_upper = Eigen::Vector3d::Zero();
 };

@@ -13,6 +13,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSmallestMotion = 1e-6;  // [m] give up proving a segment free below this motion bound
+// [m] How far a self pair's bound is refined at most (issue 15). Eq. 10 may ask for a bound
+// far above the pair's distance when the motion bound is large; refining the sphere trees that
+// far costs more (every sphere within that distance of the torso's 167 face planes) than the
+// bisection that halves the motion bound. Soundness does not depend on it: a bound refined
+// less is still a lower bound. 2 cm measured fastest on bench_planner's segment_self_collision
+// (0.5, 1, 2, 5, 10 cm and none: 35, 35, 33, 35, 41 and 85 us).
+constexpr double kSelfNeedCap = 0.02;
 
 // One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
 struct Entry {
@@ -71,6 +78,7 @@ struct ClearanceWorkspace::Data {
   std::vector<SelfRecord> self_pool;
   std::vector<SelfInterval> self_stack;
   std::vector<double> self_eta_m;
+  std::vector<double> self_eta_a, self_eta_b;  // every pair at the segment's ends
   Eigen::VectorXd q;
 };
 
@@ -244,23 +252,25 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   auto& pool = d.self_pool;
   pool.clear();
   d.self_stack.clear();
-  // The ends: every pair at qa, then every pair at qb (one forward kinematics each). Each bound
-  // is refined only as far as Eq. 10 needs it: eta_a + eta_b > lambda proves the pair, so qa's
-  // bound needs to exceed lambda and qb's lambda - eta_a (the sphere model stops refining
-  // there: a far pair costs its links' enclosing spheres).
-  for (std::size_t pair = 0; pair < pairs; ++pair) {
-    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
-    const double eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance, lambda);
-    if (eta_a <= 0.0) return false;
-    pool.push_back({pair, eta_a, 0.0, lambda});
-  }
+  // The ends, every pair at once at qa, then at qb (one forward kinematics each), by the
+  // cheapest bounds: the spheres round the links settle most pairs (Eq. 10: eta_a + eta_b >
+  // lambda proves a pair free). Only a pair they leave unproven is refined at both ends, each
+  // bound only as far as Eq. 10 needs it, before the bisection.
+  d.self_eta_a.resize(pairs);
+  d.self_eta_b.resize(pairs);
+  engine_.selfPairDistanceBounds(qa, *d.distance, nullptr, d.self_eta_a.data());
+  engine_.selfPairDistanceBounds(qb, *d.distance, nullptr, d.self_eta_b.data());
   std::size_t unproven = 0;
-  for (std::size_t i = 0; i < pairs; ++i) {
-    ClearanceWorkspace::Data::SelfRecord r = pool[i];
-    r.eta_b = engine_.selfPairDistanceBound(qb, r.pair, *d.distance, r.lambda - r.eta_a);
-    if (r.eta_b <= 0.0) return false;
-    if (r.eta_a + r.eta_b <= r.lambda) pool[unproven++] = r;  // Eq. 10 does not hold yet
+  for (std::size_t pair = 0; pair < pairs; ++pair) {
+    double eta_a = d.self_eta_a[pair], eta_b = d.self_eta_b[pair];
+    if (eta_a <= 0.0 || eta_b <= 0.0) return false;
+    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
+    if (eta_a + eta_b > lambda) continue;
+    eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance, std::min(lambda - eta_b, kSelfNeedCap));
+    eta_b = engine_.selfPairDistanceBound(qb, pair, *d.distance, std::min(lambda - eta_a, kSelfNeedCap));
+    if (eta_a + eta_b <= lambda) pool.push_back({pair, eta_a, eta_b, lambda});  // Eq. 10 does not hold yet
   }
+  unproven = pool.size();
   pool.resize(unproven);
   if (unproven > 0) d.self_stack.push_back({0.0, 1.0, 0, unproven});
   // Depth-first bisection of the intervals; on each, only the pairs Eq. 10 has not proven
@@ -274,7 +284,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
       if (pool[i].lambda < kSmallestMotion) return false;
       // Both halves are proven when eta_m > lambda / 2 - min(eta_a, eta_b).
-      const double need = 0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b);
+      const double need = std::min(0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b), kSelfNeedCap);
       const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance, need);
       if (eta_m <= 0.0) return false;
       d.self_eta_m[i - iv.begin] = eta_m;
