@@ -2,7 +2,8 @@
 // (scenarios/balloons.yaml, its people included): the pieces of a segment's cost (Eq. 4) for
 // typical steering steps (0.4 rad, BiRRTStar's and the baselines' default range) with free
 // ends, against the motion check OMPL's planners make with the same validator; and the cost
-// of one state (Eq. 3).
+// of one state (Eq. 3). segment_obstacle_free and validity_motion_check are the validity-only
+// checks (issue 15): what ClearanceMotionValidator asks, no clearance value.
 //
 //   bench_planner [--benchmark_min_time=1] [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
@@ -50,7 +51,7 @@ const Setup& setup() {
   return s;
 }
 
-enum class Part { SegmentCost, Clearance, SelfCollision, Awareness, StateCost, MotionCheck };
+enum class Part { SegmentCost, Clearance, SelfCollision, Awareness, StateCost, MotionCheck, ObstacleFree, ValidityCheck };
 
 void BM_Step(benchmark::State& state, Part part) {
   const Setup& s = setup();
@@ -69,6 +70,12 @@ void BM_Step(benchmark::State& state, Part part) {
       case Part::SelfCollision: benchmark::DoNotOptimize(m.clearance().selfCollisionFree(a, b, *clearance_ws)); break;
       case Part::Awareness: benchmark::DoNotOptimize(m.awareness().segment(a, b, fk)); break;
       case Part::StateCost: benchmark::DoNotOptimize(m.evaluator().stateCost(b, *cost_ws).clearance.layer1); break;
+      case Part::ObstacleFree: benchmark::DoNotOptimize(m.clearance().obstacleFree(a, b, *clearance_ws)); break;
+      case Part::ValidityCheck: {  // what ClearanceMotionValidator::checkMotion() asks (issue 15)
+        const bool ok = m.clearance().obstacleFree(a, b, *clearance_ws) && m.clearance().selfCollisionFree(a, b, *clearance_ws);
+        benchmark::DoNotOptimize(ok);
+        break;
+      }
       case Part::MotionCheck: {
         const bool ok = !m.clearance().evaluate(a, b, *clearance_ws).collision && m.clearance().selfCollisionFree(a, b, *clearance_ws);
         benchmark::DoNotOptimize(ok);
@@ -110,6 +117,8 @@ BENCHMARK_CAPTURE(BM_Step, segment_self_collision, Part::SelfCollision)->Unit(be
 BENCHMARK_CAPTURE(BM_Step, segment_awareness, Part::Awareness)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, state_cost, Part::StateCost)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, ompl_motion_check, Part::MotionCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, segment_obstacle_free, Part::ObstacleFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, validity_motion_check, Part::ValidityCheck)->Unit(benchmark::kMicrosecond);
 int main(int argc, char** argv) {
   // OMPL's progress messages (and its note that the generator is seeded only once per
   // process) would bury the figures.

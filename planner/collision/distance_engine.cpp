@@ -1003,6 +1003,60 @@ double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, 
   return bound;
 }
 
+namespace {
+// [m] The sphere trees' bounds, taken in double precision from each sphere's own radius, may
+// exceed pairDistance()'s sphere loop (whose groups round radii equal to 1e-12 m up) by that
+// much: bounds of that loop's values subtract this.
+constexpr double kTreeSlack = 1e-9;
+}  // namespace
+
+void DistanceEngine::obstacleScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const {
+  using simd::load, simd::splat, simd::store, simd::vmax, simd::vsqrt;
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  placeTreeCentres(ws);
+  const DistanceWorkspace::Data& d = ws.data();
+  const std::size_t n_obs = obstacles_.size();
+  const std::size_t padded = im.obstacle_lx.size();
+  const double *lx = im.obstacle_lx.data(), *ly = im.obstacle_ly.data(), *lz = im.obstacle_lz.data();
+  const double *ux = im.obstacle_ux.data(), *uy = im.obstacle_uy.data(), *uz = im.obstacle_uz.data();
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    const internal::SphereTree& tree = im.slot_trees[s];
+    double* row = out + s * n_obs;
+    if (tree.empty()) {
+      std::fill(row, row + n_obs, -kInf);
+      continue;
+    }
+    const Eigen::Vector3d& c = d.tree_centre[s];
+    const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
+    const D4 r = splat<D4>(tree.radius() + kTreeSlack);
+    for (std::size_t o = 0; o < padded; o += 4) {
+      const D4 ox = vmax(vmax(load<D4>(lx + o) - cx, cx - load<D4>(ux + o)), D4{});
+      const D4 oy = vmax(vmax(load<D4>(ly + o) - cy, cy - load<D4>(uy + o)), D4{});
+      const D4 oz = vmax(vmax(load<D4>(lz + o) - cz, cz - load<D4>(uz + o)), D4{});
+      const D4 bound = vsqrt(ox * ox + oy * oy + oz * oz) - r;
+      for (std::size_t k = 0; k < 4 && o + k < n_obs; ++k) row[o + k] = bound[k];
+    }
+  }
+}
+
+double DistanceEngine::obstaclePairBound(const double* q, std::size_t slot, std::size_t obstacle, DistanceWorkspace& ws,
+                                         double need) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  placeTreeCentres(ws);
+  const internal::SphereTree& tree = im.slot_trees[slot];
+  if (!tree.empty()) {
+    const double bound = internal::treeShapeBound(tree, fk.rootTLink(link_slots_[slot]), ws.data().tree_centre[slot],
+                                                  im.obstacle_primitives[obstacle], std::max(need, 0.0) + kTreeSlack,
+                                                  ws.data().traversal) - kTreeSlack;
+    if (bound > 0.0) return bound;
+  }
+  return pairDistanceAt(fk.rootTLink(link_slots_[slot]), slot, obstacle, DistanceModel::Spheres, ws);
+}
+
 bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws) const {
   using simd::load, simd::splat, simd::vmax;
   const Impl& im = *impl_;
@@ -1013,9 +1067,7 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
   const std::size_t padded = im.obstacle_lx.size();
   const double *lx = im.obstacle_lx.data(), *ly = im.obstacle_ly.data(), *lz = im.obstacle_lz.data();
   const double *ux = im.obstacle_ux.data(), *uy = im.obstacle_uy.data(), *uz = im.obstacle_uz.data();
-  // Below this the tree's double-precision bound and obstacleDistances()' sphere loop (whose
-  // groups round radii equal to 1e-12 m up) could disagree on the sign: not a proof.
-  constexpr double kProof = 1e-9;
+  constexpr double kProof = kTreeSlack;  // below it, no proof of the sphere loop's sign
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
     const internal::SphereTree& tree = im.slot_trees[s];
     if (tree.empty()) return false;

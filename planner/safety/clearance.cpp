@@ -13,13 +13,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSmallestMotion = 1e-6;  // [m] give up proving a segment free below this motion bound
-// [m] How far a self pair's bound is refined at most (issue 15). Eq. 10 may ask for a bound
-// far above the pair's distance when the motion bound is large; refining the sphere trees that
-// far costs more (every sphere within that distance of the torso's 167 face planes) than the
-// bisection that halves the motion bound. Soundness does not depend on it: a bound refined
+// [m] How far a pair's bound is refined at most in the validity-only proofs (issue 15). Eq. 10
+// may ask for a bound far above the pair's distance when the motion bound is large; refining
+// the sphere trees that far costs more (every sphere within that distance of the torso's 167
+// face planes) than the bisection that halves the motion bound. Soundness does not depend on it: a bound refined
 // less is still a lower bound. 2 cm measured fastest on bench_planner's segment_self_collision
 // (0.5, 1, 2, 5, 10 cm and none: 35, 35, 33, 35, 41 and 85 us).
-constexpr double kSelfNeedCap = 0.02;
+constexpr double kRefineCap = 0.02;
 
 // One element of Algorithm 4's queue: a (link, obstacle) pair on the sub-segment [ta, tb].
 struct Entry {
@@ -64,21 +64,22 @@ struct ClearanceWorkspace::Data {
   std::vector<double> pose_t;
   std::vector<Eigen::Isometry3d> poses;
   std::vector<Entry> heap;
-  // Self-collision bisection: the pairs still unproven on each interval (records in a flat
-  // pool, intervals as ranges of it), so that all pairs share one forward kinematics per
-  // visited state.
-  struct SelfRecord {
+  // The validity-only proofs (self pairs, or link-obstacle pairs): the pairs still unproven
+  // on each interval (records in a flat pool, intervals as ranges of it), so that all pairs
+  // share one forward kinematics per visited state; every pair's bounds at the ends; the
+  // slots' motion bounds.
+  struct ProofRecord {
     std::size_t pair;
     double eta_a, eta_b, lambda;
   };
-  struct SelfInterval {
+  struct ProofInterval {
     double ta, tb;
     std::size_t begin, end;
   };
-  std::vector<SelfRecord> self_pool;
-  std::vector<SelfInterval> self_stack;
-  std::vector<double> self_eta_m;
-  std::vector<double> self_eta_a, self_eta_b;  // every pair at the segment's ends
+  std::vector<ProofRecord> proof_pool;
+  std::vector<ProofInterval> proof_stack;
+  std::vector<double> eta_m, eta_a, eta_b;
+  std::vector<double> slot_lambda;
   Eigen::VectorXd q;
 };
 
@@ -104,10 +105,6 @@ std::unique_ptr<ClearanceWorkspace> SegmentClearance::makeWorkspace() const {
 
 ClearanceResult SegmentClearance::evaluate(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
   return bisect(qa, qb, ws, Stop::AtEpsilon);
-}
-
-bool SegmentClearance::obstacleFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
-  return !bisect(qa, qb, ws, Stop::AtProof).collision;
 }
 
 ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, ClearanceWorkspace& ws, Stop stop) const {
@@ -245,67 +242,99 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   return result;
 }
 
-bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
-  ClearanceWorkspace::Data& d = ws.data();
-  const std::size_t dof = engine_.group().dof();
-  const std::size_t pairs = engine_.selfCollisionPairs().size();
-  auto& pool = d.self_pool;
+namespace {
+// Appendix A's proof that a segment is free, for the validity-only checks: pairs (self pairs,
+// or link-obstacle pairs) with lower bounds eta_a, eta_b on their distances at the ends and a
+// motion bound lambda (Eq. 10: eta_a + eta_b > lambda proves a pair free on the segment). The
+// ends are bounded first for every pair at once, by the cheapest bounds (`ends`); a pair they
+// leave unproven is refined at both ends, each bound only as far as Eq. 10 needs it and at most
+// kRefineCap, then bisected depth first: on each interval only the pairs still unproven, all
+// at one midpoint (one forward kinematics). False at a contact (a bound <= 0, which the callee
+// decides exactly) or when a motion bound falls below kSmallestMotion unproven.
+//   ends(q, out):         a bound for every pair at q;
+//   lambda(pair):         the pair's motion bound over the whole segment;
+//   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
+template <class Ends, class Lambda, class Bound>
+bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_t dof, ClearanceWorkspace::Data& d,
+               Ends ends, Lambda lambda_of, Bound bound) {
+  auto& pool = d.proof_pool;
   pool.clear();
-  d.self_stack.clear();
-  // The ends, every pair at once at qa, then at qb (one forward kinematics each), by the
-  // cheapest bounds: the spheres round the links settle most pairs (Eq. 10: eta_a + eta_b >
-  // lambda proves a pair free). Only a pair they leave unproven is refined at both ends, each
-  // bound only as far as Eq. 10 needs it, before the bisection.
-  d.self_eta_a.resize(pairs);
-  d.self_eta_b.resize(pairs);
-  engine_.selfPairDistanceBounds(qa, *d.distance, nullptr, d.self_eta_a.data());
-  engine_.selfPairDistanceBounds(qb, *d.distance, nullptr, d.self_eta_b.data());
-  std::size_t unproven = 0;
+  d.proof_stack.clear();
+  d.eta_a.resize(pairs);
+  d.eta_b.resize(pairs);
+  ends(qa, d.eta_a.data());
+  ends(qb, d.eta_b.data());
   for (std::size_t pair = 0; pair < pairs; ++pair) {
-    double eta_a = d.self_eta_a[pair], eta_b = d.self_eta_b[pair];
-    if (eta_a <= 0.0 || eta_b <= 0.0) return false;
-    const double lambda = engine_.selfPairMotionBound(pair, qa, qb);
-    if (eta_a + eta_b > lambda) continue;
-    eta_a = engine_.selfPairDistanceBound(qa, pair, *d.distance, std::min(lambda - eta_b, kSelfNeedCap));
-    eta_b = engine_.selfPairDistanceBound(qb, pair, *d.distance, std::min(lambda - eta_a, kSelfNeedCap));
+    double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
+    const double lambda = lambda_of(pair);
+    if (eta_a + eta_b > lambda && eta_a > 0.0 && eta_b > 0.0) continue;
+    eta_a = bound(qa, pair, std::min(lambda - eta_b, kRefineCap));
+    if (eta_a <= 0.0) return false;
+    eta_b = bound(qb, pair, std::min(lambda - eta_a, kRefineCap));
+    if (eta_b <= 0.0) return false;
     if (eta_a + eta_b <= lambda) pool.push_back({pair, eta_a, eta_b, lambda});  // Eq. 10 does not hold yet
   }
-  unproven = pool.size();
-  pool.resize(unproven);
-  if (unproven > 0) d.self_stack.push_back({0.0, 1.0, 0, unproven});
-  // Depth-first bisection of the intervals; on each, only the pairs Eq. 10 has not proven
-  // free, all evaluated at the one midpoint.
-  while (!d.self_stack.empty()) {
-    const ClearanceWorkspace::Data::SelfInterval iv = d.self_stack.back();
-    d.self_stack.pop_back();
+  if (!pool.empty()) d.proof_stack.push_back({0.0, 1.0, 0, pool.size()});
+  while (!d.proof_stack.empty()) {
+    const ClearanceWorkspace::Data::ProofInterval iv = d.proof_stack.back();
+    d.proof_stack.pop_back();
     const double tm = 0.5 * (iv.ta + iv.tb);
     interpolate(qa, qb, tm, dof, d.q.data());
-    d.self_eta_m.resize(iv.end - iv.begin);
+    d.eta_m.resize(iv.end - iv.begin);
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
       if (pool[i].lambda < kSmallestMotion) return false;
       // Both halves are proven when eta_m > lambda / 2 - min(eta_a, eta_b).
-      const double need = std::min(0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b), kSelfNeedCap);
-      const double eta_m = engine_.selfPairDistanceBound(d.q.data(), pool[i].pair, *d.distance, need);
+      const double need = std::min(0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b), kRefineCap);
+      const double eta_m = bound(d.q.data(), pool[i].pair, need);
       if (eta_m <= 0.0) return false;
-      d.self_eta_m[i - iv.begin] = eta_m;
+      d.eta_m[i - iv.begin] = eta_m;
     }
     // Children: [ta, tm] then [tm, tb], each with the pairs still unproven there.
     for (int side = 0; side < 2; ++side) {
       const std::size_t begin = pool.size();
       for (std::size_t i = iv.begin; i < iv.end; ++i) {
-        const ClearanceWorkspace::Data::SelfRecord r = pool[i];
-        const double eta_m = d.self_eta_m[i - iv.begin];
+        const ClearanceWorkspace::Data::ProofRecord r = pool[i];
+        const double eta_m = d.eta_m[i - iv.begin];
         const double half = 0.5 * r.lambda;  // the bound is linear in the joint displacement
         const double ea = side == 0 ? r.eta_a : eta_m, eb = side == 0 ? eta_m : r.eta_b;
         if (ea + eb <= half) pool.push_back({r.pair, ea, eb, half});
       }
       if (pool.size() > begin) {
-        d.self_stack.push_back(side == 0 ? ClearanceWorkspace::Data::SelfInterval{iv.ta, tm, begin, pool.size()}
-                                         : ClearanceWorkspace::Data::SelfInterval{tm, iv.tb, begin, pool.size()});
+        d.proof_stack.push_back(side == 0 ? ClearanceWorkspace::Data::ProofInterval{iv.ta, tm, begin, pool.size()}
+                                          : ClearanceWorkspace::Data::ProofInterval{tm, iv.tb, begin, pool.size()});
       }
     }
   }
   return true;
+}
+}  // namespace
+
+bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  ClearanceWorkspace::Data& d = ws.data();
+  DistanceWorkspace& dws = *d.distance;
+  return proveFree(
+      qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
+      [&](const double* q, double* out) { engine_.selfPairDistanceBounds(q, dws, nullptr, out); },
+      [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
+      [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
+}
+
+bool SegmentClearance::obstacleFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
+  // The exact model has no sphere trees: Algorithm 4's bisection stopped at the proof.
+  if (options_.model != DistanceModel::Spheres) return !bisect(qa, qb, ws, Stop::AtProof).collision;
+  ClearanceWorkspace::Data& d = ws.data();
+  DistanceWorkspace& dws = *d.distance;
+  const std::size_t n_obs = engine_.obstacles().size();
+  const std::size_t n_slots = engine_.linkSlots().size();
+  d.slot_lambda.resize(n_slots);
+  for (std::size_t s = 0; s < n_slots; ++s) d.slot_lambda[s] = engine_.motionBound(s, qa, qb);
+  return proveFree(
+      qa, qb, n_slots * n_obs, engine_.group().dof(), d,
+      [&](const double* q, double* out) { engine_.obstacleScreenBounds(q, dws, out); },
+      [&](std::size_t pair) { return d.slot_lambda[pair / n_obs]; },
+      [&](const double* q, std::size_t pair, double need) {
+        return engine_.obstaclePairBound(q, pair / n_obs, pair % n_obs, dws, need);
+      });
 }
 
 }  // namespace safeplan

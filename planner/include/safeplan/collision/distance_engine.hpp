@@ -155,6 +155,20 @@ class DistanceEngine {
   /// distance is never below the spheres'). No allocation.
   bool provesObstaclesApart(const double* q, DistanceWorkspace& ws) const;
 
+  /// Lower bounds on every (link slot, obstacle) distance of the Spheres model at q
+  /// (pairDistance()'s, in pair_distance order; `out` has linkSlots().size() x
+  /// obstacles().size() entries): each slot's sphere tree's root sphere against the box round
+  /// the obstacle, four obstacles at a time. Cheaper and looser than obstacleDistanceBounds();
+  /// for the validity-only motion check. No allocation.
+  void obstacleScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const;
+
+  /// A lower bound on pairDistance(q, slot, obstacle, Spheres): the slot's sphere tree against
+  /// the obstacle's exact shape, refined only where a bound is at most `need` [m]; where it is
+  /// not positive, pairDistance()'s own value (so that contact is decided as that decides it,
+  /// exact_below included). No allocation.
+  double obstaclePairBound(const double* q, std::size_t slot, std::size_t obstacle, DistanceWorkspace& ws,
+                           double need) const;
+
   /// Self-collision only, decided exactly: the sphere model proves the pairs apart that it
   /// can (their spheres' trees, sphere_tree.hpp), FCL decides the rest.
   bool selfCollision(const double* q, DistanceWorkspace& ws,
