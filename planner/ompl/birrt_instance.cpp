@@ -187,10 +187,11 @@ Motion* BiRRTStar::Instance::insert(Tree& tree, ompl::base::State* q, const Cost
   const bool defer = !optimizing();
   if (defer) {
     // §5.1.4 anytime: until a first solution, RRT-Connect: the nearest state is the parent,
-    // and only the segment's validity (and clearance) is needed now.
+    // and only the segment's validity is needed now (issue 15: the validity-only check, no
+    // clearance value); its cost is made when a solution needs it (completeChain()).
     counters_.add(counters_.segment_evaluations);
-    parent_segment = objective_.segmentValidityOf(values(nearest->state), values(q), *ws_);
-    if (!parent_segment.valid) return nullptr;
+    if (!objective_.segmentFreeOf(values(nearest->state), values(q), *ws_)) return nullptr;
+    parent_segment.valid = true;
     parent = nearest;
   } else {
     Motion probe;
@@ -338,7 +339,10 @@ void BiRRTStar::Instance::recordConnection(Motion* a, Motion* b) {
   Motion* g = a->start_tree ? b : a;
   connections_.emplace_back(s, g);
   counters_.add(counters_.connections);
-  completeCosts();
+  // The solution's own motions first: its cost is known, and offered, before the rest of the
+  // trees' deferred costs are made (improve() makes them once it has set the bound).
+  completeChain(s);
+  completeChain(g);
   auto solution = solutionThrough(s, g);
   if (solution && (!own_best_ || preferred(solution->cost, own_best_->cost, weights_))) improve(std::move(*solution));
 }
@@ -391,20 +395,38 @@ void BiRRTStar::Instance::setBound(const Cost& bound) {
   completeCosts();  // from now on the search optimises: every cost must be known
 }
 
-// The deferred part of the anytime phase: the state costs, the segments' awareness and the
-// path costs of the motions added before a first solution (parents before children).
+// The deferred part of the anytime phase for one motion: its state cost and its segment's
+// cost (Algorithm 4's clearance and the awareness), which the validity-only check left out.
+void BiRRTStar::Instance::completeMotion(Motion* m) {
+  m->pending = false;
+  m->state_cost = objective_.stateCostOf(values(m->state), *ws_);
+  if (m->parent != nullptr) {
+    const double* a = values(m->parent->state);
+    const double* b = values(m->state);
+    m->segment = Cost::of(objective_.segmentClearanceOf(a, b, *ws_), objective_.segmentAwarenessOf(a, b, *ws_));
+  }
+}
+
+// The motions from m up to its root, their costs made and their path costs followed down the
+// chain (Eq. 7), so that a solution through m has its cost; the rest of the tree waits.
+void BiRRTStar::Instance::completeChain(Motion* m) {
+  std::vector<Motion*> chain;
+  for (Motion* p = m; p != nullptr; p = p->parent) chain.push_back(p);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    Motion* p = *it;
+    if (p->pending) completeMotion(p);
+    if (p->parent != nullptr) p->cost = extend(p->parent->cost, p->segment);
+  }
+}
+
+// The deferred part of the anytime phase: the state costs, the segments' costs and the path
+// costs of the motions added before a first solution (parents before children).
 void BiRRTStar::Instance::completeCosts() {
   if (!pending_costs_) return;
   pending_costs_ = false;
   for (const auto& owned : motions_) {
     Motion* m = owned.get();
-    if (!m->pending) continue;
-    m->pending = false;
-    m->state_cost = objective_.stateCostOf(values(m->state), *ws_);
-    if (m->parent != nullptr) {
-      m->segment = Cost::of(m->segment.clearance.layer1,
-                            objective_.segmentAwarenessOf(values(m->parent->state), values(m->state), *ws_));
-    }
+    if (m->pending) completeMotion(m);
   }
   for (Tree* t : {&start_tree_, &goal_tree_}) {
     for (Motion* root : t->roots) propagate(root);

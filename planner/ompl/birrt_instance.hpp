@@ -79,6 +79,8 @@ struct BiRRTStar::Instance {
   void reevaluateConnections();
   void improve(BiRRTStarSolution solution);
   void completeCosts();
+  void completeMotion(Motion* m);
+  void completeChain(Motion* m);
   void setBound(const Cost& bound);
   void pullShared();
   void prune();

@@ -72,6 +72,16 @@ SegmentCost CostEvaluator::segmentValidity(const double* qa, const double* qb, C
   return out;
 }
 
+bool CostEvaluator::segmentFree(const double* qa, const double* qb, CostWorkspace& ws) const {
+  CostWorkspace::Data& d = ws.data();
+  return clearance_.obstacleFree(qa, qb, *d.clearance) && clearance_.selfCollisionFree(qa, qb, *d.clearance);
+}
+
+double CostEvaluator::segmentClearance(const double* qa, const double* qb, CostWorkspace& ws) const {
+  const ClearanceResult r = clearance_.evaluate(qa, qb, *ws.data().clearance);
+  return r.collision ? 0.0 : r.weighted_clearance;
+}
+
 double CostEvaluator::segmentAwareness(const double* qa, const double* qb, CostWorkspace& ws) const {
   return awareness_.segment(qa, qb, ws.data().kinematics);
 }

@@ -37,6 +37,14 @@ class SafetyObjective : public ompl::base::OptimizationObjective {
   SegmentCost segmentValidityOf(const double* qa, const double* qb, CostWorkspace& ws) const {
     return model_->evaluator().segmentValidity(qa, qb, ws);
   }
+  /// Validity only, and the clearance alone (issue 15: the anytime phase checks first and
+  /// scores later).
+  bool segmentFreeOf(const double* qa, const double* qb, CostWorkspace& ws) const {
+    return model_->evaluator().segmentFree(qa, qb, ws);
+  }
+  double segmentClearanceOf(const double* qa, const double* qb, CostWorkspace& ws) const {
+    return model_->evaluator().segmentClearance(qa, qb, ws);
+  }
   double segmentAwarenessOf(const double* qa, const double* qb, CostWorkspace& ws) const {
     return model_->evaluator().segmentAwareness(qa, qb, ws);
   }

@@ -60,6 +60,13 @@ class CostEvaluator {
   /// The first half of segmentCost(): validity and clearance (Algorithm 4 and the
   /// self-collision bisection); `cost` holds the weighted clearance and a deviation of 0.
   SegmentCost segmentValidity(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// Validity only (issue 15): true when the segment is proven free of obstacles and of
+  /// self-contact (SegmentClearance::obstacleFree() and selfCollisionFree()), with no
+  /// clearance value. Agrees with segmentValidity().valid.
+  bool segmentFree(const double* qa, const double* qb, CostWorkspace& ws) const;
+  /// Algorithm 4's weighted clearance of a segment alone (0 when it finds a contact), for a
+  /// segment segmentFree() has accepted and whose cost is wanted later.
+  double segmentClearance(const double* qa, const double* qb, CostWorkspace& ws) const;
   /// The second half: the worst awareness deviation along the segment.
   double segmentAwareness(const double* qa, const double* qb, CostWorkspace& ws) const;
   /// Eq. 7 along a path of waypoints (each of dof values, group order). A path of one
