@@ -20,6 +20,8 @@ function(safeplan_cli_test path)
   add_dependencies(${name} safeplan)
 endfunction()
 
+safeplan_test(base/test_workspace_pool safeplan_base)  # no lock on the hot path (issue 15)
+
 safeplan_test(model/test_fk_facts safeplan_model)
 find_package(orocos_kdl REQUIRED)
 safeplan_test(model/test_fk_kdl safeplan_model ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)

@@ -125,7 +125,9 @@ double descendAgainstShape(const SphereTree& a, const Placement& shape_T_a, cons
     }
     for (std::size_t k = 0; k < kFanOut; ++k) {
       if (a.child[e + k] < 0) continue;
-      if (d[k] > need) {
+      // Settled by its sphere: above what is needed, or no nearer than the best so far (then
+      // nothing below it can lower the minimum: branch and bound).
+      if (d[k] > need || d[k] >= best) {
         best = std::min(best, d[k]);
       } else {
         ws.nodes.push_back(a.child[e + k]);
@@ -324,7 +326,7 @@ double treeTreeBound(const SphereTree& a, const Placement& b_T_a, const SphereTr
     const std::int32_t* child = open_a ? a.child.data() + ea : b.child.data() + eb;
     for (std::size_t k = 0; k < kFanOut; ++k) {
       if (child[k] < 0) continue;
-      if (d[k] > need) {
+      if (d[k] > need || d[k] >= best) {  // as in descendAgainstShape()
         best = std::min(best, d[k]);
       } else {
         ws.pairs.emplace_back(open_a ? child[k] : ia, open_a ? ib : child[k]);
