@@ -13,7 +13,7 @@ target_link_libraries(bench_sim PRIVATE safeplan_sim benchmark::benchmark safepl
 target_compile_definitions(bench_sim PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # bench_planner: what one planner step costs (segment cost and its parts, state cost, the
 # motion check of OMPL's planners) on the balloons scenario.
-add_executable(bench_planner bench_planner.cpp)
+add_executable(bench_planner bench_planner.cpp quiet_main.cpp)
 target_link_libraries(bench_planner PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_planner PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # bench_batch: the batch's own overhead per run and as a share of its wall time (issue 11).
@@ -29,6 +29,6 @@ target_compile_definitions(bench_startup PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_
 add_dependencies(bench_startup safeplan)
 # bench_checking: checking at VAMP's pace (issue 15): a free state's self-collision and
 # validity, and the time to a first solution, right arm and both arms on balloons.
-add_executable(bench_checking bench_checking.cpp)
+add_executable(bench_checking bench_checking.cpp quiet_main.cpp)
 target_link_libraries(bench_checking PRIVATE safeplan_ompl benchmark::benchmark safeplan_warnings)
 target_compile_definitions(bench_checking PRIVATE SAFEPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

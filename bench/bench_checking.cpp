@@ -19,8 +19,6 @@
 #include <string>
 #include <vector>
 
-#include <ompl/util/Console.h>
-
 #include "safeplan/base/input_file.hpp"
 #include "safeplan/ompl/planning.hpp"
 #include "safeplan/scenario/scenario.hpp"
@@ -132,12 +130,3 @@ BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_rrtconnect, rightArm, "rrtconnect"
 BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_birrtstar, rightArm, "birrtstar")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, both_arms_rrtconnect, bothArms, "rrtconnect")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, both_arms_birrtstar, bothArms, "birrtstar")->Unit(benchmark::kMillisecond)->Iterations(30);
-
-int main(int argc, char** argv) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

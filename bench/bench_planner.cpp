@@ -12,8 +12,6 @@
 #include <random>
 #include <vector>
 
-#include <ompl/util/Console.h>
-
 #include "safeplan/ompl/planning.hpp"
 #include "safeplan/scenario/scenario.hpp"
 
@@ -119,13 +117,3 @@ BENCHMARK_CAPTURE(BM_Step, state_cost, Part::StateCost)->Unit(benchmark::kMicros
 BENCHMARK_CAPTURE(BM_Step, ompl_motion_check, Part::MotionCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, segment_obstacle_free, Part::ObstacleFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, validity_motion_check, Part::ValidityCheck)->Unit(benchmark::kMicrosecond);
-int main(int argc, char** argv) {
-  // OMPL's progress messages (and its note that the generator is seeded only once per
-  // process) would bury the figures.
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}

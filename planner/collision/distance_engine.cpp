@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -183,15 +182,15 @@ struct DistanceEngine::Impl {
   // structure of arrays padded to whole D4s with boxes far away.
   std::vector<internal::FixedPrimitive> obstacle_primitives;
   std::vector<double> obstacle_lx, obstacle_ly, obstacle_lz, obstacle_ux, obstacle_uy, obstacle_uz;
-  // The first screen of selfCollision(), structure of arrays: pairs of two slots (indices a,
-  // b, the squared sum of their trees' radii), pairs of a slot and a fixed link (the slot, the
-  // box round the fixed link, the squared tree radius), and the rest (no sphere model: always
-  // looked at); each with its self pair's index.
+  // The first screen of the self checks (screenSelfPairs()), structure of arrays: pairs of two
+  // slots (indices a, b, the sum of their trees' radii), pairs of a slot and a fixed link (the
+  // slot, the box round the fixed link, the tree's radius), and the rest (no sphere model:
+  // always looked at); each with its self pair's index.
   struct SelfScreen {
     std::vector<std::uint32_t> a, b, pair;
-    std::vector<double> reach, reach2;
+    std::vector<double> reach;
     std::vector<std::uint32_t> fixed_slot, fixed_pair;
-    std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach, fixed_reach2;
+    std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach;
     std::vector<std::uint32_t> other_pair;
   } screen;
 
@@ -230,7 +229,7 @@ struct DistanceWorkspace::Data {
   std::vector<Eigen::Vector3d> tree_centre;
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
-  std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair, padded to 8
+  std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
   internal::Traversal traversal;
 };
 
@@ -550,7 +549,6 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       sc.a.push_back(static_cast<std::uint32_t>(sa));
       sc.b.push_back(static_cast<std::uint32_t>(sb));
       sc.reach.push_back(reach);
-      sc.reach2.push_back(reach * reach);
       sc.pair.push_back(static_cast<std::uint32_t>(p));
     } else if (const int slot = im.fixed_slot[p]; slot >= 0 && !im.slot_trees[static_cast<std::size_t>(slot)].empty()) {
       const double reach = im.slot_trees[static_cast<std::size_t>(slot)].radius();
@@ -558,7 +556,6 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       sc.lx.push_back(im.fixed_lower[p].x()), sc.ly.push_back(im.fixed_lower[p].y()), sc.lz.push_back(im.fixed_lower[p].z());
       sc.ux.push_back(im.fixed_upper[p].x()), sc.uy.push_back(im.fixed_upper[p].y()), sc.uz.push_back(im.fixed_upper[p].z());
       sc.fixed_reach.push_back(reach);
-      sc.fixed_reach2.push_back(reach * reach);
       sc.fixed_pair.push_back(static_cast<std::uint32_t>(p));
     } else {
       sc.other_pair.push_back(static_cast<std::uint32_t>(p));
@@ -630,7 +627,7 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->tree_x.resize(engine.linkSlots().size());
   data_->tree_y.resize(engine.linkSlots().size());
   data_->tree_z.resize(engine.linkSlots().size());
-  data_->near_pairs.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
+  data_->near_pairs.resize(engine.selfCollisionPairs().size());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
   // Links that do not move with the group keep these poses (the reference configuration).
@@ -1092,21 +1089,15 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
   return true;
 }
 
-template <class OnContact>
-void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
-  const Impl& im = *impl_;
-  GroupKinematics& fk = ws.kinematics();
-  fk.setConfiguration(q);
-  DistanceWorkspace::Data& d = ws.data();
-  placeTreeCentres(ws);
-  // First screen: the spheres round the links' trees (and the boxes round fixed links), squared
-  // distances in plain loops over the pairs, no root and no call; a pair they do not settle
-  // gets a flag (stores only: no chain of read-modify-writes through one word).
+namespace {
+// The first screen of the self checks: for every self pair with spheres, emit(pair, d2, reach)
+// with d2 the squared distance between the centres of the spheres round its links' trees (or
+// from the tree's centre to the box round a fixed link) and reach the radii that must fit in
+// it; plain loops over the structure of arrays, every array through a local pointer (stores
+// through the caller's output could otherwise be taken to change the vectors' own pointers).
+template <class Emit>
+void screenPairs(const DistanceEngine::Impl& im, const DistanceWorkspace::Data& d, Emit emit) {
   const auto& sc = im.screen;
-  std::uint8_t* near = d.near_pairs.data();
-  std::fill(d.near_pairs.begin(), d.near_pairs.end(), 0);
-  // Every array through a local pointer: a store through std::uint8_t* may alias anything, so
-  // the vectors' own pointers would be reloaded at every pair.
   const double* x = d.tree_x.data();
   const double* y = d.tree_y.data();
   const double* z = d.tree_z.data();
@@ -1114,11 +1105,11 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
     const std::uint32_t* a = sc.a.data();
     const std::uint32_t* b = sc.b.data();
     const std::uint32_t* pair = sc.pair.data();
-    const double* reach2 = sc.reach2.data();
+    const double* reach = sc.reach.data();
     const std::size_t n = sc.pair.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x[a[i]] - x[b[i]], dy = y[a[i]] - y[b[i]], dz = z[a[i]] - z[b[i]];
-      near[pair[i]] = dx * dx + dy * dy + dz * dz <= reach2[i] ? 1 : 0;
+      emit(pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
     }
   }
   {
@@ -1126,28 +1117,37 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
     const std::uint32_t* pair = sc.fixed_pair.data();
     const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
     const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
-    const double* reach2 = sc.fixed_reach2.data();
+    const double* reach = sc.fixed_reach.data();
     const std::size_t n = sc.fixed_pair.size();
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t k = slot[i];
       const double ox = std::max(std::max(lx[i] - x[k], x[k] - ux[i]), 0.0);
       const double oy = std::max(std::max(ly[i] - y[k], y[k] - uy[i]), 0.0);
       const double oz = std::max(std::max(lz[i] - z[k], z[k] - uz[i]), 0.0);
-      near[pair[i]] = ox * ox + oy * oy + oz * oz <= reach2[i] ? 1 : 0;
+      emit(pair[i], ox * ox + oy * oy + oz * oz, reach[i]);
     }
   }
-  for (const std::uint32_t p : sc.other_pair) near[p] = 1;
-  // The pairs left, in pair order (so that the first contact reported is the first pair's):
-  // the spheres' trees, and where the spheres touch, FCL on the real geometry.
-  for (std::size_t w = 0; w < d.near_pairs.size(); w += 8) {
-    std::uint64_t flags;
-    std::memcpy(&flags, near + w, sizeof flags);
-    for (; flags != 0; flags &= flags - 1) {
-      const std::size_t p = w + static_cast<std::size_t>(__builtin_ctzll(flags)) / 8;  // flags are 0 or 1
-      if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
-      const auto [a, b] = self_pairs_[p];
-      if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
-    }
+}
+}  // namespace
+
+template <class OnContact>
+void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  placeTreeCentres(ws);
+  // First screen: the spheres round the links' trees (and the boxes round fixed links); then the
+  // pairs left, in pair order (so that the first contact reported is the first pair's): the
+  // spheres' trees, and where the spheres touch, FCL on the real geometry.
+  std::uint8_t* near = d.near_pairs.data();
+  for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
+  screenPairs(im, d, [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    if (!near[p]) continue;
+    if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
+    const auto [a, b] = self_pairs_[p];
+    if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
   }
 }
 
@@ -1162,42 +1162,12 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
 }
 
 void DistanceEngine::selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, const double* need, double* out) const {
-  const Impl& im = *impl_;
-  GroupKinematics& fk = ws.kinematics();
-  fk.setConfiguration(q);
+  ws.kinematics().setConfiguration(q);
+  // The spheres round the trees (and the boxes round fixed links) for every pair; then the
+  // pairs they leave at or below what is needed.
   placeTreeCentres(ws);
-  const DistanceWorkspace::Data& d = ws.data();
-  const auto& sc = im.screen;
-  // The spheres round the trees (and the boxes round fixed links) for every pair, in plain
-  // loops over the structure of arrays; then the pairs they leave at or below what is needed.
-  const double* x = d.tree_x.data();
-  const double* y = d.tree_y.data();
-  const double* z = d.tree_z.data();
-  {
-    const std::uint32_t* a = sc.a.data();
-    const std::uint32_t* b = sc.b.data();
-    const std::uint32_t* pair = sc.pair.data();
-    const double* reach = sc.reach.data();
-    for (std::size_t i = 0; i < sc.pair.size(); ++i) {
-      const double dx = x[a[i]] - x[b[i]], dy = y[a[i]] - y[b[i]], dz = z[a[i]] - z[b[i]];
-      out[pair[i]] = std::sqrt(dx * dx + dy * dy + dz * dz) - reach[i];
-    }
-  }
-  {
-    const std::uint32_t* slot = sc.fixed_slot.data();
-    const std::uint32_t* pair = sc.fixed_pair.data();
-    const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
-    const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
-    const double* reach = sc.fixed_reach.data();
-    for (std::size_t i = 0; i < sc.fixed_pair.size(); ++i) {
-      const std::uint32_t k = slot[i];
-      const double ox = std::max(std::max(lx[i] - x[k], x[k] - ux[i]), 0.0);
-      const double oy = std::max(std::max(ly[i] - y[k], y[k] - uy[i]), 0.0);
-      const double oz = std::max(std::max(lz[i] - z[k], z[k] - uz[i]), 0.0);
-      out[pair[i]] = std::sqrt(ox * ox + oy * oy + oz * oz) - reach[i];
-    }
-  }
-  for (const std::uint32_t p : sc.other_pair) out[p] = -kInf;
+  for (const std::uint32_t p : impl_->screen.other_pair) out[p] = -kInf;
+  screenPairs(*impl_, ws.data(), [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
   for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
     const double wanted = need == nullptr ? 0.0 : std::max(need[p], 0.0);
     if (!(out[p] > wanted)) out[p] = selfPairDistanceBound(q, p, ws, wanted);
