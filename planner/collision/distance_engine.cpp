@@ -978,6 +978,7 @@ double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, 
   if (sa >= 0 && sb >= 0) {
     // Both links move: their roots' spheres, then the trees in link b's frame.
     const auto a = static_cast<std::size_t>(sa), b = static_cast<std::size_t>(sb);
+    if (im.slot_trees[a].empty() || im.slot_trees[b].empty()) return -kInf;  // no spheres, no bound
     const double whole = (d.tree_centre[a] - d.tree_centre[b]).norm() - im.slot_trees[a].radius() - im.slot_trees[b].radius();
     if (whole > need) return whole;
     const Eigen::Isometry3d b_T_a = fk.rootTLink(link_slots_[b]).inverse(Eigen::Isometry) * fk.rootTLink(link_slots_[a]);
@@ -989,6 +990,7 @@ double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, 
   // its primitives (their boxes, then their exact shapes).
   const auto s = static_cast<std::size_t>(slot);
   const internal::SphereTree& tree = im.slot_trees[s];
+  if (tree.empty()) return -kInf;
   const double whole = internal::sphereToBox(d.tree_centre[s], tree.radius(), im.fixed_lower[pair], im.fixed_upper[pair]);
   if (whole > need) return whole;
   double bound = kInf;
