@@ -121,8 +121,6 @@ struct DistanceEngine::Impl {
   std::vector<std::size_t> group_begin;
   std::vector<double> group_radius;
   std::vector<std::size_t> slot_group_begin;  // slot s owns groups [slot_group_begin[s], [s+1])
-  std::vector<Eigen::Vector3d> slot_bound_centre;  // sphere enclosing a slot's spheres, link frame
-  std::vector<double> slot_bound_radius;
   std::vector<ObstacleKernel> kernels;
 
   // The same spheres for the obstacle-lane loop of obstacleDistances() (sphere_lanes.hpp):
@@ -450,13 +448,6 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
     appendMotionCoefficients(model, group, li, spheres, motion_coefficients_);
     im.slot_trees.push_back(internal::makeSphereTree(spheres));
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const LocalSphere& s : spheres) centre += s.center;
-    centre /= static_cast<double>(std::max<std::size_t>(spheres.size(), 1));
-    double bound = 0.0;
-    for (const LocalSphere& s : spheres) bound = std::max(bound, (s.center - centre).norm() + s.radius);
-    im.slot_bound_centre.push_back(centre);
-    im.slot_bound_radius.push_back(bound);
     std::stable_sort(spheres.begin(), spheres.end(),
                      [](const LocalSphere& a, const LocalSphere& b) { return a.radius < b.radius; });
     for (std::size_t first = 0; first < spheres.size();) {
@@ -1007,6 +998,17 @@ namespace {
 // exceed pairDistance()'s sphere loop (whose groups round radii equal to 1e-12 m up) by that
 // much: bounds of that loop's values subtract this.
 constexpr double kTreeSlack = 1e-9;
+
+// The squared distances from the point c (root frame) to the boxes round obstacles o .. o + 3
+// (padding lanes: far away).
+D4 squaredGapsToBoxes(const DistanceEngine::Impl& im, std::size_t o, const Eigen::Vector3d& c) {
+  using simd::load, simd::splat, simd::vmax;
+  const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
+  const D4 ox = vmax(vmax(load<D4>(im.obstacle_lx.data() + o) - cx, cx - load<D4>(im.obstacle_ux.data() + o)), D4{});
+  const D4 oy = vmax(vmax(load<D4>(im.obstacle_ly.data() + o) - cy, cy - load<D4>(im.obstacle_uy.data() + o)), D4{});
+  const D4 oz = vmax(vmax(load<D4>(im.obstacle_lz.data() + o) - cz, cz - load<D4>(im.obstacle_uz.data() + o)), D4{});
+  return ox * ox + oy * oy + oz * oz;
+}
 }  // namespace
 
 void DistanceEngine::obstacleScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const {
@@ -1018,8 +1020,6 @@ void DistanceEngine::obstacleScreenBounds(const double* q, DistanceWorkspace& ws
   const DistanceWorkspace::Data& d = ws.data();
   const std::size_t n_obs = obstacles_.size();
   const std::size_t padded = im.obstacle_lx.size();
-  const double *lx = im.obstacle_lx.data(), *ly = im.obstacle_ly.data(), *lz = im.obstacle_lz.data();
-  const double *ux = im.obstacle_ux.data(), *uy = im.obstacle_uy.data(), *uz = im.obstacle_uz.data();
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
     const internal::SphereTree& tree = im.slot_trees[s];
     double* row = out + s * n_obs;
@@ -1027,14 +1027,9 @@ void DistanceEngine::obstacleScreenBounds(const double* q, DistanceWorkspace& ws
       std::fill(row, row + n_obs, -kInf);
       continue;
     }
-    const Eigen::Vector3d& c = d.tree_centre[s];
-    const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
     const D4 r = splat<D4>(tree.radius() + kTreeSlack);
     for (std::size_t o = 0; o < padded; o += 4) {
-      const D4 ox = vmax(vmax(load<D4>(lx + o) - cx, cx - load<D4>(ux + o)), D4{});
-      const D4 oy = vmax(vmax(load<D4>(ly + o) - cy, cy - load<D4>(uy + o)), D4{});
-      const D4 oz = vmax(vmax(load<D4>(lz + o) - cz, cz - load<D4>(uz + o)), D4{});
-      const D4 bound = vsqrt(ox * ox + oy * oy + oz * oz) - r;
+      const D4 bound = vsqrt(squaredGapsToBoxes(im, o, d.tree_centre[s])) - r;
       for (std::size_t k = 0; k < 4 && o + k < n_obs; ++k) row[o + k] = bound[k];
     }
   }
@@ -1064,8 +1059,6 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
   placeTreeCentres(ws);
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t padded = im.obstacle_lx.size();
-  const double *lx = im.obstacle_lx.data(), *ly = im.obstacle_ly.data(), *lz = im.obstacle_lz.data();
-  const double *ux = im.obstacle_ux.data(), *uy = im.obstacle_uy.data(), *uz = im.obstacle_uz.data();
   constexpr double kProof = kTreeSlack;  // below it, no proof of the sphere loop's sign
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
     const internal::SphereTree& tree = im.slot_trees[s];
@@ -1073,13 +1066,9 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
     // The tree's root sphere against the boxes round four obstacles at a time: a squared
     // distance beyond the radius settles the pair.
     const Eigen::Vector3d& c = d.tree_centre[s];
-    const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
     const D4 reach2 = splat<D4>(tree.radius() * tree.radius());
     for (std::size_t o = 0; o < padded; o += 4) {
-      const D4 ox = vmax(vmax(load<D4>(lx + o) - cx, cx - load<D4>(ux + o)), D4{});
-      const D4 oy = vmax(vmax(load<D4>(ly + o) - cy, cy - load<D4>(uy + o)), D4{});
-      const D4 oz = vmax(vmax(load<D4>(lz + o) - cz, cz - load<D4>(uz + o)), D4{});
-      const D4 d2 = ox * ox + oy * oy + oz * oz;
+      const D4 d2 = squaredGapsToBoxes(im, o, c);
       for (std::size_t k = 0; k < 4; ++k) {
         if (d2[k] > reach2[k]) continue;  // padding lanes are always beyond
         const double bound = internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), c, im.obstacle_primitives[o + k],
@@ -1163,16 +1152,15 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   return exactSelfBound(*impl_, group_, fk, ws.data(), a, b);
 }
 
-void DistanceEngine::selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, const double* need, double* out) const {
+void DistanceEngine::selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, double* out) const {
   ws.kinematics().setConfiguration(q);
   // The spheres round the trees (and the boxes round fixed links) for every pair; then the
-  // pairs they leave at or below what is needed.
+  // pairs they leave at or below 0.
   placeTreeCentres(ws);
   for (const std::uint32_t p : impl_->screen.other_pair) out[p] = -kInf;
   screenPairs(*impl_, ws.data(), [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
   for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-    const double wanted = need == nullptr ? 0.0 : std::max(need[p], 0.0);
-    if (!(out[p] > wanted)) out[p] = selfPairDistanceBound(q, p, ws, wanted);
+    if (!(out[p] > 0.0)) out[p] = selfPairDistanceBound(q, p, ws, 0.0);
   }
 }
 
@@ -1222,21 +1210,26 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
 
 void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& ws, std::vector<double>& out) const {
   const Impl& im = *impl_;
-  GroupKinematics& fk = ws.kinematics();
-  fk.setConfiguration(q);
+  ws.kinematics().setConfiguration(q);
+  placeTreeCentres(ws);  // the sphere enclosing a slot's spheres: its tree's root
   const std::size_t n_obs = obstacles_.size();
   out.resize(link_slots_.size() * n_obs);
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
-    const Eigen::Vector3d c = fk.rootTLink(link_slots_[s]) * im.slot_bound_centre[s];
+    const Eigen::Vector3d& c = ws.data().tree_centre[s];
+    const double radius = im.slot_trees[s].radius();
+    if (im.slot_trees[s].empty()) {
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(s * n_obs), out.begin() + static_cast<std::ptrdiff_t>((s + 1) * n_obs), -kInf);
+      continue;
+    }
     for (std::size_t o = 0; o < n_obs; ++o) {
       const ObstacleKernel& k = im.kernels[o];
       if (k.type == ShapeType::Convex) {  // these bounds are meant to be cheap: the face planes'
-        out[s * n_obs + o] = convexEnclosingBound(k, c, im.slot_bound_radius[s]);
+        out[s * n_obs + o] = convexEnclosingBound(k, c, radius);
         continue;
       }
       const LocalPoint<double> p = toObstacleFrame<double>(k, c.x(), c.y(), c.z());
       out[s * n_obs + o] = withShape(k.type, [&](auto shape) {
-        return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, im.slot_bound_radius[s], k.a, k.b, k.c);
+        return sd::sphereTo<decltype(shape)>(p.x, p.y, p.z, radius, k.a, k.b, k.c);
       });
     }
   }

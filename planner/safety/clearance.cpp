@@ -254,6 +254,8 @@ namespace {
 //   ends(q, out):         a bound for every pair at q;
 //   lambda(pair):         the pair's motion bound over the whole segment;
 //   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
+using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
+
 template <class Ends, class Lambda, class Bound>
 bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_t dof, ClearanceWorkspace::Data& d,
                Ends ends, Lambda lambda_of, Bound bound) {
@@ -264,16 +266,23 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
   d.eta_b.resize(pairs);
   ends(qa, d.eta_a.data());
   ends(qb, d.eta_b.data());
+  // The pairs the cheap bounds leave unproven, refined at qa, then all of them at qb: one
+  // forward kinematics per end, not one per pair and end.
   for (std::size_t pair = 0; pair < pairs; ++pair) {
-    double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
+    const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
     const double lambda = lambda_of(pair);
     if (eta_a + eta_b > lambda && eta_a > 0.0 && eta_b > 0.0) continue;
-    eta_a = bound(qa, pair, std::min(lambda - eta_b, kRefineCap));
-    if (eta_a <= 0.0) return false;
-    eta_b = bound(qb, pair, std::min(lambda - eta_a, kRefineCap));
-    if (eta_b <= 0.0) return false;
-    if (eta_a + eta_b <= lambda) pool.push_back({pair, eta_a, eta_b, lambda});  // Eq. 10 does not hold yet
+    const double refined = bound(qa, pair, std::min(lambda - eta_b, kRefineCap));
+    if (refined <= 0.0) return false;
+    pool.push_back({pair, refined, eta_b, lambda});
   }
+  std::size_t unproven = 0;
+  for (ProofRecord r : pool) {
+    r.eta_b = bound(qb, r.pair, std::min(r.lambda - r.eta_a, kRefineCap));
+    if (r.eta_b <= 0.0) return false;
+    if (r.eta_a + r.eta_b <= r.lambda) pool[unproven++] = r;  // Eq. 10 does not hold yet
+  }
+  pool.resize(unproven);
   if (!pool.empty()) d.proof_stack.push_back({0.0, 1.0, 0, pool.size()});
   while (!d.proof_stack.empty()) {
     const ClearanceWorkspace::Data::ProofInterval iv = d.proof_stack.back();
@@ -293,7 +302,7 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
     for (int side = 0; side < 2; ++side) {
       const std::size_t begin = pool.size();
       for (std::size_t i = iv.begin; i < iv.end; ++i) {
-        const ClearanceWorkspace::Data::ProofRecord r = pool[i];
+        const ProofRecord r = pool[i];
         const double eta_m = d.eta_m[i - iv.begin];
         const double half = 0.5 * r.lambda;  // the bound is linear in the joint displacement
         const double ea = side == 0 ? r.eta_a : eta_m, eb = side == 0 ? eta_m : r.eta_b;
@@ -314,7 +323,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   DistanceWorkspace& dws = *d.distance;
   return proveFree(
       qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
-      [&](const double* q, double* out) { engine_.selfPairDistanceBounds(q, dws, nullptr, out); },
+      [&](const double* q, double* out) { engine_.selfPairDistanceBounds(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }

@@ -204,11 +204,10 @@ class DistanceEngine {
   /// what Eq. 10 asks of it and no more.
   double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double need = 0.0) const;
 
-  /// selfPairDistanceBound() for every checked self pair at once (out[p], selfCollisionPairs()
-  /// order, out sized by the caller), pair p refined only as far as need[p] (null: 0 for every
-  /// pair): one pass over the pairs settles the far ones by the spheres round their links.
-  /// No allocation.
-  void selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, const double* need, double* out) const;
+  /// selfPairDistanceBound(q, pair, ws, 0) for every checked self pair at once (out[p],
+  /// selfCollisionPairs() order, out sized by the caller): one pass over the pairs settles the
+  /// far ones by the spheres round their links. No allocation.
+  void selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, double* out) const;
 
   /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
   /// segment, from the joints below the two links' common ancestor only (a joint above both
