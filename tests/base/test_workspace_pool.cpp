@@ -37,6 +37,7 @@ TEST(WorkspacePool, OneThreadReusesOneWorkspace) {
     EXPECT_EQ(&*lease, first);
   }
   EXPECT_EQ(p.made.load(), 1);
+  EXPECT_EQ(p.pool.lockedLeases(), 1u);  // the first lease only
 }
 
 TEST(WorkspacePool, NestedLeasesGetDifferentWorkspaces) {
@@ -73,13 +74,15 @@ TEST(WorkspacePool, ConcurrentThreadsNeverShareAWorkspace) {
 
 TEST(WorkspacePool, PoolsThatComeAndGoKeepCaching) {
   // Far more pools than a thread has slots, one after another: each one's slot is free again
-  // once it is gone, so each pool makes one workspace however many leases it serves.
+  // once it is gone, so each pool makes one workspace and locks once however many leases it
+  // serves (with the slots left to pools that are gone, every lease would lock).
   for (int k = 0; k < 50; ++k) {
     CountingPool p;
     for (int i = 0; i < 10; ++i) {
       auto lease = p.pool.lease();
     }
     EXPECT_EQ(p.made.load(), 1) << "pool " << k;
+    EXPECT_EQ(p.pool.lockedLeases(), 1u) << "pool " << k;
   }
 }
 

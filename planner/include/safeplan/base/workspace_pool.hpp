@@ -39,6 +39,10 @@ class WorkspacePool {
   WorkspacePool(const WorkspacePool&) = delete;
   WorkspacePool& operator=(const WorkspacePool&) = delete;
 
+  /// How many leases so far took the mutex (a thread's first, a nested one, or one beyond the
+  /// thread's slots): what the hot path is meant to avoid.
+  std::uint64_t lockedLeases() const { return locked_.load(std::memory_order_relaxed); }
+
   class Lease {
    public:
     Lease(WorkspacePool& pool, std::unique_ptr<Workspace> ws) : pool_(&pool), ws_(std::move(ws)), raw_(ws_.get()) {}
@@ -80,6 +84,7 @@ class WorkspacePool {
     Workspace* ws = nullptr;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
+      locked_.fetch_add(1, std::memory_order_relaxed);
       owned_.push_back(make_());
       ws = owned_.back().get();
     }
@@ -91,6 +96,7 @@ class WorkspacePool {
   Lease sharedLease() {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
+      locked_.fetch_add(1, std::memory_order_relaxed);
       if (!free_.empty()) {
         std::unique_ptr<Workspace> ws = std::move(free_.back());
         free_.pop_back();
@@ -111,6 +117,7 @@ class WorkspacePool {
   const std::shared_ptr<const int> alive_ = std::make_shared<const int>(0);
   std::function<std::unique_ptr<Workspace>()> make_;
   std::mutex mutex_;
+  std::atomic<std::uint64_t> locked_{0};
   std::vector<std::unique_ptr<Workspace>> free_;
   std::vector<std::unique_ptr<Workspace>> owned_;  // the threads' own (slots point at them)
 };
