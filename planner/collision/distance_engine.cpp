@@ -171,6 +171,13 @@ struct DistanceEngine::Impl {
   // fixed_primitives[fixed_begin[p], fixed_begin[p + 1]), enclosed by the axis-aligned box
   // [fixed_lower[p], fixed_upper[p]], and moves slot fixed_slot[p] (-1 when both links move).
   std::vector<internal::SphereTree> slot_trees;
+  // SegmentTravel (motion_bound.hpp): the group's joints as a tree, each joint's child link and
+  // whether it is prismatic; per (self pair, group joint) the slot whose distances to the
+  // joint's axis count (-1 where the joint moves neither link alone).
+  JointTree joint_tree;
+  std::vector<int> joint_child;
+  std::vector<std::uint8_t> joint_prismatic;
+  std::vector<int> pair_joint_slot;
   std::vector<internal::FixedPrimitive> fixed_primitives;
   std::vector<std::size_t> fixed_begin;
   std::vector<int> fixed_slot;
@@ -228,6 +235,7 @@ struct DistanceWorkspace::Data {
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
   std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
+  std::vector<Eigen::Vector3d> axis_direction, axis_origin;  // axisDistances(): root frame, per group joint
   internal::Traversal traversal;
 };
 
@@ -499,7 +507,14 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       if (sa >= 0 && above_a && !above_b) c += motion_coefficients_[static_cast<std::size_t>(sa) * dof + j];
       if (sb >= 0 && above_b && !above_a) c += motion_coefficients_[static_cast<std::size_t>(sb) * dof + j];
       self_pair_motion_coefficients_.push_back(c);
+      im.pair_joint_slot.push_back(sa >= 0 && above_a && !above_b ? sa : sb >= 0 && above_b && !above_a ? sb : -1);
     }
+  }
+  im.joint_tree = makeJointTree(model, group);
+  for (int mj : group.modelJointIndices()) {
+    const Joint& joint = model.joints()[static_cast<std::size_t>(mj)];
+    im.joint_child.push_back(joint.child_link);
+    im.joint_prismatic.push_back(joint.type == JointType::Prismatic ? 1 : 0);
   }
   im.slot_begin.push_back(im.lx.size());
   im.slot_group_begin.push_back(im.group_count);
@@ -619,6 +634,8 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->tree_y.resize(engine.linkSlots().size());
   data_->tree_z.resize(engine.linkSlots().size());
   data_->near_pairs.resize(engine.selfCollisionPairs().size());
+  data_->axis_direction.resize(engine.group().dof());
+  data_->axis_origin.resize(engine.group().dof());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
   // Links that do not move with the group keep these poses (the reference configuration).
@@ -1238,6 +1255,68 @@ void DistanceEngine::obstacleDistanceBounds(const double* q, DistanceWorkspace& 
 double DistanceEngine::motionBound(std::size_t slot, const double* qa, const double* qb) const {
   const std::size_t dof = group_.dof();
   return safeplan::motionBound(motion_coefficients_.data() + slot * dof, qa, qb, dof);
+}
+
+void DistanceEngine::axisDistances(const double* q, DistanceWorkspace& ws, double* out) const {
+  const Impl& im = *impl_;
+  GroupKinematics& fk = ws.kinematics();
+  fk.setConfiguration(q);
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t dof = group_.dof();
+  for (std::size_t j = 0; j < dof; ++j) {
+    const int child = im.joint_child[j];
+    const Eigen::Isometry3d& root_T_child = fk.rootTLink(child);
+    d.axis_direction[j] = root_T_child.linear() * model_.links()[static_cast<std::size_t>(child)].axis;
+    d.axis_origin[j] = root_T_child.translation();
+  }
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
+    const double* coefficients = motion_coefficients_.data() + s * dof;
+    double* row = out + s * dof;
+    const internal::SphereTree& tree = im.slot_trees[s];
+    if (tree.empty()) {
+      std::copy(coefficients, coefficients + dof, row);
+      continue;
+    }
+    // The root's four entries enclose all of the slot's spheres (unused ones have a radius
+    // of kPadding and never count), closer round them than the root's own sphere.
+    const Eigen::Isometry3d& root_T_link = fk.rootTLink(link_slots_[s]);
+    Eigen::Vector3d centre[4];
+    for (int e = 0; e < 4; ++e) centre[e] = root_T_link * Eigen::Vector3d(tree.x[e], tree.y[e], tree.z[e]);
+    for (std::size_t j = 0; j < dof; ++j) {
+      if (coefficients[j] <= 0.0 || im.joint_prismatic[j]) {
+        row[j] = coefficients[j];
+        continue;
+      }
+      double farthest = 0.0;
+      for (int e = 0; e < 4; ++e) {
+        const Eigen::Vector3d v = centre[e] - d.axis_origin[j];
+        farthest = std::max(farthest, v.cross(d.axis_direction[j]).norm() + tree.r[e]);
+      }
+      row[j] = std::min(farthest, coefficients[j]);
+    }
+  }
+}
+
+SegmentTravel DistanceEngine::slotTravel(std::size_t slot, const double* qa, const double* qb, const double* axis_a,
+                                         const double* axis_b) const {
+  const std::size_t dof = group_.dof();
+  const double* ra = axis_a + slot * dof;
+  const double* rb = axis_b + slot * dof;
+  return segmentTravel(
+      motion_coefficients_.data() + slot * dof, [ra](std::size_t j) { return ra[j]; },
+      [rb](std::size_t j) { return rb[j]; }, impl_->joint_tree, qa, qb, dof);
+}
+
+SegmentTravel DistanceEngine::selfPairTravel(std::size_t pair, const double* qa, const double* qb,
+                                             const double* axis_a, const double* axis_b) const {
+  const std::size_t dof = group_.dof();
+  const int* slot_of = impl_->pair_joint_slot.data() + pair * dof;
+  // Where no slot is named the coefficient is 0 and segmentTravel() reads nothing.
+  auto at = [slot_of, dof](const double* table) {
+    return [table, slot_of, dof](std::size_t j) { return table[static_cast<std::size_t>(slot_of[j]) * dof + j]; };
+  };
+  return segmentTravel(self_pair_motion_coefficients_.data() + pair * dof, at(axis_a), at(axis_b), impl_->joint_tree,
+                       qa, qb, dof);
 }
 
 void DistanceEngine::evaluate(const double* q, DistanceModel model, DistanceWorkspace& ws, DistanceReport& report) const {

@@ -57,4 +57,18 @@ void appendMotionCoefficients(const RobotModel& model, const JointGroup& group, 
   }
 }
 
+JointTree makeJointTree(const RobotModel& model, const JointGroup& group) {
+  JointTree tree;
+  const std::size_t dof = group.dof();
+  tree.begin.push_back(0);
+  for (std::size_t j = 0; j < dof; ++j) {
+    for (std::size_t k = 0; k < dof; ++k) {
+      const int child = model.joints()[static_cast<std::size_t>(group.modelJointIndices()[k])].child_link;
+      if (k != j && group.jointMoves(j, child, model)) tree.distal.push_back(static_cast<std::uint32_t>(k));
+    }
+    tree.begin.push_back(static_cast<std::uint32_t>(tree.distal.size()));
+  }
+  return tree;
+}
+
 }  // namespace safeplan

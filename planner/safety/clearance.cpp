@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -80,11 +81,21 @@ struct ClearanceWorkspace::Data {
   std::vector<ProofInterval> proof_stack;
   std::vector<double> eta_m, eta_a, eta_b;
   std::vector<double> slot_lambda;
+  // Eq. 10 sharpened by the ends (SegmentTravel): the axis distances at both ends (slots x
+  // dof), the travel of each pair that Eq. 10 as written leaves unproven, and the slots'
+  // travels with a flag each (the obstacle pairs of a slot share one).
+  std::vector<double> axis_a, axis_b;
+  std::vector<SegmentTravel> travel, slot_travel;
+  std::vector<std::uint8_t> slot_travel_ready;
   Eigen::VectorXd q;
 };
 
 ClearanceWorkspace::ClearanceWorkspace(const DistanceEngine& engine) : data_(std::make_unique<Data>(engine)) {
   data_->q.resize(static_cast<Eigen::Index>(engine.group().dof()));
+  data_->axis_a.resize(engine.linkSlots().size() * engine.group().dof());
+  data_->axis_b.resize(engine.linkSlots().size() * engine.group().dof());
+  data_->slot_travel.resize(engine.linkSlots().size());
+  data_->slot_travel_ready.resize(engine.linkSlots().size());
 }
 ClearanceWorkspace::~ClearanceWorkspace() = default;
 
@@ -245,32 +256,47 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
 namespace {
 // Appendix A's proof that a segment is free, for the validity-only checks: pairs (self pairs,
 // or link-obstacle pairs) with lower bounds eta_a, eta_b on their distances at the ends and a
-// motion bound lambda (Eq. 10: eta_a + eta_b > lambda proves a pair free on the segment). The
-// ends are bounded first for every pair at once, by the cheapest bounds (`ends`); a pair they
-// leave unproven is refined at both ends, each bound only as far as Eq. 10 needs it and at most
-// kRefineCap, then bisected depth first: on each interval only the pairs still unproven, all
-// at one midpoint (one forward kinematics). False at a contact (a bound <= 0, which the callee
-// decides exactly) or when a motion bound falls below kSmallestMotion unproven.
+// bound on how far their points travel (Eq. 10: eta_a + eta_b > that travel proves a pair free
+// on the segment). The ends are bounded first for every pair at once, by the cheapest bounds
+// (`ends`), against Eq. 10's lambda; a pair that leaves unproven gets the travel sharpened by
+// the ends (SegmentTravel, motion_bound.hpp), then is refined at both ends, each bound only as
+// far as the proof needs it and at most kRefineCap, then bisected depth first: on each
+// interval only the pairs still unproven, all at one midpoint (one forward kinematics), each
+// sub-interval with its own travel. False at a contact (a bound <= 0, which the callee decides
+// exactly) or when a travel falls below kSmallestMotion unproven.
 //   ends(q, out):         a bound for every pair at q;
-//   lambda(pair):         the pair's motion bound over the whole segment;
+//   lambda(pair):         the pair's Eq. 10 bound over the whole segment;
+//   axes(q, out):         the axis distances at q (DistanceEngine::axisDistances());
+//   travel(pair):         the pair's SegmentTravel, from the axis distances in d.axis_a/b;
 //   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
 using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
 
-template <class Ends, class Lambda, class Bound>
+template <class Ends, class Lambda, class Axes, class Travel, class Bound>
 bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_t dof, ClearanceWorkspace::Data& d,
-               Ends ends, Lambda lambda_of, Bound bound) {
+               Ends ends, Lambda lambda_of, Axes axes, Travel travel_of, Bound bound) {
   auto& pool = d.proof_pool;
   pool.clear();
   d.proof_stack.clear();
   d.eta_a.resize(pairs);
   d.eta_b.resize(pairs);
+  d.travel.resize(pairs);
   ends(qa, d.eta_a.data());
   ends(qb, d.eta_b.data());
+  // The axis distances once a pair needs them: at qb first, where the kinematics are, then at
+  // qa, where the refinements below start.
+  bool axes_known = false;
   // The pairs the cheap bounds leave unproven, refined at qa, then all of them at qb: one
   // forward kinematics per end, not one per pair and end.
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
-    const double lambda = lambda_of(pair);
+    if (eta_a + eta_b > lambda_of(pair) && eta_a > 0.0 && eta_b > 0.0) continue;
+    if (!axes_known) {
+      axes(qb, d.axis_b.data());
+      axes(qa, d.axis_a.data());
+      axes_known = true;
+    }
+    d.travel[pair] = travel_of(pair);
+    const double lambda = d.travel[pair].over(0.0, 1.0);
     if (eta_a + eta_b > lambda && eta_a > 0.0 && eta_b > 0.0) continue;
     const double refined = bound(qa, pair, std::min(lambda - eta_b, kRefineCap));
     if (refined <= 0.0) return false;
@@ -291,27 +317,28 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
     interpolate(qa, qb, tm, dof, d.q.data());
     d.eta_m.resize(iv.end - iv.begin);
     for (std::size_t i = iv.begin; i < iv.end; ++i) {
-      if (pool[i].lambda < kSmallestMotion) return false;
-      // Both halves are proven when eta_m > lambda / 2 - min(eta_a, eta_b).
-      const double need = std::min(0.5 * pool[i].lambda - std::min(pool[i].eta_a, pool[i].eta_b), kRefineCap);
-      const double eta_m = bound(d.q.data(), pool[i].pair, need);
+      const ProofRecord& r = pool[i];
+      if (r.lambda < kSmallestMotion) return false;
+      // Both halves are proven when eta_m exceeds each half's travel less its end's bound.
+      const SegmentTravel& travel = d.travel[r.pair];
+      const double need = std::min(
+          std::max(travel.over(iv.ta, tm) - r.eta_a, travel.over(tm, iv.tb) - r.eta_b), kRefineCap);
+      const double eta_m = bound(d.q.data(), r.pair, need);
       if (eta_m <= 0.0) return false;
       d.eta_m[i - iv.begin] = eta_m;
     }
     // Children: [ta, tm] then [tm, tb], each with the pairs still unproven there.
     for (int side = 0; side < 2; ++side) {
       const std::size_t begin = pool.size();
+      const double ta = side == 0 ? iv.ta : tm, tb = side == 0 ? tm : iv.tb;
       for (std::size_t i = iv.begin; i < iv.end; ++i) {
         const ProofRecord r = pool[i];
         const double eta_m = d.eta_m[i - iv.begin];
-        const double half = 0.5 * r.lambda;  // the bound is linear in the joint displacement
+        const double lambda = d.travel[r.pair].over(ta, tb);
         const double ea = side == 0 ? r.eta_a : eta_m, eb = side == 0 ? eta_m : r.eta_b;
-        if (ea + eb <= half) pool.push_back({r.pair, ea, eb, half});
+        if (ea + eb <= lambda) pool.push_back({r.pair, ea, eb, lambda});
       }
-      if (pool.size() > begin) {
-        d.proof_stack.push_back(side == 0 ? ClearanceWorkspace::Data::ProofInterval{iv.ta, tm, begin, pool.size()}
-                                          : ClearanceWorkspace::Data::ProofInterval{tm, iv.tb, begin, pool.size()});
-      }
+      if (pool.size() > begin) d.proof_stack.push_back({ta, tb, begin, pool.size()});
     }
   }
   return true;
@@ -325,6 +352,8 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
       qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
       [&](const double* q, double* out) { engine_.selfPairDistanceBounds(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
+      [&](const double* q, double* out) { engine_.axisDistances(q, dws, out); },
+      [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }
 
@@ -337,10 +366,20 @@ bool SegmentClearance::obstacleFree(const double* qa, const double* qb, Clearanc
   const std::size_t n_slots = engine_.linkSlots().size();
   d.slot_lambda.resize(n_slots);
   for (std::size_t s = 0; s < n_slots; ++s) d.slot_lambda[s] = engine_.motionBound(s, qa, qb);
+  std::fill(d.slot_travel_ready.begin(), d.slot_travel_ready.end(), 0);
   return proveFree(
       qa, qb, n_slots * n_obs, engine_.group().dof(), d,
       [&](const double* q, double* out) { engine_.obstacleScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return d.slot_lambda[pair / n_obs]; },
+      [&](const double* q, double* out) { engine_.axisDistances(q, dws, out); },
+      [&](std::size_t pair) {
+        const std::size_t s = pair / n_obs;
+        if (!d.slot_travel_ready[s]) {
+          d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
+          d.slot_travel_ready[s] = 1;
+        }
+        return d.slot_travel[s];
+      },
       [&](const double* q, std::size_t pair, double need) {
         return engine_.obstaclePairBound(q, pair / n_obs, pair % n_obs, dws, need);
       });

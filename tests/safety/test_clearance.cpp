@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <tuple>
 
@@ -137,6 +138,121 @@ TEST(MotionBound, ASelfPairsBoundIsOnTheRelativeMotionOfItsLinks) {
     }
   }
   EXPECT_GT(tightest, 0.2);  // the bound is not uselessly loose
+}
+
+// The sub-intervals the proofs visit (and some others) of [0, 1].
+const std::vector<std::pair<double, double>> kIntervals = {{0.0, 1.0},   {0.0, 0.5},     {0.5, 1.0},   {0.25, 0.5},
+                                                           {0.75, 1.0},  {0.125, 0.25},  {0.3, 0.9},   {0.0, 0.0625},
+                                                           {0.9375, 1.0}, {0.40625, 0.4375}};
+
+// SegmentTravel (issue 15): Eq. 10 with each joint's lever taken from the configurations at the
+// ends. It bounds the path, not only the displacement, of every point of every link on every
+// sub-interval, and it is tighter than Eq. 10's lambda where the levers are shorter than
+// their worst case (a roll joint's axis runs along the limb).
+TEST(MotionBound, TheTravelSharpenedByTheEndsBoundsEveryPointsPathOnEverySubInterval) {
+  const RightArm b;
+  const DistanceEngine engine(b.model, b.group, {}, b.exemptions);
+  auto ws = engine.makeWorkspace();
+  GroupKinematics fk(b.model, b.group);
+  const std::size_t dof = b.group.dof(), n_slots = engine.linkSlots().size();
+  std::vector<double> axis_a(n_slots * dof), axis_b(n_slots * dof);
+  std::mt19937_64 rng(13);
+  std::vector<double> ratios;  // travel over [0, 1] / lambda
+  double tightest = 0.0;       // largest observed path / travel
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto [qa, qb] = randomSegment(b.group, rng, trial % 3 == 0 ? 2.0 : 0.4);
+    engine.axisDistances(qa.data(), *ws, axis_a.data());
+    engine.axisDistances(qb.data(), *ws, axis_b.data());
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      const int li = engine.linkSlots()[s];
+      const SegmentTravel travel = engine.slotTravel(s, qa.data(), qb.data(), axis_a.data(), axis_b.data());
+      const double lambda = engine.motionBound(s, qa.data(), qb.data());
+      ASSERT_NEAR(travel.lambda, lambda, 1e-12);
+      ASSERT_LE(travel.over(0.0, 1.0), lambda + 1e-12);
+      if (lambda > 0.0) ratios.push_back(travel.over(0.0, 1.0) / lambda);
+      std::vector<Eigen::Vector3d> points;  // link frame
+      for (const auto& p : b.model.links()[static_cast<std::size_t>(li)].collisions)
+        for (int k = 0; k < 8; ++k) points.push_back(p.link_T_shape * randomPointOf(p.shape, rng));
+      for (const auto& [ta, tb] : kIntervals) {
+        std::vector<double> path(points.size(), 0.0);
+        std::vector<Eigen::Vector3d> last;
+        for (int step = 0; step <= 32; ++step) {
+          const double t = ta + (tb - ta) * step / 32.0;
+          fk.setConfiguration(Eigen::VectorXd(qa + t * (qb - qa)));
+          for (std::size_t k = 0; k < points.size(); ++k) {
+            const Eigen::Vector3d p = fk.rootTLink(li) * points[k];
+            if (step > 0) path[k] += (p - last[k]).norm();
+            if (step == 0) last.push_back(p); else last[k] = p;
+          }
+        }
+        const double bound = travel.over(ta, tb);
+        for (double l : path) {
+          ASSERT_LE(l, bound + 1e-12) << "slot " << s << " trial " << trial << " [" << ta << ", " << tb << "]";
+          if (bound > 0.0) tightest = std::max(tightest, l / bound);
+        }
+      }
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  std::cout << "slot travel / lambda: median " << median << ", path / travel at most " << tightest << "\n";
+  EXPECT_LT(median, 0.8) << "the ends do not sharpen Eq. 10";
+  EXPECT_GT(tightest, 0.5);  // and it is not uselessly loose
+}
+
+// The same for self pairs, relative: no distance between a point of one link and a point of
+// the other changes by more than the pair's travel over any sub-interval; both arms, so that
+// joints on two branches and links fixed to the base (torso, head) both occur.
+TEST(MotionBound, ASelfPairsTravelBoundsTheChangeOfEveryDistanceOnEverySubInterval) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup group(model, "base", {"right_gripper", "left_gripper"});
+  const DistanceEngine engine(model, group, {}, loadSelfCollisionExemptions(test::baxterExemptions(), model));
+  auto ws = engine.makeWorkspace();
+  GroupKinematics fk(model, group);
+  const auto& pairs = engine.selfCollisionPairs();
+  const std::size_t dof = group.dof(), n_slots = engine.linkSlots().size();
+  std::vector<double> axis_a(n_slots * dof), axis_b(n_slots * dof);
+  std::mt19937_64 rng(23);
+  std::vector<std::vector<Eigen::Vector3d>> points(model.links().size());  // link frame
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    for (const auto& p : model.links()[l].collisions)
+      for (int k = 0; k < 4; ++k) points[l].push_back(p.link_T_shape * randomPointOf(p.shape, rng));
+  }
+  std::vector<double> ratios;
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto [qa, qb] = randomSegment(group, rng, trial % 2 == 0 ? 1.0 : 0.4);
+    engine.axisDistances(qa.data(), *ws, axis_a.data());
+    engine.axisDistances(qb.data(), *ws, axis_b.data());
+    std::vector<std::vector<Eigen::Isometry3d>> poses;  // at t = k / 16
+    for (int k = 0; k <= 16; ++k) {
+      fk.setConfiguration(Eigen::VectorXd(qa + (k / 16.0) * (qb - qa)));
+      poses.push_back(fk.rootTLinks());
+    }
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const SegmentTravel travel = engine.selfPairTravel(p, qa.data(), qb.data(), axis_a.data(), axis_b.data());
+      const double lambda = engine.selfPairMotionBound(p, qa.data(), qb.data());
+      ASSERT_NEAR(travel.lambda, lambda, 1e-12);
+      if (lambda > 0.0) ratios.push_back(travel.over(0.0, 1.0) / lambda);
+      const auto [a, b] = pairs[p];
+      for (const auto& pa : points[static_cast<std::size_t>(a)]) {
+        for (const auto& pb : points[static_cast<std::size_t>(b)]) {
+          auto distance = [&](int k) {
+            const auto& at = poses[static_cast<std::size_t>(k)];
+            return (at[static_cast<std::size_t>(a)] * pa - at[static_cast<std::size_t>(b)] * pb).norm();
+          };
+          for (int ka = 0; ka < 16; ka += 3) {
+            for (int kb = ka + 1; kb <= 16; kb += 2) {
+              ASSERT_LE(std::abs(distance(kb) - distance(ka)), travel.over(ka / 16.0, kb / 16.0) + 1e-12)
+                  << "pair " << p << " trial " << trial;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::cout << "self pair travel / lambda: median " << ratios[ratios.size() / 2] << "\n";
+  EXPECT_LT(ratios[ratios.size() / 2], 0.8) << "the ends do not sharpen Eq. 10";
 }
 
 // The weighted minimum of the distance model over the segment, by dense sampling, and the

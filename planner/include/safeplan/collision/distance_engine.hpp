@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "safeplan/collision/motion_bound.hpp"
 #include "safeplan/model/joint_group.hpp"
 #include "safeplan/model/kinematics.hpp"
 #include "safeplan/geometry/obstacle.hpp"
@@ -213,6 +214,22 @@ class DistanceEngine {
   /// segment, from the joints below the two links' common ancestor only (a joint above both
   /// moves them rigidly together), each joint's term from the link it moves.
   double selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const;
+
+  /// Upper bounds on how far slot s's points (its spheres) are from group joint j's axis at
+  /// q, out[s * dof + j] (linkSlots().size() x dof entries), each at most Eq. 10's R_j: 0
+  /// where j does not move the slot, R_j for a prismatic joint. The ends' part of SegmentTravel
+  /// (motion_bound.hpp). No allocation.
+  void axisDistances(const double* q, DistanceWorkspace& ws, double* out) const;
+
+  /// Eq. 10 sharpened by the ends (SegmentTravel) for slot `slot` along qa -> qb, from
+  /// axisDistances() at qa and at qb; its lambda is motionBound()'s.
+  SegmentTravel slotTravel(std::size_t slot, const double* qa, const double* qb, const double* axis_a,
+                           const double* axis_b) const;
+
+  /// The same for self pair `pair`, relative as selfPairMotionBound() (whose value its lambda
+  /// is): each joint below the links' common ancestor with the distances of the link it moves.
+  SegmentTravel selfPairTravel(std::size_t pair, const double* qa, const double* qb, const double* axis_a,
+                               const double* axis_b) const;
 
   /// Every checked self pair in contact at q (link indices), for diagnostics; allocates.
   std::vector<std::pair<int, int>> selfCollidingPairs(const double* q, DistanceWorkspace& ws) const;

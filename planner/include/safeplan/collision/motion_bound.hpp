@@ -1,7 +1,9 @@
 #pragma once
 // Motion bounds of links along straight joint-space segments (paper Appendix A, Eq. 10).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "safeplan/model/joint_group.hpp"
@@ -24,6 +26,61 @@ inline double motionBound(const double* coefficients, const double* qa, const do
   double bound = 0.0;
   for (std::size_t j = 0; j < dof; ++j) bound += coefficients[j] * std::abs(qb[j] - qa[j]);
   return bound;
+}
+
+/// Eq. 10 sharpened by the configurations at the segment's ends (issue 15). Eq. 10 bounds a
+/// point's distance to joint j's axis by R_j, its largest value over all configurations, which
+/// for a roll joint (Baxter's e0, w0, w2: the axis runs along the limb) is the whole limb's
+/// length though the point may lie next to the axis. Along q(t) = qa + t (qb - qa) a point's
+/// speed is at most sum_j |dq_j| r_j(t) (motion_bound.cpp), with r_j(t) its distance to j's
+/// axis; that changes only as the joints distal to j move it in j's frame, so
+///   r_j(t) <= r_j(0) + t sum_{k distal to j} R_k |dq_k|,
+/// and likewise from qb. Integrated over [ta, tb], the path any point travels is at most
+///   (tb - ta) min(lambda, A_a + G (ta + tb) / 2, A_b + G (1 - (ta + tb) / 2)),
+/// A_a = sum_j |dq_j| r_j(qa), A_b the same at qb, G = sum_j |dq_j| sum_{k distal} R_k |dq_k|,
+/// lambda Eq. 10's. A bound on the path, not only on the displacement, so Eq. 10's proof
+/// (eta_a + eta_b > travel over the interval) holds on every sub-interval with its own value.
+struct SegmentTravel {
+  double from_a = 0.0;  ///< [m] A_a
+  double from_b = 0.0;  ///< [m] A_b
+  double growth = 0.0;  ///< [m] G
+  double lambda = 0.0;  ///< [m] Eq. 10's bound over the whole segment
+  /// [m] An upper bound on the length of the path any point travels while t runs over
+  /// [ta, tb] (0 <= ta <= tb <= 1).
+  double over(double ta, double tb) const {
+    const double mid = 0.5 * (ta + tb);
+    return (tb - ta) * std::min({lambda, from_a + growth * mid, from_b + growth * (1.0 - mid)});
+  }
+};
+
+/// The group's joints as a tree: distal[begin[j], begin[j + 1]) are the group joints whose
+/// child links joint j moves (j itself excluded), so that a point's distance to j's axis
+/// changes only as they move.
+struct JointTree {
+  std::vector<std::uint32_t> begin, distal;
+};
+JointTree makeJointTree(const RobotModel& model, const JointGroup& group);
+
+/// SegmentTravel from Eq. 10's coefficients R (`dof` of them) and the axis distances at the
+/// ends, r_a(j) and r_b(j) (each at most R_j; read only where R_j > 0).
+template <class AxisDistanceA, class AxisDistanceB>
+SegmentTravel segmentTravel(const double* coefficients, AxisDistanceA r_a, AxisDistanceB r_b, const JointTree& tree,
+                            const double* qa, const double* qb, std::size_t dof) {
+  SegmentTravel t;
+  for (std::size_t j = 0; j < dof; ++j) {
+    if (coefficients[j] <= 0.0) continue;
+    const double dq = std::abs(qb[j] - qa[j]);
+    t.lambda += coefficients[j] * dq;
+    t.from_a += std::min(r_a(j), coefficients[j]) * dq;
+    t.from_b += std::min(r_b(j), coefficients[j]) * dq;
+    double distal = 0.0;
+    for (std::uint32_t i = tree.begin[j]; i < tree.begin[j + 1]; ++i) {
+      const std::uint32_t k = tree.distal[i];
+      distal += coefficients[k] * std::abs(qb[k] - qa[k]);
+    }
+    t.growth += dq * distal;
+  }
+  return t;
 }
 
 }  // namespace safeplan
