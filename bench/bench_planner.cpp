@@ -81,6 +81,11 @@ void BM_Step(benchmark::State& state, Part part) {
       }
     }
   }
+  if (part == Part::Clearance) {  // what the time buys: Eq. 12's lower bound, over the segments
+    double sum = 0.0;
+    for (std::size_t i = 0; i < s.from.size(); ++i) sum += m.clearance().evaluate(s.from[i].data(), s.to[i].data(), *clearance_ws).clearance;
+    state.counters["mean_clearance_mm"] = 1e3 * sum / static_cast<double>(s.from.size());
+  }
 }
 
 // Time to the first solution on the balloons scenario, one seed per benchmark iteration:

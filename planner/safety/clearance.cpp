@@ -26,7 +26,7 @@ constexpr double kRefineCap = 0.02;
 struct Entry {
   double ta, tb;
   double eta_a, eta_b;  // the pair's distances at the ends
-  double lambda;        // motion bound of the link over [ta, tb]
+  double lambda;        // the link's travel over [ta, tb] (SegmentTravel::over)
   double delta;         // Eq. 11
   double weight;
   int slot, obstacle;
@@ -148,18 +148,25 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   // With ranking, the end distances start as bounds; without, every pair is evaluated at
   // both ends first, as Algorithm 4 is written.
   const bool exact_ends = !options_.rank_pairs_by_bounds;
+  // At each end, while the kinematics are there, the links' distances to the joints' axes
+  // too: each slot's travel (SegmentTravel, Eq. 10 sharpened by the ends) bounds Eq. 11's
+  // motion term on every sub-interval.
   if (exact_ends) {
     engine_.obstacleDistances(qa, options_.model, *d.distance, d.ends_a);
+    engine_.axisDistances(qa, *d.distance, d.axis_a.data());
     remember(0.0);
     engine_.obstacleDistances(qb, options_.model, *d.distance, d.ends_b);
+    engine_.axisDistances(qb, *d.distance, d.axis_b.data());
     remember(1.0);
     d.bound_a = d.ends_a.pair_distance;
     d.bound_b = d.ends_b.pair_distance;
     result.evaluations = 2 * n_slots * n_obs;
   } else {
     engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
+    engine_.axisDistances(qa, *d.distance, d.axis_a.data());
     remember(0.0);
     engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
+    engine_.axisDistances(qb, *d.distance, d.axis_b.data());
     remember(1.0);
   }
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
@@ -172,7 +179,8 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   };
   d.heap.clear();
   for (std::size_t s = 0; s < n_slots; ++s) {
-    const double lambda = engine_.motionBound(s, qa, qb);
+    d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
+    const double lambda = d.slot_travel[s].over(0.0, 1.0);
     for (std::size_t o = 0; o < n_obs; ++o) {
       const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
       if (exact_ends && (eta_a <= 0.0 || eta_b <= 0.0)) return collide(s, o);
@@ -229,10 +237,12 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     const double eta_m = engine_.pairDistanceAt(slotPose(tm, slot), slot, obstacle, options_.model, *d.distance);
     ++result.evaluations;
     if (eta_m <= 0.0) return collide(slot, obstacle);
-    const double half = 0.5 * e.lambda;  // the bound is linear in the joint displacement
-    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, half, estimate(e.eta_a, eta_m, half), e.weight, e.slot, e.obstacle, true});
+    // Each half with its own travel (at most half the parent's where Eq. 10's lambda decides).
+    const SegmentTravel& travel = d.slot_travel[slot];
+    const double left = travel.over(e.ta, tm), right = travel.over(tm, e.tb);
+    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
-    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, half, estimate(eta_m, e.eta_b, half), e.weight, e.slot, e.obstacle, true});
+    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   }
 

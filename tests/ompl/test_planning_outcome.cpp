@@ -80,7 +80,10 @@ TEST(PlanTimeline, BiRRTStarSamplesCarryTheBestCostAndTheGScoreAgainstTheReferen
     EXPECT_DOUBLE_EQ(*s.g_score, g(*s.best, reference, out.model->weights())) << s.time;
   }
   EXPECT_GT(solved, 0);
-  EXPECT_DOUBLE_EQ(out.timeline.back().best->clearance.layer1, out.cost.total.clearance.layer1);
+  // The samples are the planner's: its own path's cost, before the shortening (which may
+  // raise the clearance, as it does here since issue 15's sharper Eq. 10).
+  ASSERT_TRUE(out.shortening.has_value());
+  EXPECT_DOUBLE_EQ(out.timeline.back().best->clearance.layer1, out.shortening->raw_cost.total.clearance.layer1);
 }
 
 class BaselineTimeline : public ::testing::TestWithParam<std::string> {};
