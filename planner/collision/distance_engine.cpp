@@ -1169,16 +1169,11 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
   return exactSelfBound(*impl_, group_, fk, ws.data(), a, b);
 }
 
-void DistanceEngine::selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, double* out) const {
+void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const {
   ws.kinematics().setConfiguration(q);
-  // The spheres round the trees (and the boxes round fixed links) for every pair; then the
-  // pairs they leave at or below 0.
   placeTreeCentres(ws);
   for (const std::uint32_t p : impl_->screen.other_pair) out[p] = -kInf;
   screenPairs(*impl_, ws.data(), [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
-  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-    if (!(out[p] > 0.0)) out[p] = selfPairDistanceBound(q, p, ws, 0.0);
-  }
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {

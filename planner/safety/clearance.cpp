@@ -360,7 +360,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   DistanceWorkspace& dws = *d.distance;
   return proveFree(
       qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
-      [&](const double* q, double* out) { engine_.selfPairDistanceBounds(q, dws, out); },
+      [&](const double* q, double* out) { engine_.selfPairScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
       [&](const double* q, double* out) { engine_.axisDistances(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },

@@ -205,10 +205,13 @@ class DistanceEngine {
   /// what Eq. 10 asks of it and no more.
   double selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws, double need = 0.0) const;
 
-  /// selfPairDistanceBound(q, pair, ws, 0) for every checked self pair at once (out[p],
-  /// selfCollisionPairs() order, out sized by the caller): one pass over the pairs settles the
-  /// far ones by the spheres round their links. No allocation.
-  void selfPairDistanceBounds(const double* q, DistanceWorkspace& ws, double* out) const;
+  /// Lower bounds on every checked self pair's distance at q (out[p], selfCollisionPairs()
+  /// order, out sized by the caller) from one pass over the pairs: the spheres round the two
+  /// links' trees, or a tree's sphere against the box round a link fixed to the base; -inf
+  /// for a pair without spheres. A bound <= 0 is no contact, only no proof:
+  /// selfPairDistanceBound() decides. The validity-only proofs' first look at a segment's
+  /// ends. No allocation.
+  void selfPairScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const;
 
   /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
   /// segment, from the joints below the two links' common ancestor only (a joint above both
