@@ -2,7 +2,9 @@
 // Clearance of a straight joint-space segment (paper §4.2, Appendix A, Algorithms 1 and 4):
 // bisection continuous collision checking with per-link motion bounds, the priority queue
 // ordered by Algorithm 1 (weighted estimates when both segments are free, raw otherwise),
-// refined until the most dangerous entry's motion bound is at most epsilon.
+// refined until the most dangerous entry's motion bound is at most epsilon. The motion bound
+// of a sub-segment is Eq. 10 sharpened by the segment's ends (SegmentTravel,
+// motion_bound.hpp), never above Eq. 10's own: Eq. 11 and 12 hold as written with it.
 #include <cstddef>
 #include <memory>
 #include <vector>
