@@ -171,11 +171,10 @@ struct DistanceEngine::Impl {
   // fixed_primitives[fixed_begin[p], fixed_begin[p + 1]), enclosed by the axis-aligned box
   // [fixed_lower[p], fixed_upper[p]], and moves slot fixed_slot[p] (-1 when both links move).
   std::vector<internal::SphereTree> slot_trees;
-  // SegmentTravel (motion_bound.hpp): the group's joints as a tree, each joint's child link and
-  // whether it is prismatic; per (self pair, group joint) the slot whose distances to the
-  // joint's axis count (-1 where the joint moves neither link alone).
+  // SegmentTravel (motion_bound.hpp): the group's joints as a tree, and whether each is
+  // prismatic; per (self pair, group joint) the slot whose distances to the joint's axis
+  // count (-1 where the joint moves neither link alone).
   JointTree joint_tree;
-  std::vector<int> joint_child;
   std::vector<std::uint8_t> joint_prismatic;
   std::vector<int> pair_joint_slot;
   std::vector<internal::FixedPrimitive> fixed_primitives;
@@ -512,9 +511,7 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   }
   im.joint_tree = makeJointTree(model, group);
   for (int mj : group.modelJointIndices()) {
-    const Joint& joint = model.joints()[static_cast<std::size_t>(mj)];
-    im.joint_child.push_back(joint.child_link);
-    im.joint_prismatic.push_back(joint.type == JointType::Prismatic ? 1 : 0);
+    im.joint_prismatic.push_back(model.joints()[static_cast<std::size_t>(mj)].type == JointType::Prismatic ? 1 : 0);
   }
   im.slot_begin.push_back(im.lx.size());
   im.slot_group_begin.push_back(im.group_count);
@@ -1259,12 +1256,7 @@ void DistanceEngine::axisDistances(const double* q, DistanceWorkspace& ws, doubl
   placeTreeCentres(ws);
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t dof = group_.dof();
-  for (std::size_t j = 0; j < dof; ++j) {
-    const int child = im.joint_child[j];
-    const Eigen::Isometry3d& root_T_child = fk.rootTLink(child);
-    d.axis_direction[j] = root_T_child.linear() * model_.links()[static_cast<std::size_t>(child)].axis;
-    d.axis_origin[j] = root_T_child.translation();
-  }
+  jointAxes(fk, d.axis_direction.data(), d.axis_origin.data());
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
     const double* coefficients = motion_coefficients_.data() + s * dof;
     double* row = out + s * dof;

@@ -71,4 +71,15 @@ JointTree makeJointTree(const RobotModel& model, const JointGroup& group) {
   return tree;
 }
 
+void jointAxes(const GroupKinematics& fk, Eigen::Vector3d* direction, Eigen::Vector3d* origin) {
+  const RobotModel& model = fk.model();
+  const auto& joints = fk.group().modelJointIndices();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int child = model.joints()[static_cast<std::size_t>(joints[j])].child_link;
+    const Eigen::Isometry3d& root_T_child = fk.rootTLink(child);
+    direction[j] = root_T_child.linear() * model.links()[static_cast<std::size_t>(child)].axis;
+    origin[j] = root_T_child.translation();
+  }
+}
+
 }  // namespace safeplan

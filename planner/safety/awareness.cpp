@@ -10,6 +10,7 @@
 namespace safeplan {
 namespace {
 constexpr Eigen::Index kMaxDof = 32;
+constexpr std::size_t kMaxTips = 8;
 using Configuration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 }  // namespace
 
@@ -41,9 +42,11 @@ SegmentAwareness::SegmentAwareness(const RobotModel& model, const JointGroup& gr
     if (!(v.gaze.norm() > 0.0)) throw std::invalid_argument("viewer '" + v.name + "' has a zero gaze direction");
   }
   if (static_cast<Eigen::Index>(group_.dof()) > kMaxDof) throw std::invalid_argument("SegmentAwareness supports up to 32 joints");
+  if (group_.tipLinkIndices().size() > kMaxTips) throw std::invalid_argument("SegmentAwareness supports up to 8 tips");
   for (int tip : group_.tipLinkIndices()) {
     appendMotionCoefficients(model_, group_, tip, {LocalSphere{}}, tip_motion_);  // the tip's origin
   }
+  joint_tree_ = makeJointTree(model_, group_);
 }
 
 double SegmentAwareness::state(const double* q, GroupKinematics& fk) const {
@@ -56,22 +59,52 @@ double SegmentAwareness::state(const double* q, GroupKinematics& fk) const {
   return worst;
 }
 
-std::size_t SegmentAwareness::intervals(const double* qa, const double* qb) const {
+void SegmentAwareness::tipLevers(const double* qa, const double* qb, const GroupKinematics& fk, double* lever) const {
   const std::size_t dof = group_.dof();
-  double travel = 0.0;  // bound on the travel of the farthest-moving tip
-  for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) {
-    travel = std::max(travel, motionBound(tip_motion_.data() + t * dof, qa, qb, dof));
+  Eigen::Vector3d direction[kMaxDof], origin[kMaxDof];
+  jointAxes(fk, direction, origin);
+  const auto& tips = group_.tipLinkIndices();
+  for (std::size_t t = 0; t < tips.size(); ++t) {
+    const Eigen::Vector3d p = fk.rootTLink(tips[t]).translation();
+    lever[t] = leverSum(
+        tip_motion_.data() + t * dof, [&](std::size_t j) { return (p - origin[j]).cross(direction[j]).norm(); }, qa, qb,
+        dof);
   }
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / options_.resolution)));
+}
+
+std::size_t SegmentAwareness::intervalsFrom(const double* qa, const double* qb, const double* lever_a,
+                                            const double* lever_b) const {
+  const std::size_t dof = group_.dof();
+  double speed = 0.0;  // the peak speed bound of the fastest tip
+  for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) {
+    SegmentTravel travel = segmentTravelBase(tip_motion_.data() + t * dof, joint_tree_, qa, qb, dof);
+    travel.from_a = lever_a[t];
+    travel.from_b = lever_b[t];
+    speed = std::max(speed, travel.peakSpeed());
+  }
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(speed / options_.resolution)));
+}
+
+std::size_t SegmentAwareness::intervals(const double* qa, const double* qb, GroupKinematics& fk) const {
+  double lever_a[kMaxTips], lever_b[kMaxTips];
+  fk.setConfiguration(qa);
+  tipLevers(qa, qb, fk, lever_a);
+  fk.setConfiguration(qb);
+  tipLevers(qa, qb, fk, lever_b);
+  return intervalsFrom(qa, qb, lever_a, lever_b);
 }
 
 double SegmentAwareness::segment(const double* qa, const double* qb, GroupKinematics& fk) const {
   if (viewers_.empty()) return 0.0;
-  const std::size_t n = intervals(qa, qb);
   const std::size_t dof = group_.dof();
+  // The ends exactly, not by interpolation, and with them the tips' levers there.
+  double lever_a[kMaxTips], lever_b[kMaxTips];
+  double worst = state(qa, fk);
+  tipLevers(qa, qb, fk, lever_a);
+  worst = std::max(worst, state(qb, fk));
+  tipLevers(qa, qb, fk, lever_b);
+  const std::size_t n = intervalsFrom(qa, qb, lever_a, lever_b);
   Configuration q(static_cast<Eigen::Index>(dof));  // fixed capacity: no heap allocation
-  double worst = 0.0;
-  worst = std::max(state(qa, fk), state(qb, fk));  // the ends exactly, not by interpolation
   for (std::size_t i = 1; i < n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n);
     interpolate(qa, qb, t, dof, q.data());

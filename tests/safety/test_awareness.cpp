@@ -50,7 +50,7 @@ TEST(SegmentAwareness, WorstAlongTheSegmentAtTheResolution) {
     const Eigen::VectorXd qb = qa + 0.3 * (test::randomConfiguration(b.group, rng) - qa);
     const double worst = awareness.segment(qa.data(), qb.data(), fk);
     // The states segment() checks are at most `resolution` of end-effector travel apart.
-    const std::size_t n = awareness.intervals(qa.data(), qb.data());
+    const std::size_t n = awareness.intervals(qa.data(), qb.data(), fk);
     double dense = 0.0, nearest = 1e9;
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     for (int i = 0; i <= 1000; ++i) {
@@ -104,7 +104,7 @@ TEST(SegmentAwareness, WithBothArmsTheWorstOfTheTwoGrippersCounts) {
   fk.setConfiguration(qb.data());
   const double left_travel = (fk.rootTLink(left).translation() - left_a).norm();
   ASSERT_GT(left_travel, 0.1);
-  EXPECT_GE(static_cast<double>(awareness.intervals(qa.data(), qb.data())), left_travel / 0.02);
+  EXPECT_GE(static_cast<double>(awareness.intervals(qa.data(), qb.data(), fk)), left_travel / 0.02);
   double dense = 0.0, nearest = 1e9;
   for (int i = 0; i <= 1000; ++i) {
     const Eigen::VectorXd q = qa + (i / 1000.0) * (qb - qa);

@@ -6,7 +6,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "safeplan/model/joint_group.hpp"
+#include "safeplan/model/kinematics.hpp"
 #include "safeplan/model/robot_model.hpp"
 #include "safeplan/collision/sphere_cover.hpp"
 
@@ -51,6 +54,14 @@ struct SegmentTravel {
     const double mid = 0.5 * (ta + tb);
     return (tb - ta) * std::min({lambda, from_a + growth * mid, from_b + growth * (1.0 - mid)});
   }
+  /// [m] The largest of the speed bounds min(lambda, A_a + G t, A_b + G (1 - t)) over
+  /// t in [0, 1] (per unit of t): no point travels farther than h times this on any interval
+  /// of length h, so n = ceil(peak / r) equal intervals keep every point within r per interval.
+  double peakSpeed() const {
+    // An increasing and a decreasing line: the minimum is largest where they cross.
+    const double t = growth > 0.0 ? std::clamp((from_b - from_a + growth) / (2.0 * growth), 0.0, 1.0) : 0.5;
+    return std::min({lambda, from_a + growth * t, from_b + growth * (1.0 - t)});
+  }
 };
 
 /// The group's joints as a tree: distal[begin[j], begin[j + 1]) are the group joints whose
@@ -61,18 +72,30 @@ struct JointTree {
 };
 JointTree makeJointTree(const RobotModel& model, const JointGroup& group);
 
-/// SegmentTravel from Eq. 10's coefficients R (`dof` of them) and the axis distances at the
-/// ends, r_a(j) and r_b(j) (each at most R_j; read only where R_j > 0).
-template <class AxisDistanceA, class AxisDistanceB>
-SegmentTravel segmentTravel(const double* coefficients, AxisDistanceA r_a, AxisDistanceB r_b, const JointTree& tree,
-                            const double* qa, const double* qb, std::size_t dof) {
+/// The group's joint axes at fk's configuration, in the root frame: a unit direction and a
+/// point on each (its child link's origin), per group joint, in group order (`direction` and
+/// `origin` hold group.dof() entries each).
+void jointAxes(const GroupKinematics& fk, Eigen::Vector3d* direction, Eigen::Vector3d* origin);
+
+/// SegmentTravel's A at one end: sum_j min(r(j), R_j) |dq_j| from Eq. 10's coefficients R
+/// (`dof` of them) and the axis distances r(j) there (read only where R_j > 0).
+template <class AxisDistance>
+double leverSum(const double* coefficients, AxisDistance r, const double* qa, const double* qb, std::size_t dof) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < dof; ++j) {
+    if (coefficients[j] > 0.0) sum += std::min(r(j), coefficients[j]) * std::abs(qb[j] - qa[j]);
+  }
+  return sum;
+}
+
+/// SegmentTravel without its ends' terms: lambda and G, which need no configuration.
+inline SegmentTravel segmentTravelBase(const double* coefficients, const JointTree& tree, const double* qa,
+                                       const double* qb, std::size_t dof) {
   SegmentTravel t;
   for (std::size_t j = 0; j < dof; ++j) {
     if (coefficients[j] <= 0.0) continue;
     const double dq = std::abs(qb[j] - qa[j]);
     t.lambda += coefficients[j] * dq;
-    t.from_a += std::min(r_a(j), coefficients[j]) * dq;
-    t.from_b += std::min(r_b(j), coefficients[j]) * dq;
     double distal = 0.0;
     for (std::uint32_t i = tree.begin[j]; i < tree.begin[j + 1]; ++i) {
       const std::uint32_t k = tree.distal[i];
@@ -80,6 +103,17 @@ SegmentTravel segmentTravel(const double* coefficients, AxisDistanceA r_a, AxisD
     }
     t.growth += dq * distal;
   }
+  return t;
+}
+
+/// SegmentTravel from Eq. 10's coefficients R and the axis distances at the ends, r_a(j) and
+/// r_b(j) (each at most R_j; read only where R_j > 0).
+template <class AxisDistanceA, class AxisDistanceB>
+SegmentTravel segmentTravel(const double* coefficients, AxisDistanceA r_a, AxisDistanceB r_b, const JointTree& tree,
+                            const double* qa, const double* qb, std::size_t dof) {
+  SegmentTravel t = segmentTravelBase(coefficients, tree, qa, qb, dof);
+  t.from_a = leverSum(coefficients, r_a, qa, qb, dof);
+  t.from_b = leverSum(coefficients, r_b, qa, qb, dof);
   return t;
 }
 

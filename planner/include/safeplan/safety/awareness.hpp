@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "safeplan/collision/motion_bound.hpp"
 #include "safeplan/model/joint_group.hpp"
 #include "safeplan/model/kinematics.hpp"
 #include "safeplan/model/robot_model.hpp"
@@ -49,10 +50,12 @@ class SegmentAwareness {
   /// Worst deviation at one state (over viewers and tips). Uses `fk` as scratch.
   double state(const double* q, GroupKinematics& fk) const;
   /// Worst deviation over the states of the segment spaced by at most `resolution` of
-  /// end-effector travel (a motion bound of the tips, Eq. 10), both ends included.
+  /// end-effector travel (the tips' travel bound, Eq. 10 sharpened by the ends:
+  /// SegmentTravel::peakSpeed()), both ends included. Uses `fk` as scratch.
   double segment(const double* qa, const double* qb, GroupKinematics& fk) const;
-  /// How many intervals segment() divides [qa, qb] into.
-  std::size_t intervals(const double* qa, const double* qb) const;
+  /// How many equal intervals segment() divides [qa, qb] into: no tip travels farther than
+  /// `resolution` on any of them. Uses `fk` as scratch (the kinematics of both ends).
+  std::size_t intervals(const double* qa, const double* qb, GroupKinematics& fk) const;
 
   const std::vector<Viewer>& viewers() const { return viewers_; }
   const AwarenessOptions& options() const { return options_; }
@@ -62,7 +65,12 @@ class SegmentAwareness {
   const JointGroup& group_;
   std::vector<Viewer> viewers_;
   AwarenessOptions options_;
+  // The tips' travel at one end (A of SegmentTravel, fk at that end), into lever[t].
+  void tipLevers(const double* qa, const double* qb, const GroupKinematics& fk, double* lever) const;
+  // The intervals from both ends' levers.
+  std::size_t intervalsFrom(const double* qa, const double* qb, const double* lever_a, const double* lever_b) const;
   std::vector<double> tip_motion_;  // motion coefficients, one row of dof per tip
+  JointTree joint_tree_;
 };
 
 }  // namespace safeplan
