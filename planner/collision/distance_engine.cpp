@@ -171,11 +171,10 @@ struct DistanceEngine::Impl {
   // fixed_primitives[fixed_begin[p], fixed_begin[p + 1]), enclosed by the axis-aligned box
   // [fixed_lower[p], fixed_upper[p]], and moves slot fixed_slot[p] (-1 when both links move).
   std::vector<internal::SphereTree> slot_trees;
-  // SegmentTravel (motion_bound.hpp): the group's joints as a tree, and whether each is
-  // prismatic; per (self pair, group joint) the slot whose distances to the joint's axis
-  // count (-1 where the joint moves neither link alone).
+  // SegmentTravel (motion_bound.hpp): the group's joints as a tree; per (self pair, group
+  // joint) the slot whose distances to the joint's axis count (-1 where the joint moves
+  // neither link alone).
   JointTree joint_tree;
-  std::vector<std::uint8_t> joint_prismatic;
   std::vector<int> pair_joint_slot;
   std::vector<internal::FixedPrimitive> fixed_primitives;
   std::vector<std::size_t> fixed_begin;
@@ -234,7 +233,7 @@ struct DistanceWorkspace::Data {
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
   std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
-  std::vector<Eigen::Vector3d> axis_direction, axis_origin;  // axisDistances(): root frame, per group joint
+  std::vector<JointAxis> axes;  // axisDistances(): per group joint, root frame
   internal::Traversal traversal;
 };
 
@@ -510,9 +509,6 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
   }
   im.joint_tree = makeJointTree(model, group);
-  for (int mj : group.modelJointIndices()) {
-    im.joint_prismatic.push_back(model.joints()[static_cast<std::size_t>(mj)].type == JointType::Prismatic ? 1 : 0);
-  }
   im.slot_begin.push_back(im.lx.size());
   im.slot_group_begin.push_back(im.group_count);
   im.group_begin.push_back(im.lx.size());
@@ -631,8 +627,7 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->tree_y.resize(engine.linkSlots().size());
   data_->tree_z.resize(engine.linkSlots().size());
   data_->near_pairs.resize(engine.selfCollisionPairs().size());
-  data_->axis_direction.resize(engine.group().dof());
-  data_->axis_origin.resize(engine.group().dof());
+  data_->axes.resize(engine.group().dof());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
   // Links that do not move with the group keep these poses (the reference configuration).
@@ -1256,7 +1251,7 @@ void DistanceEngine::axisDistances(const double* q, DistanceWorkspace& ws, doubl
   placeTreeCentres(ws);
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t dof = group_.dof();
-  jointAxes(fk, d.axis_direction.data(), d.axis_origin.data());
+  jointAxes(fk, d.axes.data());
   for (std::size_t s = 0; s < link_slots_.size(); ++s) {
     const double* coefficients = motion_coefficients_.data() + s * dof;
     double* row = out + s * dof;
@@ -1271,14 +1266,7 @@ void DistanceEngine::axisDistances(const double* q, DistanceWorkspace& ws, doubl
     // its parent's) and 1.2 x slower on bench_planner's segment_self_collision.
     const Eigen::Vector3d& centre = d.tree_centre[s];
     const double radius = tree.radius();
-    for (std::size_t j = 0; j < dof; ++j) {
-      if (coefficients[j] <= 0.0 || im.joint_prismatic[j]) {
-        row[j] = coefficients[j];
-        continue;
-      }
-      const double farthest = (centre - d.axis_origin[j]).cross(d.axis_direction[j]).norm() + radius;
-      row[j] = std::min(farthest, coefficients[j]);
-    }
+    for (std::size_t j = 0; j < dof; ++j) row[j] = lever(d.axes[j], centre, radius, coefficients[j]);
   }
 }
 

@@ -71,14 +71,15 @@ JointTree makeJointTree(const RobotModel& model, const JointGroup& group) {
   return tree;
 }
 
-void jointAxes(const GroupKinematics& fk, Eigen::Vector3d* direction, Eigen::Vector3d* origin) {
+void jointAxes(const GroupKinematics& fk, JointAxis* axes) {
   const RobotModel& model = fk.model();
   const auto& joints = fk.group().modelJointIndices();
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    const int child = model.joints()[static_cast<std::size_t>(joints[j])].child_link;
-    const Eigen::Isometry3d& root_T_child = fk.rootTLink(child);
-    direction[j] = root_T_child.linear() * model.links()[static_cast<std::size_t>(child)].axis;
-    origin[j] = root_T_child.translation();
+    const Joint& joint = model.joints()[static_cast<std::size_t>(joints[j])];
+    const Eigen::Isometry3d& root_T_child = fk.rootTLink(joint.child_link);
+    axes[j].direction = root_T_child.linear() * model.links()[static_cast<std::size_t>(joint.child_link)].axis;
+    axes[j].origin = root_T_child.translation();
+    axes[j].prismatic = joint.type == JointType::Prismatic;
   }
 }
 

@@ -61,14 +61,14 @@ double SegmentAwareness::state(const double* q, GroupKinematics& fk) const {
 
 void SegmentAwareness::tipLevers(const double* qa, const double* qb, const GroupKinematics& fk, double* lever) const {
   const std::size_t dof = group_.dof();
-  Eigen::Vector3d direction[kMaxDof], origin[kMaxDof];
-  jointAxes(fk, direction, origin);
+  JointAxis axes[kMaxDof];
+  jointAxes(fk, axes);
   const auto& tips = group_.tipLinkIndices();
   for (std::size_t t = 0; t < tips.size(); ++t) {
     const Eigen::Vector3d p = fk.rootTLink(tips[t]).translation();
+    const double* coefficients = tip_motion_.data() + t * dof;
     lever[t] = leverSum(
-        tip_motion_.data() + t * dof, [&](std::size_t j) { return (p - origin[j]).cross(direction[j]).norm(); }, qa, qb,
-        dof);
+        coefficients, [&](std::size_t j) { return safeplan::lever(axes[j], p, 0.0, coefficients[j]); }, qa, qb, dof);
   }
 }
 

@@ -72,10 +72,24 @@ struct JointTree {
 };
 JointTree makeJointTree(const RobotModel& model, const JointGroup& group);
 
-/// The group's joint axes at fk's configuration, in the root frame: a unit direction and a
-/// point on each (its child link's origin), per group joint, in group order (`direction` and
-/// `origin` hold group.dof() entries each).
-void jointAxes(const GroupKinematics& fk, Eigen::Vector3d* direction, Eigen::Vector3d* origin);
+/// A group joint's axis at some configuration, in the root frame: a unit direction and a
+/// point on it (its child link's origin); a prismatic joint has no lever (see lever()).
+struct JointAxis {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ(), origin = Eigen::Vector3d::Zero();
+  bool prismatic = false;
+};
+
+/// The group's joint axes at fk's configuration, in group order (`axes` holds group.dof()).
+void jointAxes(const GroupKinematics& fk, JointAxis* axes);
+
+/// The r(j) of leverSum() for a sphere (centre in the root frame, radius; a point has radius
+/// 0) at the axes' configuration: its farthest distance from the axis, at most Eq. 10's
+/// coefficient R_j; R_j itself for a prismatic joint (every point moves by its displacement)
+/// or where R_j <= 0 (the joint does not move it).
+inline double lever(const JointAxis& axis, const Eigen::Vector3d& centre, double radius, double coefficient) {
+  if (coefficient <= 0.0 || axis.prismatic) return coefficient;
+  return std::min((centre - axis.origin).cross(axis.direction).norm() + radius, coefficient);
+}
 
 /// SegmentTravel's A at one end: sum_j min(r(j), R_j) |dq_j| from Eq. 10's coefficients R
 /// (`dof` of them) and the axis distances r(j) there (read only where R_j > 0).
