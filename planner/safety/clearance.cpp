@@ -85,6 +85,11 @@ struct ClearanceWorkspace::Data {
   // dof), the travel of each pair that Eq. 10 as written leaves unproven, and the slots'
   // travels with a flag each (the obstacle pairs of a slot share one).
   std::vector<double> axis_a, axis_b;
+  // The configurations axis_a and axis_b belong to (empty: none yet). A planner segment asks
+  // for the same ends in Algorithm 4 and in the self proof, and a validity-only motion check
+  // in the obstacle and the self proofs: each table is made once per end (axisDistances() was
+  // 11 % of RRTConnect's first solution on balloons, measured by perf, before).
+  std::vector<double> axis_q_a, axis_q_b;
   std::vector<SegmentTravel> travel, slot_travel;
   std::vector<std::uint8_t> slot_travel_ready;
   Eigen::VectorXd q;
@@ -98,6 +103,31 @@ ClearanceWorkspace::ClearanceWorkspace(const DistanceEngine& engine) : data_(std
   data_->slot_travel_ready.resize(engine.linkSlots().size());
 }
 ClearanceWorkspace::~ClearanceWorkspace() = default;
+
+namespace {
+// The axis distances at qa and qb into d.axis_a and d.axis_b, each computed only when its
+// table does not hold that configuration already (either table may: a segment's qb is often
+// the next one's qa). The engine's kinematics are left where the last computation left them.
+void axesAtEnds(const DistanceEngine& engine, const double* qa, const double* qb, ClearanceWorkspace::Data& d) {
+  const std::size_t dof = engine.group().dof();
+  auto holds = [dof](const std::vector<double>& key, const double* q) {
+    return key.size() == dof && std::equal(key.begin(), key.end(), q);
+  };
+  auto fill = [&](const double* q, std::vector<double>& table, std::vector<double>& key, std::vector<double>& other,
+                  std::vector<double>& other_key) {
+    if (holds(key, q)) return;
+    if (holds(other_key, q)) {
+      table = other;
+    } else {
+      engine.axisDistances(q, *d.distance, table.data());
+    }
+    key.assign(q, q + dof);
+  };
+  // qb first, where the kinematics usually are (proveFree's screens end there).
+  fill(qb, d.axis_b, d.axis_q_b, d.axis_a, d.axis_q_a);
+  fill(qa, d.axis_a, d.axis_q_a, d.axis_b, d.axis_q_b);
+}
+}  // namespace
 
 SegmentClearance::SegmentClearance(const DistanceEngine& engine, ClearanceOptions options)
     : engine_(engine), options_(options) {
@@ -148,27 +178,24 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   // With ranking, the end distances start as bounds; without, every pair is evaluated at
   // both ends first, as Algorithm 4 is written.
   const bool exact_ends = !options_.rank_pairs_by_bounds;
-  // At each end, while the kinematics are there, the links' distances to the joints' axes
-  // too: each slot's travel (SegmentTravel, Eq. 10 sharpened by the ends) bounds Eq. 11's
-  // motion term on every sub-interval.
+  // At both ends, the links' distances to the joints' axes too (once per end: axesAtEnds()):
+  // each slot's travel (SegmentTravel, Eq. 10 sharpened by the ends) bounds Eq. 11's motion
+  // term on every sub-interval.
   if (exact_ends) {
     engine_.obstacleDistances(qa, options_.model, *d.distance, d.ends_a);
-    engine_.axisDistances(qa, *d.distance, d.axis_a.data());
     remember(0.0);
     engine_.obstacleDistances(qb, options_.model, *d.distance, d.ends_b);
-    engine_.axisDistances(qb, *d.distance, d.axis_b.data());
     remember(1.0);
     d.bound_a = d.ends_a.pair_distance;
     d.bound_b = d.ends_b.pair_distance;
     result.evaluations = 2 * n_slots * n_obs;
   } else {
     engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
-    engine_.axisDistances(qa, *d.distance, d.axis_a.data());
     remember(0.0);
     engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
-    engine_.axisDistances(qb, *d.distance, d.axis_b.data());
     remember(1.0);
   }
+  axesAtEnds(engine_, qa, qb, d);
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
     result.collision = true;
     result.clearance = result.weighted_clearance = 0.0;
@@ -276,7 +303,7 @@ namespace {
 // exactly) or when a travel falls below kSmallestMotion unproven.
 //   ends(q, out):         a bound for every pair at q;
 //   lambda(pair):         the pair's Eq. 10 bound over the whole segment;
-//   axes(q, out):         the axis distances at q (DistanceEngine::axisDistances());
+//   axes(qa, qb):         the axis distances at both ends into d.axis_a/b (axesAtEnds());
 //   travel(pair):         the pair's SegmentTravel, from the axis distances in d.axis_a/b;
 //   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
 using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
@@ -292,8 +319,7 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
   d.travel.resize(pairs);
   ends(qa, d.eta_a.data());
   ends(qb, d.eta_b.data());
-  // The axis distances once a pair needs them: at qb first, where the kinematics are, then at
-  // qa, where the refinements below start.
+  // The axis distances once a pair needs them.
   bool axes_known = false;
   // The pairs the cheap bounds leave unproven, refined at qa, then all of them at qb: one
   // forward kinematics per end, not one per pair and end.
@@ -301,8 +327,7 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
     const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
     if (eta_a + eta_b > lambda_of(pair) && eta_a > 0.0 && eta_b > 0.0) continue;
     if (!axes_known) {
-      axes(qb, d.axis_b.data());
-      axes(qa, d.axis_a.data());
+      axes(qa, qb);
       axes_known = true;
     }
     d.travel[pair] = travel_of(pair);
@@ -362,7 +387,7 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
       qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
       [&](const double* q, double* out) { engine_.selfPairScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
-      [&](const double* q, double* out) { engine_.axisDistances(q, dws, out); },
+      [&](const double* a, const double* b) { axesAtEnds(engine_, a, b, d); },
       [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }
@@ -381,7 +406,7 @@ bool SegmentClearance::obstacleFree(const double* qa, const double* qb, Clearanc
       qa, qb, n_slots * n_obs, engine_.group().dof(), d,
       [&](const double* q, double* out) { engine_.obstacleScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return d.slot_lambda[pair / n_obs]; },
-      [&](const double* q, double* out) { engine_.axisDistances(q, dws, out); },
+      [&](const double* a, const double* b) { axesAtEnds(engine_, a, b, d); },
       [&](std::size_t pair) {
         const std::size_t s = pair / n_obs;
         if (!d.slot_travel_ready[s]) {
