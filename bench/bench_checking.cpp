@@ -4,6 +4,7 @@
 // at both_arms.yaml's left start):
 //  - BM_FreeState/*:     one collision-free state: self-collision alone, and the whole
 //                        validity check a planner makes (joint limits, obstacles, self);
+//  - BM_FreeStates4/*:   the same states four per call, in the SIMD lanes;
 //  - BM_FirstSolution/*: time to the first solution, RRTConnect and BiRRTStar (one thread),
 //                        seeds 1-30 in this one process; the counters are the planner's own
 //                        first-solution times (median and mean over the seeds, milliseconds).
@@ -92,6 +93,41 @@ void BM_FreeState(benchmark::State& state, const Arms& (*arms)(), Check check) {
   state.counters["rejected"] = static_cast<double>(rejected);  // 0: every state is free
 }
 
+// The same free states four per call (DistanceEngine::selfCollisions() and the batch
+// provesObstaclesApart(): the states in the SIMD lanes), against BM_FreeState's one per call
+// (the pairs, or the obstacles, in the lanes). The time is per call of four; the counter
+// per_state_s is per state.
+void BM_FreeStates4(benchmark::State& state, const Arms& (*arms)(), Check check) {
+  const Arms& a = arms();
+  const SafetyModel& m = *a.model;
+  const std::size_t dof = m.group().dof();
+  std::vector<double> qs;
+  for (const auto& q : a.free_states) qs.insert(qs.end(), q.data(), q.data() + q.size());
+  auto distance_ws = m.engine().makeWorkspace();
+  constexpr std::size_t kPerCall = DistanceEngine::kStateLanes;
+  std::uint8_t verdict[kPerCall];
+  std::size_t k = 0, rejected = 0;
+  for (auto _ : state) {
+    const double* q = qs.data() + (k % a.free_states.size()) * dof;
+    k += kPerCall;
+    if (check == Check::Valid) {
+      m.engine().selfCollisions(q, kPerCall, *distance_ws, verdict);
+      for (std::uint8_t& v : verdict) v = !v;
+      std::uint8_t apart[kPerCall];
+      m.engine().provesObstaclesApart(q, kPerCall, *distance_ws, apart);
+      for (std::size_t i = 0; i < kPerCall; ++i) verdict[i] &= apart[i];
+    } else {
+      m.engine().selfCollisions(q, kPerCall, *distance_ws, verdict);
+      for (std::uint8_t& v : verdict) v = !v;
+    }
+    benchmark::DoNotOptimize(verdict);
+    for (std::uint8_t v : verdict) rejected += v ? 0 : 1;
+  }
+  state.counters["per_state_s"] =
+      benchmark::Counter(static_cast<double>(kPerCall), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["rejected"] = static_cast<double>(rejected);  // 0: every state is free
+}
+
 void BM_FirstSolution(benchmark::State& state, const Arms& (*arms)(), const char* planner) {
   const Arms& a = arms();
   PlanRequest r;
@@ -126,6 +162,10 @@ BENCHMARK_CAPTURE(BM_FreeState, right_arm_self_collision, rightArm, Check::SelfC
 BENCHMARK_CAPTURE(BM_FreeState, both_arms_self_collision, bothArms, Check::SelfCollision)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FreeState, right_arm_valid, rightArm, Check::Valid)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FreeState, both_arms_valid, bothArms, Check::Valid)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FreeStates4, right_arm_self_collision, rightArm, Check::SelfCollision)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FreeStates4, both_arms_self_collision, bothArms, Check::SelfCollision)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FreeStates4, right_arm_self_and_obstacles, rightArm, Check::Valid)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FreeStates4, both_arms_self_and_obstacles, bothArms, Check::Valid)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_rrtconnect, rightArm, "rrtconnect")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_birrtstar, rightArm, "birrtstar")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, both_arms_rrtconnect, bothArms, "rrtconnect")->Unit(benchmark::kMillisecond)->Iterations(30);

@@ -1,6 +1,8 @@
 #include "safeplan/collision/distance_engine.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -233,6 +235,15 @@ struct DistanceWorkspace::Data {
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
   std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
+  // Several states per call (kStateLanes lanes): each lane's kinematics and its slots' tree
+  // centres (lane_centre[l * slots + s], at lane_fk[l]'s version lane_version[l]); the same
+  // centres with the lanes side by side (lane_x[s * 4 + l]); per self pair the lanes whose
+  // screen left it unsettled (bit l), padded with zeros to whole 8-byte words.
+  std::vector<GroupKinematics> lane_fk;
+  std::vector<std::uint64_t> lane_version;
+  std::vector<Eigen::Vector3d> lane_centre;
+  std::vector<double> lane_x, lane_y, lane_z;
+  std::vector<std::uint8_t> near_lanes;
   std::vector<JointAxis> axes;  // axisDistances(): per group joint, root frame
   internal::Traversal traversal;
 };
@@ -626,7 +637,18 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->tree_x.resize(engine.linkSlots().size());
   data_->tree_y.resize(engine.linkSlots().size());
   data_->tree_z.resize(engine.linkSlots().size());
-  data_->near_pairs.resize(engine.selfCollisionPairs().size());
+  data_->near_pairs.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
+  constexpr std::size_t kL = DistanceEngine::kStateLanes;
+  data_->lane_fk.reserve(kL);
+  for (std::size_t l = 0; l < kL; ++l) {
+    data_->lane_fk.emplace_back(engine.model(), engine.group(), engine.referenceConfiguration());
+  }
+  data_->lane_version.assign(kL, 0);
+  data_->lane_centre.resize(kL * engine.linkSlots().size());
+  data_->lane_x.resize(kL * engine.linkSlots().size());
+  data_->lane_y.resize(kL * engine.linkSlots().size());
+  data_->lane_z.resize(kL * engine.linkSlots().size());
+  data_->near_lanes.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
   data_->axes.resize(engine.group().dof());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
@@ -970,16 +992,20 @@ void DistanceEngine::placeTreeCentres(DistanceWorkspace& ws) const {
 }
 
 double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const {
-  const Impl& im = *impl_;
-  const GroupKinematics& fk = ws.kinematics();
-  DistanceWorkspace::Data& d = ws.data();
   placeTreeCentres(ws);
+  return selfSphereBoundAt(pair, ws.kinematics(), ws.data().tree_centre.data(), ws, need);
+}
+
+double DistanceEngine::selfSphereBoundAt(std::size_t pair, const GroupKinematics& fk, const Eigen::Vector3d* tree_centre,
+                                         DistanceWorkspace& ws, double need) const {
+  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
   const auto [sa, sb] = self_pair_slots_[pair];
   if (sa >= 0 && sb >= 0) {
     // Both links move: their roots' spheres, then the trees in link b's frame.
     const auto a = static_cast<std::size_t>(sa), b = static_cast<std::size_t>(sb);
     if (im.slot_trees[a].empty() || im.slot_trees[b].empty()) return -kInf;  // no spheres, no bound
-    const double whole = (d.tree_centre[a] - d.tree_centre[b]).norm() - im.slot_trees[a].radius() - im.slot_trees[b].radius();
+    const double whole = (tree_centre[a] - tree_centre[b]).norm() - im.slot_trees[a].radius() - im.slot_trees[b].radius();
     if (whole > need) return whole;
     const Eigen::Isometry3d b_T_a = fk.rootTLink(link_slots_[b]).inverse(Eigen::Isometry) * fk.rootTLink(link_slots_[a]);
     return internal::treeTreeBound(im.slot_trees[a], internal::Placement::of(b_T_a), im.slot_trees[b], need, d.traversal);
@@ -991,11 +1017,11 @@ double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, 
   const auto s = static_cast<std::size_t>(slot);
   const internal::SphereTree& tree = im.slot_trees[s];
   if (tree.empty()) return -kInf;
-  const double whole = internal::sphereToBox(d.tree_centre[s], tree.radius(), im.fixed_lower[pair], im.fixed_upper[pair]);
+  const double whole = internal::sphereToBox(tree_centre[s], tree.radius(), im.fixed_lower[pair], im.fixed_upper[pair]);
   if (whole > need) return whole;
   double bound = kInf;
   for (std::size_t k = im.fixed_begin[pair]; k < im.fixed_begin[pair + 1]; ++k) {
-    bound = std::min(bound, internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), d.tree_centre[s],
+    bound = std::min(bound, internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), tree_centre[s],
                                                      im.fixed_primitives[k], need, d.traversal));
     if (bound <= 0.0) break;
   }
@@ -1061,11 +1087,15 @@ double DistanceEngine::obstaclePairBound(const double* q, std::size_t slot, std:
 }
 
 bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws) const {
-  using simd::load, simd::splat, simd::vmax;
-  const Impl& im = *impl_;
-  GroupKinematics& fk = ws.kinematics();
-  fk.setConfiguration(q);
+  ws.kinematics().setConfiguration(q);
   placeTreeCentres(ws);
+  return obstaclesApartAt(ws.kinematics(), ws.data().tree_centre.data(), ws);
+}
+
+bool DistanceEngine::obstaclesApartAt(const GroupKinematics& fk, const Eigen::Vector3d* tree_centre,
+                                      DistanceWorkspace& ws) const {
+  using simd::splat;
+  const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t padded = im.obstacle_lx.size();
   constexpr double kProof = kTreeSlack;  // below it, no proof of the sphere loop's sign
@@ -1074,7 +1104,7 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
     if (tree.empty()) return false;
     // The tree's root sphere against the boxes round four obstacles at a time: a squared
     // distance beyond the radius settles the pair.
-    const Eigen::Vector3d& c = d.tree_centre[s];
+    const Eigen::Vector3d& c = tree_centre[s];
     const D4 reach2 = splat<D4>(tree.radius() * tree.radius());
     for (std::size_t o = 0; o < padded; o += 4) {
       const D4 d2 = squaredGapsToBoxes(im, o, c);
@@ -1090,6 +1120,23 @@ bool DistanceEngine::provesObstaclesApart(const double* q, DistanceWorkspace& ws
 }
 
 namespace {
+// Calls visit(p) in increasing p for every byte flags[p] with a bit of `bits` set (flags padded
+// with zeros to whole 8-byte words), skipping a word of eight clear bytes at a time (most
+// pairs are settled by the screen); stops, returning false, at the first visit that does.
+template <class Visit>
+bool forEachFlagged(const std::vector<std::uint8_t>& flags, std::uint8_t bits, Visit visit) {
+  const std::uint64_t word_bits = 0x0101010101010101ULL * bits;
+  for (std::size_t w = 0; w < flags.size(); w += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, flags.data() + w, sizeof word);
+    if ((word & word_bits) == 0) continue;
+    for (std::size_t p = w; p < w + 8; ++p) {
+      if ((flags[p] & bits) && !visit(p)) return false;
+    }
+  }
+  return true;
+}
+
 // The first screen of the self checks: for every self pair with spheres, emit(pair, d2, reach)
 // with d2 the squared distance between the centres of the spheres round its links' trees (or
 // from the tree's centre to the box round a fixed link) and reach the radii that must fit in
@@ -1143,12 +1190,12 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   std::uint8_t* near = d.near_pairs.data();
   for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
   screenPairs(im, d, [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
-  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-    if (!near[p]) continue;
-    if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
+  const bool stopped = forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
+    if (selfSphereBound(p, ws, 0.0) > 0.0) return true;
     const auto [a, b] = self_pairs_[p];
-    if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
-  }
+    return !exactSelfContact(im, group_, fk, d, a, b) || on_contact(a, b);
+  });
+  (void)stopped;
 }
 
 double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
@@ -1190,6 +1237,146 @@ std::vector<std::pair<int, int>> DistanceEngine::selfCollidingPairs(const double
     return true;
   });
   return pairs;
+}
+
+void DistanceEngine::placeStateLanes(const double* qs, std::size_t first, std::size_t count, DistanceWorkspace& ws) const {
+  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t dof = group_.dof(), n_slots = link_slots_.size();
+  for (std::size_t l = 0; l < count; ++l) {
+    GroupKinematics& fk = d.lane_fk[l];
+    fk.setConfiguration(qs + (first + l) * dof);
+    if (d.lane_version[l] == fk.version()) continue;  // this lane's centres are those already
+    Eigen::Vector3d* centre = d.lane_centre.data() + l * n_slots;
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      centre[s] = fk.rootTLink(link_slots_[s]) * im.slot_trees[s].centre();
+      d.lane_x[s * kStateLanes + l] = centre[s].x();
+      d.lane_y[s * kStateLanes + l] = centre[s].y();
+      d.lane_z[s * kStateLanes + l] = centre[s].z();
+    }
+    d.lane_version[l] = fk.version();
+  }
+  // Spare lanes repeat the last state, so that every lane holds a real configuration's values.
+  for (std::size_t l = count; l < kStateLanes; ++l) {
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      d.lane_x[s * kStateLanes + l] = d.lane_x[s * kStateLanes + count - 1];
+      d.lane_y[s * kStateLanes + l] = d.lane_y[s * kStateLanes + count - 1];
+      d.lane_z[s * kStateLanes + l] = d.lane_z[s * kStateLanes + count - 1];
+    }
+  }
+}
+
+void DistanceEngine::selfCollisions(const double* qs, std::size_t count, DistanceWorkspace& ws,
+                                    std::uint8_t* has_contact) const {
+  using simd::load, simd::splat, simd::vmax, simd::lessEqualMask;
+  static_assert(kStateLanes == 4, "the lanes are one D4");
+  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t dof = group_.dof(), n_slots = link_slots_.size();
+  const auto& sc = im.screen;
+  for (std::size_t first = 0; first < count; first += kStateLanes) {
+    const std::size_t lanes = std::min(kStateLanes, count - first);
+    placeStateLanes(qs, first, lanes, ws);
+    // The screen of forEachSelfContact() with the states in the lanes: per pair, the bits of
+    // the lanes it leaves unsettled.
+    std::uint8_t* near = d.near_lanes.data();
+    for (const std::uint32_t p : sc.other_pair) near[p] = 0xf;
+    {
+      const double* x = d.lane_x.data();
+      const double* y = d.lane_y.data();
+      const double* z = d.lane_z.data();
+      const std::uint32_t* a = sc.a.data();
+      const std::uint32_t* b = sc.b.data();
+      const std::uint32_t* pair = sc.pair.data();
+      const double* reach = sc.reach.data();
+      const std::size_t n = sc.pair.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t ia = a[i] * kStateLanes, ib = b[i] * kStateLanes;
+        const D4 dx = load<D4>(x + ia) - load<D4>(x + ib);
+        const D4 dy = load<D4>(y + ia) - load<D4>(y + ib);
+        const D4 dz = load<D4>(z + ia) - load<D4>(z + ib);
+        near[pair[i]] = static_cast<std::uint8_t>(lessEqualMask(dx * dx + dy * dy + dz * dz, splat<D4>(reach[i] * reach[i])));
+      }
+    }
+    {
+      const double* x = d.lane_x.data();
+      const double* y = d.lane_y.data();
+      const double* z = d.lane_z.data();
+      const std::uint32_t* slot = sc.fixed_slot.data();
+      const std::uint32_t* pair = sc.fixed_pair.data();
+      const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
+      const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
+      const double* reach = sc.fixed_reach.data();
+      const std::size_t n = sc.fixed_pair.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = slot[i] * kStateLanes;
+        const D4 cx = load<D4>(x + k), cy = load<D4>(y + k), cz = load<D4>(z + k);
+        const D4 ox = vmax(vmax(splat<D4>(lx[i]) - cx, cx - splat<D4>(ux[i])), D4{});
+        const D4 oy = vmax(vmax(splat<D4>(ly[i]) - cy, cy - splat<D4>(uy[i])), D4{});
+        const D4 oz = vmax(vmax(splat<D4>(lz[i]) - cz, cz - splat<D4>(uz[i])), D4{});
+        near[pair[i]] = static_cast<std::uint8_t>(lessEqualMask(ox * ox + oy * oy + oz * oz, splat<D4>(reach[i] * reach[i])));
+      }
+    }
+    // Each lane's unsettled pairs in pair order, as forEachSelfContact() takes them.
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const double* q = qs + (first + l) * dof;
+      const GroupKinematics& lane_fk = d.lane_fk[l];
+      const Eigen::Vector3d* centre = d.lane_centre.data() + l * n_slots;
+      const bool free = forEachFlagged(d.near_lanes, static_cast<std::uint8_t>(1u << l), [&](std::size_t p) {
+        if (selfSphereBoundAt(p, lane_fk, centre, ws, 0.0) > 0.0) return true;
+        // The exact verdict in the workspace's own kinematics, which its placed primitives
+        // follow (a spheres' contact is rare in a free state).
+        GroupKinematics& fk = ws.kinematics();
+        fk.setConfiguration(q);
+        const auto [la, lb] = self_pairs_[p];
+        return !exactSelfContact(im, group_, fk, d, la, lb);
+      });
+      has_contact[first + l] = free ? 0 : 1;
+    }
+  }
+}
+
+void DistanceEngine::provesObstaclesApart(const double* qs, std::size_t count, DistanceWorkspace& ws,
+                                          std::uint8_t* apart) const {
+  using simd::load, simd::splat, simd::vmax, simd::lessEqualMask;
+  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
+  const std::size_t n_slots = link_slots_.size();
+  const std::size_t n_obs = obstacles_.size();
+  for (std::size_t first = 0; first < count; first += kStateLanes) {
+    const std::size_t lanes = std::min(kStateLanes, count - first);
+    placeStateLanes(qs, first, lanes, ws);
+    unsigned open = (1u << lanes) - 1;  // the lanes not disproven yet
+    // Each slot's root sphere against each obstacle's box, the four states in the lanes; a
+    // lane whose sphere reaches the box is settled for that state alone, as the single-state
+    // call settles it (the tree against the exact shape).
+    for (std::size_t s = 0; s < n_slots && open; ++s) {
+      const internal::SphereTree& tree = im.slot_trees[s];
+      if (tree.empty()) {
+        open = 0;
+        break;
+      }
+      const D4 cx = load<D4>(d.lane_x.data() + s * kStateLanes);
+      const D4 cy = load<D4>(d.lane_y.data() + s * kStateLanes);
+      const D4 cz = load<D4>(d.lane_z.data() + s * kStateLanes);
+      const D4 reach2 = splat<D4>(tree.radius() * tree.radius());
+      for (std::size_t o = 0; o < n_obs && open; ++o) {
+        const D4 ox = vmax(vmax(splat<D4>(im.obstacle_lx[o]) - cx, cx - splat<D4>(im.obstacle_ux[o])), D4{});
+        const D4 oy = vmax(vmax(splat<D4>(im.obstacle_ly[o]) - cy, cy - splat<D4>(im.obstacle_uy[o])), D4{});
+        const D4 oz = vmax(vmax(splat<D4>(im.obstacle_lz[o]) - cz, cz - splat<D4>(im.obstacle_uz[o])), D4{});
+        unsigned reach = lessEqualMask(ox * ox + oy * oy + oz * oz, reach2) & open;
+        while (reach) {
+          const unsigned l = static_cast<unsigned>(__builtin_ctz(reach));
+          reach &= reach - 1;
+          const double bound = internal::treeShapeBound(tree, d.lane_fk[l].rootTLink(link_slots_[s]),
+                                                        d.lane_centre[l * n_slots + s], im.obstacle_primitives[o],
+                                                        kTreeSlack, d.traversal);
+          if (!(bound > kTreeSlack)) open &= ~(1u << l);
+        }
+      }
+    }
+    for (std::size_t l = 0; l < lanes; ++l) apart[first + l] = (open >> l) & 1u;
+  }
 }
 
 double DistanceEngine::pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,

@@ -172,5 +172,55 @@ TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
   EXPECT_LT(collisions, kSamples);
 }
 
+// Issue 15, several states per call: four states in the SIMD lanes of one screen give each
+// state the verdict the single-state calls give it, for any count (spare lanes included) and
+// with the workspace reused; on both arms (pairs of two moving links) and on the right arm
+// alone (pairs against the left arm, torso and head fixed at the reference), among obstacles
+// of every shape. Fails when a lane's bits are read for the wrong state or a spare lane's
+// garbage counts.
+TEST(SelfCollision, SeveralStatesPerCallGiveTheSingleStateVerdicts) {
+  const BothArms b;
+  const JointGroup right{b.model, "base", {"right_gripper"}};
+  std::mt19937_64 rng(15);
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < 5; ++i) {
+    Obstacle o;
+    o.name = "obstacle_" + std::to_string(i);
+    o.shape = i % 2 ? Shape::sphere(0.06) : Shape::box(Eigen::Vector3d(0.1, 0.2, 0.15));
+    o.root_T_obstacle = test::randomPose(rng, Eigen::Vector3d(0.2, -0.9, -0.3), Eigen::Vector3d(1.0, 0.9, 0.9));
+    obstacles.push_back(o);
+  }
+  for (const JointGroup* group : {&b.arms, &right}) {
+    const DistanceEngine engine(b.model, *group, obstacles, b.exemptions);
+    const auto batch_ws = engine.makeWorkspace();
+    const auto single_ws = engine.makeWorkspace();
+    const std::size_t dof = group->dof();
+    int contacts = 0, apart = 0, states = 0;
+    for (std::size_t count : {1, 3, 4, 5, 8, 11, 64}) {
+      std::vector<double> qs(count * dof);
+      for (std::size_t k = 0; k < count; ++k) {
+        const Eigen::VectorXd q = test::randomConfiguration(*group, rng);
+        std::copy(q.data(), q.data() + dof, qs.data() + k * dof);
+      }
+      std::vector<std::uint8_t> has_contact(count, 7), proven(count, 7);
+      engine.selfCollisions(qs.data(), count, *batch_ws, has_contact.data());
+      engine.provesObstaclesApart(qs.data(), count, *batch_ws, proven.data());
+      for (std::size_t k = 0; k < count; ++k) {
+        const double* q = qs.data() + k * dof;
+        ASSERT_EQ(has_contact[k], engine.selfCollision(q, *single_ws) ? 1 : 0) << "dof " << dof << ", state " << k << " of " << count;
+        ASSERT_EQ(proven[k], engine.provesObstaclesApart(q, *single_ws) ? 1 : 0) << "dof " << dof << ", state " << k << " of " << count;
+        contacts += has_contact[k];
+        apart += proven[k];
+        ++states;
+      }
+    }
+    // Both verdicts occur, or the agreement would mean little.
+    EXPECT_GT(contacts, states / 20) << dof;
+    EXPECT_LT(contacts, states) << dof;
+    EXPECT_GT(apart, states / 20) << dof;
+    EXPECT_LT(apart, states) << dof;
+  }
+}
+
 }  // namespace
 }  // namespace safeplan

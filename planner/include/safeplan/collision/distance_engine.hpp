@@ -12,6 +12,7 @@
 //             are built a little inside the tolerance so that this stays within it.
 // Queries do not change the engine, so threads can share it; all per-query state lives in a
 // DistanceWorkspace (one per thread). Only setObstaclePoses() changes it, while no query runs.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -175,6 +176,18 @@ class DistanceEngine {
   bool selfCollision(const double* q, DistanceWorkspace& ws,
                      std::pair<int, int>* colliding_pair = nullptr) const;
 
+  /// Several states at once (issue 15, "several states per call"): qs holds `count`
+  /// configurations, row-major (count x group().dof()). Four states share each screen, one
+  /// per SIMD lane (the spheres round the links' trees, the boxes round fixed links and
+  /// obstacles), each with its own forward kinematics; a pair a lane leaves unsettled is
+  /// settled for that state as the single-state calls do. Same verdicts as the single-state
+  /// calls, state by state: selfCollisions() sets has_contact[k] to selfCollision(state k);
+  /// provesObstaclesApart() sets apart[k] to provesObstaclesApart(state k). No allocation;
+  /// the workspace's kinematics() may be left at any of the states.
+  static constexpr std::size_t kStateLanes = 4;
+  void selfCollisions(const double* qs, std::size_t count, DistanceWorkspace& ws, std::uint8_t* has_contact) const;
+  void provesObstaclesApart(const double* qs, std::size_t count, DistanceWorkspace& ws, std::uint8_t* apart) const;
+
   /// Signed distance of one (link slot, obstacle) pair at q, in double precision (see
   /// obstacleDistances() for how its entries relate). No allocation.
   double pairDistance(const double* q, std::size_t slot, std::size_t obstacle, DistanceModel model,
@@ -247,6 +260,14 @@ class DistanceEngine {
   // The sphere model's lower bound on self pair `pair` at the workspace kinematics' current
   // configuration (see selfPairDistanceBound()); -inf when it has no spheres for the pair.
   double selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const;
+  // The same at fk's configuration, with the slots' tree centres there (root frame).
+  double selfSphereBoundAt(std::size_t pair, const GroupKinematics& fk, const Eigen::Vector3d* tree_centre,
+                           DistanceWorkspace& ws, double need) const;
+  // provesObstaclesApart() at fk's configuration, with the slots' tree centres there.
+  bool obstaclesApartAt(const GroupKinematics& fk, const Eigen::Vector3d* tree_centre, DistanceWorkspace& ws) const;
+  // The lane kinematics of `ws` at states first .. first + count - 1 of qs (count <= 4), the
+  // tree centres of each lane, and the centres in lanes (spare lanes repeat the last state).
+  void placeStateLanes(const double* qs, std::size_t first, std::size_t count, DistanceWorkspace& ws) const;
   // The centres of the slots' sphere trees in the root frame, at the workspace kinematics'
   // configuration (once per configuration).
   void placeTreeCentres(DistanceWorkspace& ws) const;

@@ -137,6 +137,20 @@ inline F8 vsqrt(F8 a) {
 }
 #endif
 
+/// Bit l set where a[l] <= b[l] (false for NaN): which of four lanes pass a test, for loops
+/// that go on with those lanes only.
+#if defined(__AVX__)
+inline unsigned lessEqualMask(D4 a, D4 b) {
+  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, _CMP_LE_OQ)));
+}
+#else
+inline unsigned lessEqualMask(D4 a, D4 b) {
+  unsigned m = 0;
+  for (int l = 0; l < 4; ++l) m |= a[l] <= b[l] ? 1u << l : 0u;
+  return m;
+}
+#endif
+
 // ---- F16 ----
 #if SAFEPLAN_SIMD_F16
 template <>
