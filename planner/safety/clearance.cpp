@@ -35,21 +35,23 @@ struct Entry {
 
 double estimate(double eta_a, double eta_b, double lambda) { return 0.5 * (eta_a + eta_b - lambda); }
 
-// Algorithm 1: weighted estimates when both entries are free (delta > 0), raw ones
-// otherwise. Written as a key, (0, delta) for delta <= 0 and (1, delta * wf) for delta > 0,
-// ordered lexicographically: a non-positive estimate sorts before every positive one, as
-// in Algorithm 1, and the key makes the order a strict weak ordering for the heap.
-bool moreDangerous(const Entry& a, const Entry& b) {
-  const bool free_a = a.delta > 0.0, free_b = b.delta > 0.0;
-  if (free_a != free_b) return !free_a;
-  if (!free_a) return a.delta < b.delta;
-  return a.delta * a.weight < b.delta * b.weight;
+// Algorithm 1's order as one number, smaller = more dangerous: the weighted estimate of a
+// free entry (delta > 0), the raw one otherwise. Every non-positive estimate sorts before
+// every positive one, as in Algorithm 1, because a free entry's key delta * wf is positive
+// (wf is in (0, 1]; the floor keeps it positive for any weight).
+double dangerKey(double delta, double weight) {
+  return delta > 0.0 ? std::max(delta * weight, std::numeric_limits<double>::denorm_min()) : delta;
 }
 
-// std heap functions keep the largest element on top; "largest" here is "most dangerous".
-// A function object, not a function pointer, so that the heap operations inline it.
+// The queue holds keys and indices into a pool of entries (16 bytes moved per heap step, not
+// Entry's 72: the heap operations were most of bisect()'s own time under perf). std heap
+// functions keep the largest on top; "largest" here is the smallest key.
+struct HeapItem {
+  double key;
+  std::uint32_t entry;
+};
 struct HeapLess {
-  bool operator()(const Entry& a, const Entry& b) const { return moreDangerous(b, a); }
+  bool operator()(const HeapItem& a, const HeapItem& b) const { return a.key > b.key; }
 };
 constexpr HeapLess heapLess{};
 
@@ -64,7 +66,8 @@ struct ClearanceWorkspace::Data {
   // the two ends) share one forward kinematics. Flat: entry i holds slots [i * n, (i+1) * n).
   std::vector<double> pose_t;
   std::vector<Eigen::Isometry3d> poses;
-  std::vector<Entry> heap;
+  std::vector<Entry> entries;  // Algorithm 4's queue: the entries, and the heap over them
+  std::vector<HeapItem> heap;
   // The validity-only proofs (self pairs, or link-obstacle pairs): the pairs still unproven
   // on each interval (records in a flat pool, intervals as ranges of it), so that all pairs
   // share one forward kinematics per visited state; every pair's bounds at the ends; the
@@ -205,14 +208,20 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     return result;
   };
   d.heap.clear();
+  d.entries.clear();
+  auto push = [&](const Entry& e) {
+    d.heap.push_back({dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size())});
+    d.entries.push_back(e);
+  };
+  auto front = [&]() -> const Entry& { return d.entries[d.heap.front().entry]; };
   for (std::size_t s = 0; s < n_slots; ++s) {
     d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
     const double lambda = d.slot_travel[s].over(0.0, 1.0);
     for (std::size_t o = 0; o < n_obs; ++o) {
       const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
       if (exact_ends && (eta_a <= 0.0 || eta_b <= 0.0)) return collide(s, o);
-      d.heap.push_back({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda), engine_.obstacles()[o].weight,
-                        static_cast<int>(s), static_cast<int>(o), exact_ends});
+      push({0.0, 1.0, eta_a, eta_b, lambda, estimate(eta_a, eta_b, lambda), engine_.obstacles()[o].weight,
+            static_cast<int>(s), static_cast<int>(o), exact_ends});
     }
   }
   if (d.heap.empty()) {
@@ -238,16 +247,16 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   bool near_contact = false;
   Entry nearest{};
   auto more = [&] {
-    if (refine(d.heap.front())) return true;
-    if (stop == Stop::AtProof || d.heap.front().delta > 0.0) return false;
+    if (refine(front())) return true;
+    if (stop == Stop::AtProof || front().delta > 0.0) return false;
     near_contact = true;
-    nearest = d.heap.front();
+    nearest = front();
     stop = Stop::AtProof;
-    return refine(d.heap.front());
+    return refine(front());
   };
   while (more()) {
     std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
-    const Entry e = d.heap.back();
+    const Entry e = d.entries[d.heap.back().entry];
     d.heap.pop_back();
     const auto slot = static_cast<std::size_t>(e.slot), obstacle = static_cast<std::size_t>(e.obstacle);
     if (!e.exact) {  // the whole segment of a pair not evaluated yet: its real end distances
@@ -255,8 +264,7 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
       const double eta_b = engine_.pairDistanceAt(slotPose(1.0, slot), slot, obstacle, options_.model, *d.distance);
       result.evaluations += 2;
       if (eta_a <= 0.0 || eta_b <= 0.0) return collide(slot, obstacle);
-      d.heap.push_back({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot,
-                        e.obstacle, true});
+      push({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot, e.obstacle, true});
       std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
       continue;
     }
@@ -267,13 +275,13 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     // Each half with its own travel (at most half the parent's where Eq. 10's lambda decides).
     const SegmentTravel& travel = d.slot_travel[slot];
     const double left = travel.over(e.ta, tm), right = travel.over(tm, e.tb);
-    d.heap.push_back({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
+    push({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
-    d.heap.push_back({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
+    push({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   }
 
-  const Entry& top = d.heap.front();
+  const Entry& top = front();
   if (top.delta <= 0.0) return collide(static_cast<std::size_t>(top.slot), static_cast<std::size_t>(top.obstacle));
   if (near_contact) {
     result.clearance = result.weighted_clearance = 0.0;
