@@ -28,7 +28,7 @@ target_link_libraries(safeplan_geometry PUBLIC safeplan_base PRIVATE Qhull::qhul
 
 # The robot: URDF model (collision meshes as convex shapes), joint groups, forward and inverse kinematics, configurations,
 # self-collision exemptions.
-safeplan_layer(model blended_path.cpp configuration.cpp inverse_kinematics.cpp joint_group.cpp kinematics.cpp
+safeplan_layer(model blended_path.cpp configuration.cpp inverse_kinematics.cpp joint_group.cpp kinematics.cpp sin_cos.cpp
   mesh_shape.cpp robot_model.cpp self_collision.cpp)
 target_link_libraries(safeplan_model PUBLIC safeplan_geometry
   PRIVATE urdfdom::urdfdom_model tinyxml console_bridge)

@@ -23,6 +23,7 @@ endfunction()
 safeplan_test(base/test_workspace_pool safeplan_base)  # no lock on the hot path (issue 15)
 
 safeplan_test(model/test_fk_facts safeplan_model)
+safeplan_test(model/test_sin_cos safeplan_model)  # the kinematics' sines and cosines (issue 15)
 find_package(orocos_kdl REQUIRED)
 safeplan_test(model/test_fk_kdl safeplan_model ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(test_fk_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

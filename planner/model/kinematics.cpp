@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "safeplan/model/sin_cos.hpp"
+
 namespace safeplan {
 
 GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& group, Eigen::VectorXd reference)
@@ -19,16 +21,19 @@ GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& grou
     const Link& link = model.links()[static_cast<std::size_t>(li)];
     const bool revolute = link.joint_type == JointType::Revolute || link.joint_type == JointType::Continuous;
     steps_.push_back({li, revolute && link.axis == Eigen::Vector3d::UnitZ()});
+    if (steps_.back().z_axis_revolute) angle_.push_back(0.0);
   }
+  sin_.resize(angle_.size());
+  cos_.resize(angle_.size());
 }
 
 namespace {
-// root_T_link = root_T_parent * parent_T_joint * Rz(q), on the column-major 4x4 storage:
+// root_T_link = root_T_parent * parent_T_joint * Rz(q) (cq, sq: the cosine and sine of q), on the column-major 4x4 storage:
 // A = R_parent R_joint, then Rz(q) mixes A's first two columns; t = R_parent t_joint + t_parent.
 // The same as RobotModel::parentTLink()'s z-axis case followed by the product, without the
 // temporary transform and the call for each link.
-void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint, double q,
-                      Eigen::Isometry3d& root_T_link) {
+void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint, double cq,
+                      double sq, Eigen::Isometry3d& root_T_link) {
   const double* p = root_T_parent.matrix().data();
   const double* j = parent_T_joint.matrix().data();
   double* out = root_T_link.matrix().data();
@@ -36,7 +41,6 @@ void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isome
   for (int c = 0; c < 3; ++c) {
     for (int r = 0; r < 3; ++r) a[3 * c + r] = p[r] * j[4 * c] + p[4 + r] * j[4 * c + 1] + p[8 + r] * j[4 * c + 2];
   }
-  const double cq = std::cos(q), sq = std::sin(q);
   for (int r = 0; r < 3; ++r) {
     out[r] = cq * a[r] + sq * a[3 + r];
     out[4 + r] = cq * a[3 + r] - sq * a[r];
@@ -59,13 +63,22 @@ void GroupKinematics::setConfiguration(const double* q) {
   valid_ = true;
   ++version_;
   const auto& links = model_.links();
+  std::size_t trig = 0;
+  for (const Step& step : steps_) {
+    if (!step.z_axis_revolute) continue;
+    const Link& link = links[static_cast<std::size_t>(step.link)];
+    angle_[trig++] = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
+  }
+  sinCos(angle_.data(), angle_.size(), sin_.data(), cos_.data());
+  trig = 0;
   for (const Step& step : steps_) {
     const auto li = static_cast<std::size_t>(step.link);
     const Link& link = links[li];
     const double value = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
     const Eigen::Isometry3d& root_T_parent = poses_[static_cast<std::size_t>(link.parent)];
     if (step.z_axis_revolute) {
-      composeZRevolute(root_T_parent, link.parent_T_joint, value, poses_[li]);
+      composeZRevolute(root_T_parent, link.parent_T_joint, cos_[trig], sin_[trig], poses_[li]);
+      ++trig;
     } else {
       poses_[li] = root_T_parent * model_.parentTLink(step.link, value);
     }

@@ -45,6 +45,9 @@ class GroupKinematics {
     bool z_axis_revolute;
   };
   std::vector<Step> steps_;
+  // The z-axis revolute steps' joint angles, in step order, and their sines and cosines
+  // (sin_cos.hpp: all at once, before the poses are composed).
+  std::vector<double> angle_, sin_, cos_;
   bool valid_ = false;                      // poses_ are those of the group values in joint_values_
   std::uint64_t version_ = 1;
 };
