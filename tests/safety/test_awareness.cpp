@@ -4,6 +4,8 @@
 
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "safeplan/safety/awareness.hpp"
 #include "test_support.hpp"
@@ -115,6 +117,43 @@ TEST(SegmentAwareness, WithBothArmsTheWorstOfTheTwoGrippersCounts) {
   }
   EXPECT_NEAR(awareness.segment(qa.data(), qb.data(), fk), dense, 0.01 / nearest + 1e-3);  // as above
   EXPECT_GT(awareness.segment(qa.data(), qb.data(), fk), 0.5);
+}
+
+// segment() leaves out the states a bound shows cannot raise the worst (issue 15): its result
+// is still, to the last bit, the worst of state() over the states i / n (i = 0 .. n, n from
+// intervals(), the ends exactly), for one arm and for both, with viewers near, far and beyond
+// the threshold, on whole random segments (where the worst often lies between the ends).
+// Fails when the bound leaves out a state that raises the worst (its asin term dropped:
+// checked).
+TEST(SegmentAwareness, LeavingStatesOutGivesTheWorstOfEveryStateToTheLastBit) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  std::mt19937_64 rng(15);
+  for (const auto& tips : {std::vector<std::string>{"right_gripper"}, std::vector<std::string>{"right_gripper", "left_gripper"}}) {
+    const JointGroup group(model, "base", tips);
+    const std::vector<Viewer> viewers = {
+        {"near", Eigen::Vector3d(0.9, -0.5, 0.5), Eigen::Vector3d(-1.0, 0.2, -0.3)},
+        {"across", Eigen::Vector3d(1.1, 0.6, 0.6), Eigen::Vector3d(-1.0, -0.5, -0.2)},
+        {"far", Eigen::Vector3d(2.6, -0.4, 0.6), Eigen::Vector3d(-1.0, 0.0, 0.0)}};
+    const SegmentAwareness awareness(model, group, viewers, {1.5, 0.01});
+    GroupKinematics fk(model, group);
+    int interior = 0;
+    for (int k = 0; k < 150; ++k) {
+      const Eigen::VectorXd qa = test::randomConfiguration(group, rng);
+      const Eigen::VectorXd qb = test::randomConfiguration(group, rng);
+      const double worst = awareness.segment(qa.data(), qb.data(), fk);
+      const std::size_t n = awareness.intervals(qa.data(), qb.data(), fk);
+      const double ends = std::max(awareness.state(qa.data(), fk), awareness.state(qb.data(), fk));
+      double every = ends;
+      for (std::size_t i = 1; i < n; ++i) {
+        const Eigen::VectorXd q = qa + (static_cast<double>(i) / static_cast<double>(n)) * (qb - qa);
+        every = std::max(every, awareness.state(q.data(), fk));
+      }
+      ASSERT_EQ(worst, every) << tips.size() << " tips, segment " << k << ", " << n << " intervals";
+      interior += every > ends ? 1 : 0;
+    }
+    // The worst lies between the ends often enough for a state left out wrongly to show.
+    EXPECT_GT(interior, 30) << tips.size();
+  }
 }
 
 TEST(SegmentAwareness, NoViewerMeansNoDeviationAndBadOptionsAreRejected) {

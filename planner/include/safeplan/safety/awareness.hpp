@@ -51,7 +51,9 @@ class SegmentAwareness {
   double state(const double* q, GroupKinematics& fk) const;
   /// Worst deviation over the states of the segment spaced by at most `resolution` of
   /// end-effector travel (the tips' travel bound, Eq. 10 sharpened by the ends:
-  /// SegmentTravel::peakSpeed()), both ends included. Uses `fk` as scratch.
+  /// SegmentTravel::peakSpeed()), both ends included: the same number as state() at every
+  /// one of them gives, though the states whose deviation a bound shows cannot exceed the
+  /// worst found are not evaluated. Uses `fk` as scratch.
   double segment(const double* qa, const double* qb, GroupKinematics& fk) const;
   /// How many equal intervals segment() divides [qa, qb] into: no tip travels farther than
   /// `resolution` on any of them. Uses `fk` as scratch (the kinematics of both ends).
@@ -67,8 +69,10 @@ class SegmentAwareness {
   AwarenessOptions options_;
   // The tips' travel at one end (A of SegmentTravel, fk at that end), into lever[t].
   void tipLevers(const double* qa, const double* qb, const GroupKinematics& fk, double* lever) const;
-  // The intervals from both ends' levers.
-  std::size_t intervalsFrom(const double* qa, const double* qb, const double* lever_a, const double* lever_b) const;
+  // The tips' travels along qa -> qb from both ends' levers, and the intervals they ask for.
+  void tipTravels(const double* qa, const double* qb, const double* lever_a, const double* lever_b,
+                  SegmentTravel* travel) const;
+  std::size_t intervalsFrom(const SegmentTravel* travel) const;
   std::vector<double> tip_motion_;  // motion coefficients, one row of dof per tip
   JointTree joint_tree_;
 };
