@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "fcl_shapes.hpp"
 #include "safeplan/collision/motion_bound.hpp"
@@ -1142,12 +1143,21 @@ bool forEachFlagged(const std::vector<std::uint8_t>& flags, std::uint8_t bits, V
 // from the tree's centre to the box round a fixed link) and reach the radii that must fit in
 // it; plain loops over the structure of arrays, every array through a local pointer (stores
 // through the caller's output could otherwise be taken to change the vectors' own pointers).
-template <class Emit>
-void screenPairs(const DistanceEngine::Impl& im, const DistanceWorkspace::Data& d, Emit emit) {
+// V = double: one state, the centres x[slot]; V = D4: four states in the lanes, the centres
+// x[4 slot + lane] (DistanceEngine::kStateLanes).
+template <class V>
+V centreOf(const double* x, std::uint32_t slot) {
+  if constexpr (std::is_same_v<V, double>) {
+    return x[slot];
+  } else {
+    return simd::load<V>(x + std::size_t{slot} * 4);
+  }
+}
+
+template <class V, class Emit>
+void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* y, const double* z, Emit emit) {
+  using simd::splat, simd::vmax;
   const auto& sc = im.screen;
-  const double* x = d.tree_x.data();
-  const double* y = d.tree_y.data();
-  const double* z = d.tree_z.data();
   {
     const std::uint32_t* a = sc.a.data();
     const std::uint32_t* b = sc.b.data();
@@ -1155,7 +1165,9 @@ void screenPairs(const DistanceEngine::Impl& im, const DistanceWorkspace::Data& 
     const double* reach = sc.reach.data();
     const std::size_t n = sc.pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const double dx = x[a[i]] - x[b[i]], dy = y[a[i]] - y[b[i]], dz = z[a[i]] - z[b[i]];
+      const V dx = centreOf<V>(x, a[i]) - centreOf<V>(x, b[i]);
+      const V dy = centreOf<V>(y, a[i]) - centreOf<V>(y, b[i]);
+      const V dz = centreOf<V>(z, a[i]) - centreOf<V>(z, b[i]);
       emit(pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
     }
   }
@@ -1167,10 +1179,10 @@ void screenPairs(const DistanceEngine::Impl& im, const DistanceWorkspace::Data& 
     const double* reach = sc.fixed_reach.data();
     const std::size_t n = sc.fixed_pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t k = slot[i];
-      const double ox = std::max(std::max(lx[i] - x[k], x[k] - ux[i]), 0.0);
-      const double oy = std::max(std::max(ly[i] - y[k], y[k] - uy[i]), 0.0);
-      const double oz = std::max(std::max(lz[i] - z[k], z[k] - uz[i]), 0.0);
+      const V cx = centreOf<V>(x, slot[i]), cy = centreOf<V>(y, slot[i]), cz = centreOf<V>(z, slot[i]);
+      const V ox = vmax(vmax(splat<V>(lx[i]) - cx, cx - splat<V>(ux[i])), V{});
+      const V oy = vmax(vmax(splat<V>(ly[i]) - cy, cy - splat<V>(uy[i])), V{});
+      const V oz = vmax(vmax(splat<V>(lz[i]) - cz, cz - splat<V>(uz[i])), V{});
       emit(pair[i], ox * ox + oy * oy + oz * oz, reach[i]);
     }
   }
@@ -1189,7 +1201,8 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   // spheres' trees, and where the spheres touch, FCL on the real geometry.
   std::uint8_t* near = d.near_pairs.data();
   for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
-  screenPairs(im, d, [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
+  screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
+                      [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
   const bool stopped = forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
     if (selfSphereBound(p, ws, 0.0) > 0.0) return true;
     const auto [a, b] = self_pairs_[p];
@@ -1212,7 +1225,9 @@ void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws
   ws.kinematics().setConfiguration(q);
   placeTreeCentres(ws);
   for (const std::uint32_t p : impl_->screen.other_pair) out[p] = -kInf;
-  screenPairs(*impl_, ws.data(), [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
+  const DistanceWorkspace::Data& d = ws.data();
+  screenPairs<double>(*impl_, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
+                      [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
@@ -1268,7 +1283,6 @@ void DistanceEngine::placeStateLanes(const double* qs, std::size_t first, std::s
 
 void DistanceEngine::selfCollisions(const double* qs, std::size_t count, DistanceWorkspace& ws,
                                     std::uint8_t* has_contact) const {
-  using simd::load, simd::splat, simd::vmax, simd::lessEqualMask;
   static_assert(kStateLanes == 4, "the lanes are one D4");
   const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
@@ -1281,42 +1295,9 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
     // the lanes it leaves unsettled.
     std::uint8_t* near = d.near_lanes.data();
     for (const std::uint32_t p : sc.other_pair) near[p] = 0xf;
-    {
-      const double* x = d.lane_x.data();
-      const double* y = d.lane_y.data();
-      const double* z = d.lane_z.data();
-      const std::uint32_t* a = sc.a.data();
-      const std::uint32_t* b = sc.b.data();
-      const std::uint32_t* pair = sc.pair.data();
-      const double* reach = sc.reach.data();
-      const std::size_t n = sc.pair.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t ia = a[i] * kStateLanes, ib = b[i] * kStateLanes;
-        const D4 dx = load<D4>(x + ia) - load<D4>(x + ib);
-        const D4 dy = load<D4>(y + ia) - load<D4>(y + ib);
-        const D4 dz = load<D4>(z + ia) - load<D4>(z + ib);
-        near[pair[i]] = static_cast<std::uint8_t>(lessEqualMask(dx * dx + dy * dy + dz * dz, splat<D4>(reach[i] * reach[i])));
-      }
-    }
-    {
-      const double* x = d.lane_x.data();
-      const double* y = d.lane_y.data();
-      const double* z = d.lane_z.data();
-      const std::uint32_t* slot = sc.fixed_slot.data();
-      const std::uint32_t* pair = sc.fixed_pair.data();
-      const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
-      const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
-      const double* reach = sc.fixed_reach.data();
-      const std::size_t n = sc.fixed_pair.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t k = slot[i] * kStateLanes;
-        const D4 cx = load<D4>(x + k), cy = load<D4>(y + k), cz = load<D4>(z + k);
-        const D4 ox = vmax(vmax(splat<D4>(lx[i]) - cx, cx - splat<D4>(ux[i])), D4{});
-        const D4 oy = vmax(vmax(splat<D4>(ly[i]) - cy, cy - splat<D4>(uy[i])), D4{});
-        const D4 oz = vmax(vmax(splat<D4>(lz[i]) - cz, cz - splat<D4>(uz[i])), D4{});
-        near[pair[i]] = static_cast<std::uint8_t>(lessEqualMask(ox * ox + oy * oy + oz * oz, splat<D4>(reach[i] * reach[i])));
-      }
-    }
+    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::uint32_t p, D4 d2, double reach) {
+      near[p] = static_cast<std::uint8_t>(simd::lessEqualMask(d2, simd::splat<D4>(reach * reach)));
+    });
     // Each lane's unsettled pairs in pair order, as forEachSelfContact() takes them.
     for (std::size_t l = 0; l < lanes; ++l) {
       const double* q = qs + (first + l) * dof;
