@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "safeplan/model/configuration.hpp"
 #include "safeplan/safety/awareness.hpp"
 #include "test_support.hpp"
 
@@ -120,12 +121,14 @@ TEST(SegmentAwareness, WithBothArmsTheWorstOfTheTwoGrippersCounts) {
 }
 
 // segment() leaves out the states a bound shows cannot raise the worst (issue 15): its result
-// is still, to the last bit, the worst of state() over the states i / n (i = 0 .. n, n from
-// intervals(), the ends exactly), for one arm and for both, with viewers near, far and beyond
+// is still the worst of state() over the states i / n (i = 0 .. n, n from intervals(), the ends
+// exactly), within 1e-12 (this test interpolates the states itself: an inlined interpolation
+// may round differently here in the last bit, as it did in the sanitizer build), for one arm
+// and for both, with viewers near, far and beyond
 // the threshold, on whole random segments (where the worst often lies between the ends).
 // Fails when the bound leaves out a state that raises the worst (its asin term dropped:
 // checked).
-TEST(SegmentAwareness, LeavingStatesOutGivesTheWorstOfEveryStateToTheLastBit) {
+TEST(SegmentAwareness, LeavingStatesOutGivesTheWorstOfEveryState) {
   const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
   std::mt19937_64 rng(15);
   for (const auto& tips : {std::vector<std::string>{"right_gripper"}, std::vector<std::string>{"right_gripper", "left_gripper"}}) {
@@ -145,10 +148,11 @@ TEST(SegmentAwareness, LeavingStatesOutGivesTheWorstOfEveryStateToTheLastBit) {
       const double ends = std::max(awareness.state(qa.data(), fk), awareness.state(qb.data(), fk));
       double every = ends;
       for (std::size_t i = 1; i < n; ++i) {
-        const Eigen::VectorXd q = qa + (static_cast<double>(i) / static_cast<double>(n)) * (qb - qa);
+        Eigen::VectorXd q(qa.size());
+        interpolate(qa.data(), qb.data(), static_cast<double>(i) / static_cast<double>(n), group.dof(), q.data());
         every = std::max(every, awareness.state(q.data(), fk));
       }
-      ASSERT_EQ(worst, every) << tips.size() << " tips, segment " << k << ", " << n << " intervals";
+      ASSERT_NEAR(worst, every, 1e-12) << tips.size() << " tips, segment " << k << ", " << n << " intervals";
       interior += every > ends ? 1 : 0;
     }
     // The worst lies between the ends often enough for a state left out wrongly to show.
