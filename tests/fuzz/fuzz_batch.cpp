@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <system_error>
 
 #include <unistd.h>
 
@@ -13,10 +15,21 @@
 
 namespace {
 
+namespace fs = std::filesystem;
+
+// The fuzzer's scratch tree, removed when the process ends (libFuzzer ends by exit()).
+struct ScratchTree {
+  fs::path root;
+  ~ScratchTree() {
+    std::error_code ec;
+    fs::remove_all(root, ec);  // the links only, never what they point to
+  }
+};
+
 std::string makeBatchPath() {
-  namespace fs = std::filesystem;
   const fs::path scenarios = fs::path(SAFEPLAN_SOURCE_DIR) / "scenarios";
-  const fs::path root = fs::temp_directory_path() / ("safeplan-fuzz-batch-" + std::to_string(::getpid()));
+  static const ScratchTree tree{fs::temp_directory_path() / ("safeplan-fuzz-batch-" + std::to_string(::getpid()))};
+  const fs::path& root = tree.root;
   fs::create_directories(root / "batches");
   for (const auto& entry : fs::directory_iterator(scenarios)) {
     if (entry.path().filename() == "batches") continue;

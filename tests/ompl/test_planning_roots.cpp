@@ -9,6 +9,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <tuple>
 #include <vector>
 
@@ -39,9 +40,23 @@ const char* kGoal =
     "goal:\n  joints: {right_s0: -0.482604, right_s1: 0.110577, right_e0: 2.32471, right_e1: 0.0406302, right_w0: "
     "-1.06678, right_w1: 0.868917, right_w2: 0.74015}\n";
 
+// The folder of this test program's scenario files, removed when the program ends (each
+// ctest process has its own).
+const fs::path& scenarioFolder() {
+  struct Folder {
+    fs::path path;
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Folder folder{fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()))};
+  return folder.path;
+}
+
 // A scenario file with the balloons scenario's start and goal and one sphere obstacle.
 std::string writeScenario(const std::string& name, const Eigen::Vector3d& centre, double radius) {
-  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  const fs::path& dir = scenarioFolder();
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
@@ -139,7 +154,7 @@ TEST(PlanRoots, GoalWithinTheSphereToleranceIsBadInputNamingGoal) {
 }
 
 TEST(PlanRoots, PoseGoalOutOfReachIsBadInputAtTheGoalPose) {
-  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  const fs::path& dir = scenarioFolder();
   fs::create_directories(dir);
   const std::string path = (dir / "far_pose.yaml").string();
   std::ofstream(path) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
@@ -167,7 +182,7 @@ TEST(PlanRoots, RefusedRootsAreRootErrorsNamingTheRoot) {
       EXPECT_EQ(e.root(), root) << name;
     }
   }
-  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  const fs::path& dir = scenarioFolder();
   const std::string far = (dir / "far_pose_root.yaml").string();
   std::ofstream(far) << "robot: {urdf: " << baxterUrdf() << ", base: base, tips: [right_gripper]}\n"
                      << kStart << "goal: {pose: {position: [2.5, -0.3, 0.3], rpy: [0, 0, 0]}}\n";
@@ -218,7 +233,7 @@ TEST(PlanRoots, PoseGoalsGetFreeConfigurationsThatReachThem) {
 // reaches the pose with the right arm and leaves the left arm where it starts. Without
 // IkOptions::hold the random restarts of the IK sent the left arm anywhere.
 TEST(PlanRoots, BothArmsPoseGoalOfOneGripperKeepsTheOtherArmAtItsStart) {
-  const fs::path dir = fs::temp_directory_path() / ("safeplan-roots-" + std::to_string(::getpid()));
+  const fs::path& dir = scenarioFolder();
   fs::create_directories(dir);
   const std::string path = (dir / "both_arms_pose.yaml").string();
   {
