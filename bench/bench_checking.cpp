@@ -110,15 +110,12 @@ void BM_FreeStates4(benchmark::State& state, const Arms& (*arms)(), Check check)
   for (auto _ : state) {
     const double* q = qs.data() + (k % a.free_states.size()) * dof;
     k += kPerCall;
+    m.engine().selfCollisions(q, kPerCall, *distance_ws, verdict);
+    for (std::uint8_t& v : verdict) v = !v;  // free of self contact
     if (check == Check::Valid) {
-      m.engine().selfCollisions(q, kPerCall, *distance_ws, verdict);
-      for (std::uint8_t& v : verdict) v = !v;
       std::uint8_t apart[kPerCall];
       m.engine().provesObstaclesApart(q, kPerCall, *distance_ws, apart);
       for (std::size_t i = 0; i < kPerCall; ++i) verdict[i] &= apart[i];
-    } else {
-      m.engine().selfCollisions(q, kPerCall, *distance_ws, verdict);
-      for (std::uint8_t& v : verdict) v = !v;
     }
     benchmark::DoNotOptimize(verdict);
     for (std::uint8_t v : verdict) rejected += v ? 0 : 1;

@@ -1035,15 +1035,26 @@ namespace {
 // much: bounds of that loop's values subtract this.
 constexpr double kTreeSlack = 1e-9;
 
+// The one formula of the screens' box tests: the squared distance from the point (cx, cy, cz)
+// to the axis-aligned box [l, u] (0 inside it), lane-wise for V = D4 (boxes or points in the
+// lanes) and for V = double.
+template <class V>
+V squaredGapToBox(V cx, V cy, V cz, V lx, V ly, V lz, V ux, V uy, V uz) {
+  using simd::vmax;
+  const V ox = vmax(vmax(lx - cx, cx - ux), V{});
+  const V oy = vmax(vmax(ly - cy, cy - uy), V{});
+  const V oz = vmax(vmax(lz - cz, cz - uz), V{});
+  return ox * ox + oy * oy + oz * oz;
+}
+
 // The squared distances from the point c (root frame) to the boxes round obstacles o .. o + 3
 // (padding lanes: far away).
 D4 squaredGapsToBoxes(const DistanceEngine::Impl& im, std::size_t o, const Eigen::Vector3d& c) {
-  using simd::load, simd::splat, simd::vmax;
-  const D4 cx = splat<D4>(c.x()), cy = splat<D4>(c.y()), cz = splat<D4>(c.z());
-  const D4 ox = vmax(vmax(load<D4>(im.obstacle_lx.data() + o) - cx, cx - load<D4>(im.obstacle_ux.data() + o)), D4{});
-  const D4 oy = vmax(vmax(load<D4>(im.obstacle_ly.data() + o) - cy, cy - load<D4>(im.obstacle_uy.data() + o)), D4{});
-  const D4 oz = vmax(vmax(load<D4>(im.obstacle_lz.data() + o) - cz, cz - load<D4>(im.obstacle_uz.data() + o)), D4{});
-  return ox * ox + oy * oy + oz * oz;
+  using simd::load, simd::splat;
+  return squaredGapToBox(splat<D4>(c.x()), splat<D4>(c.y()), splat<D4>(c.z()), load<D4>(im.obstacle_lx.data() + o),
+                         load<D4>(im.obstacle_ly.data() + o), load<D4>(im.obstacle_lz.data() + o),
+                         load<D4>(im.obstacle_ux.data() + o), load<D4>(im.obstacle_uy.data() + o),
+                         load<D4>(im.obstacle_uz.data() + o));
 }
 }  // namespace
 
@@ -1156,7 +1167,7 @@ V centreOf(const double* x, std::uint32_t slot) {
 
 template <class V, class Emit>
 void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* y, const double* z, Emit emit) {
-  using simd::splat, simd::vmax;
+  using simd::splat;
   const auto& sc = im.screen;
   {
     const std::uint32_t* a = sc.a.data();
@@ -1179,11 +1190,10 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
     const double* reach = sc.fixed_reach.data();
     const std::size_t n = sc.fixed_pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const V cx = centreOf<V>(x, slot[i]), cy = centreOf<V>(y, slot[i]), cz = centreOf<V>(z, slot[i]);
-      const V ox = vmax(vmax(splat<V>(lx[i]) - cx, cx - splat<V>(ux[i])), V{});
-      const V oy = vmax(vmax(splat<V>(ly[i]) - cy, cy - splat<V>(uy[i])), V{});
-      const V oz = vmax(vmax(splat<V>(lz[i]) - cz, cz - splat<V>(uz[i])), V{});
-      emit(pair[i], ox * ox + oy * oy + oz * oz, reach[i]);
+      emit(pair[i],
+           squaredGapToBox(centreOf<V>(x, slot[i]), centreOf<V>(y, slot[i]), centreOf<V>(z, slot[i]), splat<V>(lx[i]),
+                           splat<V>(ly[i]), splat<V>(lz[i]), splat<V>(ux[i]), splat<V>(uy[i]), splat<V>(uz[i])),
+           reach[i]);
     }
   }
 }
@@ -1203,12 +1213,11 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
   screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
                       [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
-  const bool stopped = forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
+  forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
     if (selfSphereBound(p, ws, 0.0) > 0.0) return true;
     const auto [a, b] = self_pairs_[p];
     return !exactSelfContact(im, group_, fk, d, a, b) || on_contact(a, b);
   });
-  (void)stopped;
 }
 
 double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
@@ -1319,7 +1328,7 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
 
 void DistanceEngine::provesObstaclesApart(const double* qs, std::size_t count, DistanceWorkspace& ws,
                                           std::uint8_t* apart) const {
-  using simd::load, simd::splat, simd::vmax, simd::lessEqualMask;
+  using simd::load, simd::splat, simd::lessEqualMask;
   const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t n_slots = link_slots_.size();
@@ -1342,10 +1351,10 @@ void DistanceEngine::provesObstaclesApart(const double* qs, std::size_t count, D
       const D4 cz = load<D4>(d.lane_z.data() + s * kStateLanes);
       const D4 reach2 = splat<D4>(tree.radius() * tree.radius());
       for (std::size_t o = 0; o < n_obs && open; ++o) {
-        const D4 ox = vmax(vmax(splat<D4>(im.obstacle_lx[o]) - cx, cx - splat<D4>(im.obstacle_ux[o])), D4{});
-        const D4 oy = vmax(vmax(splat<D4>(im.obstacle_ly[o]) - cy, cy - splat<D4>(im.obstacle_uy[o])), D4{});
-        const D4 oz = vmax(vmax(splat<D4>(im.obstacle_lz[o]) - cz, cz - splat<D4>(im.obstacle_uz[o])), D4{});
-        unsigned reach = lessEqualMask(ox * ox + oy * oy + oz * oz, reach2) & open;
+        const D4 gap2 = squaredGapToBox(cx, cy, cz, splat<D4>(im.obstacle_lx[o]), splat<D4>(im.obstacle_ly[o]),
+                                        splat<D4>(im.obstacle_lz[o]), splat<D4>(im.obstacle_ux[o]),
+                                        splat<D4>(im.obstacle_uy[o]), splat<D4>(im.obstacle_uz[o]));
+        unsigned reach = lessEqualMask(gap2, reach2) & open;
         while (reach) {
           const unsigned l = static_cast<unsigned>(__builtin_ctz(reach));
           reach &= reach - 1;

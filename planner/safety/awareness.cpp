@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "safeplan/collision/motion_bound.hpp"
@@ -13,9 +14,7 @@ namespace {
 constexpr Eigen::Index kMaxDof = 32;
 constexpr std::size_t kMaxTips = 8;
 using Configuration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
-}  // namespace
 
-namespace {
 // The tip's distance from the viewer's head and its gaze deviation there, threshold ignored.
 // One out-of-line function for every caller, so that state() and segment() get the same
 // numbers to the last bit (inlined, the compiler may fuse multiply-adds differently at each
@@ -86,30 +85,34 @@ void SegmentAwareness::tipLevers(const double* qa, const double* qb, const Group
   }
 }
 
-void SegmentAwareness::tipTravels(const double* qa, const double* qb, const double* lever_a, const double* lever_b,
-                                  SegmentTravel* travel) const {
-  const std::size_t dof = group_.dof();
-  for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) {
-    travel[t] = segmentTravelBase(tip_motion_.data() + t * dof, joint_tree_, qa, qb, dof);
-    travel[t].from_a = lever_a[t];
-    travel[t].from_b = lever_b[t];
-  }
-}
-
 std::size_t SegmentAwareness::intervalsFrom(const SegmentTravel* travel) const {
   double speed = 0.0;  // the peak speed bound of the fastest tip
   for (std::size_t t = 0; t < group_.tipLinkIndices().size(); ++t) speed = std::max(speed, travel[t].peakSpeed());
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(speed / options_.resolution)));
 }
 
-std::size_t SegmentAwareness::intervals(const double* qa, const double* qb, GroupKinematics& fk) const {
+void SegmentAwareness::ends(const double* qa, const double* qb, GroupKinematics& fk, SegmentTravel* travel,
+                            Eigen::Vector3d* at_a, Eigen::Vector3d* at_b) const {
+  const auto& tips = group_.tipLinkIndices();
+  const std::size_t dof = group_.dof();
   double lever_a[kMaxTips], lever_b[kMaxTips];
   fk.setConfiguration(qa);
   tipLevers(qa, qb, fk, lever_a);
+  for (std::size_t t = 0; t < tips.size(); ++t) at_a[t] = fk.rootTLink(tips[t]).translation();
   fk.setConfiguration(qb);
   tipLevers(qa, qb, fk, lever_b);
+  for (std::size_t t = 0; t < tips.size(); ++t) at_b[t] = fk.rootTLink(tips[t]).translation();
+  for (std::size_t t = 0; t < tips.size(); ++t) {
+    travel[t] = segmentTravelBase(tip_motion_.data() + t * dof, joint_tree_, qa, qb, dof);
+    travel[t].from_a = lever_a[t];
+    travel[t].from_b = lever_b[t];
+  }
+}
+
+std::size_t SegmentAwareness::intervals(const double* qa, const double* qb, GroupKinematics& fk) const {
   SegmentTravel travel[kMaxTips];
-  tipTravels(qa, qb, lever_a, lever_b, travel);
+  Eigen::Vector3d at_a[kMaxTips], at_b[kMaxTips];
+  ends(qa, qb, fk, travel, at_a, at_b);
   return intervalsFrom(travel);
 }
 
@@ -150,7 +153,7 @@ double view(const std::vector<Viewer>& viewers, const Eigen::Vector3d* tip_posit
 double interiorBound(const TipView* va, const TipView* vb, const SegmentTravel* travel, std::size_t tips, double ta,
                      double tb) {
   auto from = [](const TipView& v, double path) {
-    constexpr double kPi = 3.14159265358979323846;
+    constexpr double kPi = std::numbers::pi;
     if (v.angle < 0.0) return 0.0;
     if (path >= v.distance) return kPi;
     return std::min(kPi, v.angle + std::asin(path / v.distance));
@@ -168,20 +171,10 @@ double SegmentAwareness::segment(const double* qa, const double* qb, GroupKinema
   if (viewers_.empty()) return 0.0;
   const std::size_t dof = group_.dof();
   const auto& tips = group_.tipLinkIndices();
-  // The ends exactly, not by interpolation, and with them the tips' levers there.
-  double lever_a[kMaxTips], lever_b[kMaxTips];
-  Eigen::Vector3d at_a[kMaxTips], at_b[kMaxTips], at_m[kMaxTips];
-  auto tipPositions = [&](Eigen::Vector3d* out) {
-    for (std::size_t t = 0; t < tips.size(); ++t) out[t] = fk.rootTLink(tips[t]).translation();
-  };
-  fk.setConfiguration(qa);
-  tipLevers(qa, qb, fk, lever_a);
-  tipPositions(at_a);
-  fk.setConfiguration(qb);
-  tipLevers(qa, qb, fk, lever_b);
-  tipPositions(at_b);
+  // The ends exactly, not by interpolation, and with them the tips' travels.
   SegmentTravel travel[kMaxTips];
-  tipTravels(qa, qb, lever_a, lever_b, travel);
+  Eigen::Vector3d at_a[kMaxTips], at_b[kMaxTips], at_m[kMaxTips];
+  ends(qa, qb, fk, travel, at_a, at_b);
   const std::size_t n = intervalsFrom(travel);
   TipView view_a[kMaxTips], view_b[kMaxTips];
   double worst = view(viewers_, at_a, tips.size(), travel, options_.threshold, view_a);
@@ -198,7 +191,7 @@ double SegmentAwareness::segment(const double* qa, const double* qb, GroupKinema
     const std::size_t m = i + (j - i) / 2;
     interpolate(qa, qb, static_cast<double>(m) / static_cast<double>(n), dof, q.data());
     fk.setConfiguration(q.data());
-    tipPositions(at_m);
+    for (std::size_t t = 0; t < tips.size(); ++t) at_m[t] = fk.rootTLink(tips[t]).translation();
     TipView vm[kMaxTips];
     worst = std::max(worst, view(viewers_, at_m, tips.size(), travel, options_.threshold, vm));
     self(self, i, m, vi, vm);

@@ -44,8 +44,8 @@ double dangerKey(double delta, double weight) {
 }
 
 // The queue holds keys and indices into a pool of entries (16 bytes moved per heap step, not
-// Entry's 72: the heap operations were most of bisect()'s own time under perf). std heap
-// functions keep the largest on top; "largest" here is the smallest key.
+// Entry's 72: the hottest instructions of bisect() under perf were the heap steps' moves).
+// std heap functions keep the largest on top; "largest" here is the smallest key.
 struct HeapItem {
   double key;
   std::uint32_t entry;
@@ -209,9 +209,14 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   };
   d.heap.clear();
   d.entries.clear();
+  // Appends an entry; queue() also restores the heap (the first loop heaps all at once).
   auto push = [&](const Entry& e) {
     d.heap.push_back({dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size())});
     d.entries.push_back(e);
+  };
+  auto queue = [&](const Entry& e) {
+    push(e);
+    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   };
   auto front = [&]() -> const Entry& { return d.entries[d.heap.front().entry]; };
   for (std::size_t s = 0; s < n_slots; ++s) {
@@ -264,8 +269,7 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
       const double eta_b = engine_.pairDistanceAt(slotPose(1.0, slot), slot, obstacle, options_.model, *d.distance);
       result.evaluations += 2;
       if (eta_a <= 0.0 || eta_b <= 0.0) return collide(slot, obstacle);
-      push({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot, e.obstacle, true});
-      std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+      queue({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot, e.obstacle, true});
       continue;
     }
     const double tm = 0.5 * (e.ta + e.tb);
@@ -275,10 +279,8 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     // Each half with its own travel (at most half the parent's where Eq. 10's lambda decides).
     const SegmentTravel& travel = d.slot_travel[slot];
     const double left = travel.over(e.ta, tm), right = travel.over(tm, e.tb);
-    push({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
-    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
-    push({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
-    std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
+    queue({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
+    queue({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
   }
 
   const Entry& top = front();
@@ -311,14 +313,15 @@ namespace {
 // exactly) or when a travel falls below kSmallestMotion unproven.
 //   ends(q, out):         a bound for every pair at q;
 //   lambda(pair):         the pair's Eq. 10 bound over the whole segment;
-//   axes(qa, qb):         the axis distances at both ends into d.axis_a/b (axesAtEnds());
-//   travel(pair):         the pair's SegmentTravel, from the axis distances in d.axis_a/b;
+//   travel(pair):         the pair's SegmentTravel, from the axis distances in d.axis_a/b
+//                         (axesAtEnds(), made once a pair needs them);
 //   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
 using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
 
-template <class Ends, class Lambda, class Axes, class Travel, class Bound>
-bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_t dof, ClearanceWorkspace::Data& d,
-               Ends ends, Lambda lambda_of, Axes axes, Travel travel_of, Bound bound) {
+template <class Ends, class Lambda, class Travel, class Bound>
+bool proveFree(const DistanceEngine& engine, const double* qa, const double* qb, std::size_t pairs,
+               ClearanceWorkspace::Data& d, Ends ends, Lambda lambda_of, Travel travel_of, Bound bound) {
+  const std::size_t dof = engine.group().dof();
   auto& pool = d.proof_pool;
   pool.clear();
   d.proof_stack.clear();
@@ -335,7 +338,7 @@ bool proveFree(const double* qa, const double* qb, std::size_t pairs, std::size_
     const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
     if (eta_a + eta_b > lambda_of(pair) && eta_a > 0.0 && eta_b > 0.0) continue;
     if (!axes_known) {
-      axes(qa, qb);
+      axesAtEnds(engine, qa, qb, d);
       axes_known = true;
     }
     d.travel[pair] = travel_of(pair);
@@ -392,10 +395,9 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
   ClearanceWorkspace::Data& d = ws.data();
   DistanceWorkspace& dws = *d.distance;
   return proveFree(
-      qa, qb, engine_.selfCollisionPairs().size(), engine_.group().dof(), d,
+      engine_, qa, qb, engine_.selfCollisionPairs().size(), d,
       [&](const double* q, double* out) { engine_.selfPairScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
-      [&](const double* a, const double* b) { axesAtEnds(engine_, a, b, d); },
       [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }
@@ -411,10 +413,9 @@ bool SegmentClearance::obstacleFree(const double* qa, const double* qb, Clearanc
   for (std::size_t s = 0; s < n_slots; ++s) d.slot_lambda[s] = engine_.motionBound(s, qa, qb);
   std::fill(d.slot_travel_ready.begin(), d.slot_travel_ready.end(), 0);
   return proveFree(
-      qa, qb, n_slots * n_obs, engine_.group().dof(), d,
+      engine_, qa, qb, n_slots * n_obs, d,
       [&](const double* q, double* out) { engine_.obstacleScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return d.slot_lambda[pair / n_obs]; },
-      [&](const double* a, const double* b) { axesAtEnds(engine_, a, b, d); },
       [&](std::size_t pair) {
         const std::size_t s = pair / n_obs;
         if (!d.slot_travel_ready[s]) {

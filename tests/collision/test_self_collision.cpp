@@ -175,9 +175,8 @@ TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
 // Issue 15, several states per call: four states in the SIMD lanes of one screen give each
 // state the verdict the single-state calls give it, for any count (spare lanes included) and
 // with the workspace reused; on both arms (pairs of two moving links) and on the right arm
-// alone (pairs against the left arm, torso and head fixed at the reference), among obstacles
-// of every shape. Fails when a lane's bits are read for the wrong state or a spare lane's
-// garbage counts.
+// alone (pairs against the left arm, torso and head fixed at the reference), among boxes and
+// spheres. Fails when every lane reads lane 0's bits (checked).
 TEST(SelfCollision, SeveralStatesPerCallGiveTheSingleStateVerdicts) {
   const BothArms b;
   const JointGroup right{b.model, "base", {"right_gripper"}};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "safeplan/collision/motion_bound.hpp"
 #include "safeplan/model/joint_group.hpp"
@@ -69,9 +70,10 @@ class SegmentAwareness {
   AwarenessOptions options_;
   // The tips' travel at one end (A of SegmentTravel, fk at that end), into lever[t].
   void tipLevers(const double* qa, const double* qb, const GroupKinematics& fk, double* lever) const;
-  // The tips' travels along qa -> qb from both ends' levers, and the intervals they ask for.
-  void tipTravels(const double* qa, const double* qb, const double* lever_a, const double* lever_b,
-                  SegmentTravel* travel) const;
+  // The kinematics of both ends: the tips' travels along qa -> qb (Eq. 10 sharpened by the
+  // ends) and their positions at qa and qb (root frame); and the intervals the travels ask for.
+  void ends(const double* qa, const double* qb, GroupKinematics& fk, SegmentTravel* travel, Eigen::Vector3d* at_a,
+            Eigen::Vector3d* at_b) const;
   std::size_t intervalsFrom(const SegmentTravel* travel) const;
   std::vector<double> tip_motion_;  // motion coefficients, one row of dof per tip
   JointTree joint_tree_;
