@@ -179,6 +179,9 @@ struct DistanceEngine::Impl {
   // neither link alone).
   JointTree joint_tree;
   std::vector<int> pair_joint_slot;
+  // The self pairs' Eq. 10 coefficients again, a column per group joint ([j * pairs + p]),
+  // for selfPairMotionBounds()' one vector loop over the pairs per joint.
+  std::vector<double> pair_motion_columns;
   std::vector<internal::FixedPrimitive> fixed_primitives;
   std::vector<std::size_t> fixed_begin;
   std::vector<int> fixed_slot;
@@ -518,6 +521,12 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       if (sb >= 0 && above_b && !above_a) c += motion_coefficients_[static_cast<std::size_t>(sb) * dof + j];
       self_pair_motion_coefficients_.push_back(c);
       im.pair_joint_slot.push_back(sa >= 0 && above_a && !above_b ? sa : sb >= 0 && above_b && !above_a ? sb : -1);
+    }
+  }
+  im.pair_motion_columns.resize(self_pair_motion_coefficients_.size());
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    for (std::size_t j = 0; j < dof; ++j) {
+      im.pair_motion_columns[j * self_pairs_.size() + p] = self_pair_motion_coefficients_[p * dof + j];
     }
   }
   im.joint_tree = makeJointTree(model, group);
@@ -1242,6 +1251,17 @@ void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
   const std::size_t dof = group_.dof();
   return safeplan::motionBound(self_pair_motion_coefficients_.data() + pair * dof, qa, qb, dof);
+}
+
+void DistanceEngine::selfPairMotionBounds(const double* qa, const double* qb, double* out) const {
+  const std::size_t dof = group_.dof(), n = self_pairs_.size();
+  const double* column = impl_->pair_motion_columns.data();
+  std::fill(out, out + n, 0.0);
+  // The terms in joint order, as motionBound() adds them.
+  for (std::size_t j = 0; j < dof; ++j, column += n) {
+    const double dq = std::abs(qb[j] - qa[j]);
+    for (std::size_t p = 0; p < n; ++p) out[p] += column[p] * dq;
+  }
 }
 
 bool DistanceEngine::selfCollision(const double* q, DistanceWorkspace& ws, std::pair<int, int>* colliding_pair) const {

@@ -83,7 +83,7 @@ struct ClearanceWorkspace::Data {
   std::vector<ProofRecord> proof_pool;
   std::vector<ProofInterval> proof_stack;
   std::vector<double> eta_m, eta_a, eta_b;
-  std::vector<double> slot_lambda;
+  std::vector<double> slot_lambda, pair_lambda;
   // Eq. 10 sharpened by the ends (SegmentTravel): the axis distances at both ends (slots x
   // dof), the travel of each pair that Eq. 10 as written leaves unproven, and the slots'
   // travels with a flag each (the obstacle pairs of a slot share one).
@@ -394,10 +394,12 @@ bool proveFree(const DistanceEngine& engine, const double* qa, const double* qb,
 bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
   ClearanceWorkspace::Data& d = ws.data();
   DistanceWorkspace& dws = *d.distance;
+  d.pair_lambda.resize(engine_.selfCollisionPairs().size());
+  engine_.selfPairMotionBounds(qa, qb, d.pair_lambda.data());
   return proveFree(
       engine_, qa, qb, engine_.selfCollisionPairs().size(), d,
       [&](const double* q, double* out) { engine_.selfPairScreenBounds(q, dws, out); },
-      [&](std::size_t pair) { return engine_.selfPairMotionBound(pair, qa, qb); },
+      [&](std::size_t pair) { return d.pair_lambda[pair]; },
       [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }

@@ -115,8 +115,16 @@ TEST(MotionBound, ASelfPairsBoundIsOnTheRelativeMotionOfItsLinks) {
       for (int k = 0; k < 6; ++k) points[l].push_back(p.link_T_shape * randomPointOf(p.shape, rng));
   }
   double tightest = 0.0;
+  std::vector<double> all(pairs.size());
   for (int trial = 0; trial < 60; ++trial) {
     const auto [qa2, qb2] = randomSegment(group, rng, trial % 2 == 0 ? 1.0 : 0.1);
+    // The self proof's lambdas, all pairs in one call, are the single-pair ones (the same
+    // terms in the same order; only a fused multiply-add may round differently).
+    engine.selfPairMotionBounds(qa2.data(), qb2.data(), all.data());
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const double one = engine.selfPairMotionBound(p, qa2.data(), qb2.data());
+      ASSERT_NEAR(all[p], one, 1e-14 * (1.0 + one)) << "pair " << p << " trial " << trial;
+    }
     fk.setConfiguration(qa2);
     std::vector<Eigen::Isometry3d> at_a;
     for (std::size_t l = 0; l < model.links().size(); ++l) at_a.push_back(fk.rootTLink(static_cast<int>(l)));

@@ -230,6 +230,9 @@ class DistanceEngine {
   /// segment, from the joints below the two links' common ancestor only (a joint above both
   /// moves them rigidly together), each joint's term from the link it moves.
   double selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const;
+  /// selfPairMotionBound() for every checked self pair at once (out[p], sized by the caller):
+  /// one vector loop over the pairs per joint. No allocation.
+  void selfPairMotionBounds(const double* qa, const double* qb, double* out) const;
 
   /// Upper bounds on how far slot s's points (its spheres) are from group joint j's axis at
   /// q, out[s * dof + j] (linkSlots().size() x dof entries), each at most Eq. 10's R_j: 0
