@@ -1,8 +1,9 @@
 // Google Benchmark programs for what one planner step costs on the balloons scenario
 // (scenarios/balloons.yaml, its people included): the pieces of a segment's cost (Eq. 4) for
-// typical steering steps (0.4 rad, BiRRTStar's and the baselines' default range) with free
-// ends, against the motion check OMPL's planners make with the same validator; and the cost
-// of one state (Eq. 3). segment_obstacle_free and validity_motion_check are the validity-only
+// 0.4 rad steering steps (the planners' default range until issue 15, kept so that every
+// recorded run compares) with free ends, against the motion check OMPL's planners make with
+// the same validator; the same for 2 rad steps (*_2rad, the default range since); and the
+// cost of one state (Eq. 3). segment_obstacle_free and validity_motion_check are the validity-only
 // checks (issue 15): what ClearanceMotionValidator asks, no clearance value.
 //
 //   bench_planner [--benchmark_min_time=1] [--benchmark_repetitions=3]
@@ -24,7 +25,7 @@ struct Setup {
   std::shared_ptr<SafetyModel> model = makeSafetyModel(scenario, 0.7);
   std::vector<Eigen::VectorXd> from, to;
 
-  Setup() {
+  explicit Setup(double step) {
     std::mt19937_64 rng(0x5afe0004ULL);
     std::normal_distribution<double> gauss(0.0, 1.0);
     const JointGroup& g = model->group();
@@ -35,7 +36,7 @@ struct Setup {
         qa[i] = std::uniform_real_distribution<double>(g.lowerLimits()[i], g.upperLimits()[i])(rng);
         dir[i] = gauss(rng);
       }
-      const Eigen::VectorXd qb = (qa + 0.4 * dir.normalized()).cwiseMax(g.lowerLimits()).cwiseMin(g.upperLimits());
+      const Eigen::VectorXd qb = (qa + step * dir.normalized()).cwiseMax(g.lowerLimits()).cwiseMin(g.upperLimits());
       if (model->stateValid(qa.data(), *ws) && model->stateValid(qb.data(), *ws)) {
         from.push_back(qa);
         to.push_back(qb);
@@ -45,14 +46,18 @@ struct Setup {
 };
 
 const Setup& setup() {
-  static const Setup s;
+  static const Setup s(0.4);
+  return s;
+}
+const Setup& longSetup() {
+  static const Setup s(2.0);
   return s;
 }
 
 enum class Part { SegmentCost, Clearance, SelfCollision, Awareness, StateCost, MotionCheck, ObstacleFree, ValidityCheck };
 
-void BM_Step(benchmark::State& state, Part part) {
-  const Setup& s = setup();
+void BM_Step(benchmark::State& state, Part part, const Setup& (*segments)() = setup) {
+  const Setup& s = segments();
   const SafetyModel& m = *s.model;
   auto cost_ws = m.evaluator().makeWorkspace();
   auto clearance_ws = m.clearance().makeWorkspace();
@@ -122,3 +127,7 @@ BENCHMARK_CAPTURE(BM_Step, state_cost, Part::StateCost)->Unit(benchmark::kMicros
 BENCHMARK_CAPTURE(BM_Step, ompl_motion_check, Part::MotionCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, segment_obstacle_free, Part::ObstacleFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Step, validity_motion_check, Part::ValidityCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, segment_cost_2rad, Part::SegmentCost, longSetup)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, segment_clearance_2rad, Part::Clearance, longSetup)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, segment_self_collision_2rad, Part::SelfCollision, longSetup)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Step, validity_motion_check_2rad, Part::ValidityCheck, longSetup)->Unit(benchmark::kMicrosecond);

@@ -199,8 +199,8 @@ TEST_F(SimCli, RendersOneFrame) {
 // Both arms (scenarios/both_arms.yaml): `safeplan plan`'s PLAN.json simulated by `safeplan
 // simulate`: every one of the 14 joints driven from the start to the goal, recorded in the
 // series, and the awareness reported per gripper as well as the worst. The straight path
-// goes through balloon_near and balloon_left (0.11 m deep); with seed 1 the first solution
-// comes at iteration 383, so 600 iterations (about 1.2 s).
+// goes through balloon_near and balloon_left (0.11 m deep); 600 iterations (seed 1: the first
+// solution at iteration 383 with the 0.4 rad step of before issue 15, sooner with 2 rad).
 TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const safeplan::Scenario sc = safeplan::loadScenario(both);
@@ -235,8 +235,14 @@ TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
   ASSERT_EQ(per_tip.size(), 2u);
   EXPECT_DOUBLE_EQ(s["max_awareness_deviation"].get<double>(),
                    std::max(per_tip["right_gripper"].get<double>(), per_tip["left_gripper"].get<double>()));
-  // Alice sees the left gripper worse (the scenario's comment): the worst is the left one's.
-  EXPECT_GT(per_tip["left_gripper"].get<double>(), per_tip["right_gripper"].get<double>());
+  // The left gripper is seen worse at both ends (the scenario's comment: alice, 1.09 and 0.82
+  // rad against 0.58 and 0.43; in the simulation bob has turned by the end), whatever path
+  // the planner takes between them: each tip's series is that tip's.
+  const auto& left = series["awareness_per_tip"]["left_gripper"];
+  const auto& right = series["awareness_per_tip"]["right_gripper"];
+  EXPECT_GT(left.front().get<double>(), right.front().get<double>() + 0.1);
+  EXPECT_GT(left.back().get<double>(), right.back().get<double>() + 0.1);
+  EXPECT_GE(per_tip["left_gripper"].get<double>(), left.front().get<double>());
 }
 
 // Both arms driven into their balloons at once (a plan of three waypoints written here):

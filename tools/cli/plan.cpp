@@ -61,7 +61,7 @@ std::pair<double, double> parseAlpha(const std::string& text) {
 Runner addPlan(CLI::App& app) {
   struct Args {
     std::string scenario, out, planner = "birrtstar", alpha, disable, reference, shortening = "safe";
-    double time = 0.0, range = 0.4, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
+    double time = 0.0, range = omplx::kDefaultRange, target_clearance = 0.0, target_awareness = 0.0, sphere_tolerance = 0.0;
     double exact_below = 0.0;
     std::uint64_t iterations = 0, seed = 0, shorten_attempts = 200;
     int threads = -1;
@@ -86,7 +86,11 @@ Runner addPlan(CLI::App& app) {
     for (const auto& n : omplx::BiRRTStarFeatures::names()) names += (names.empty() ? "" : ",") + n;
     return names;
   }());
-  cmd->add_option("--range", a->range, "steering step [rad] of the RRT-family planners (default 0.4)");
+  cmd->add_option("--range", a->range, [] {
+    std::ostringstream text;
+    text << "steering step [rad] of the RRT-family planners (default " << omplx::kDefaultRange << ")";
+    return text.str();
+  }());
   auto* target_c = cmd->add_option("--target-clearance", a->target_clearance,
                                    "birrtstar: stop once the weighted clearance reaches this [m]");
   auto* target_a = cmd->add_option("--target-awareness", a->target_awareness,

@@ -56,9 +56,19 @@ struct BiRRTStarFeatures {
   bool value(const std::string& name) const;
 };
 
+/// [rad] The default steering step of BiRRTStar and of every OMPL baseline (joint-space
+/// Euclidean length): VAMP's RRT-Connect default, near OMPL's own (0.2 x the space's extent,
+/// 2.5 rad for one Baxter arm). It was 0.4 rad until issue 15, which the paper leaves open
+/// (it names no step). On balloons.yaml the longer step gave BiRRTStar's median weighted
+/// clearance at 0.25 s 0.10 m instead of 0.027 m (12 seeds) and RRTConnect's first solutions
+/// about 6 x sooner: a 2 rad segment's cost is about 6 x a 0.4 rad one's (bench_planner's
+/// *_2rad), but the trees need far fewer segments (RRTConnect's first solution: a median of
+/// about 160 iterations instead of 1600, seeds 1-10). results/bench/quality-issue15-range.md.
+inline constexpr double kDefaultRange = 2.0;
+
 struct BiRRTStarSettings {
   BiRRTStarFeatures features;
-  double range = 0.4;                  ///< [rad] steering step, joint-space Euclidean length
+  double range = kDefaultRange;        ///< [rad] steering step, joint-space Euclidean length
   unsigned int threads = 1;            ///< planner instances (C-Forest or independent); 0: one per core
   std::uint64_t seed = 1;              ///< instance i draws from seed + i
   std::uint64_t max_iterations = 0;    ///< iteration budget over all instances; 0: none

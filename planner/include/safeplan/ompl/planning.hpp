@@ -70,7 +70,7 @@ struct PlanRequest {
   std::optional<double> alpha_clearance, alpha_awareness;
   std::optional<std::uint64_t> seed;        ///< unset: the scenario's
   std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name ("all": every one)
-  double range = 0.4;                       ///< [rad] steering step of every RRT-family planner
+  double range = omplx::kDefaultRange;      ///< [rad] steering step of every RRT-family planner
   /// birrtstar: stop once the best solution has at least this weighted clearance [m] and at
   /// most this deviation [rad] (either may be unset; both unset: no cost target).
   std::optional<double> target_clearance, target_awareness;
@@ -100,7 +100,7 @@ struct PlanSettings {
   double sphere_tolerance = 0.01;  ///< [m] of the scenario's engine
   double exact_below = 0.0;        ///< [m] of the scenario's engine (0: spheres only)
   std::uint64_t seed = 1;
-  double range = 0.4;
+  double range = omplx::kDefaultRange;
   omplx::BiRRTStarFeatures features;  ///< birrtstar only
   std::optional<double> target_clearance, target_awareness;  ///< birrtstar only
   std::size_t goal_states = 1;
