@@ -60,10 +60,11 @@ struct BiRRTStarFeatures {
 /// Euclidean length): VAMP's RRT-Connect default, near OMPL's own (0.2 x the space's extent,
 /// 2.5 rad for one Baxter arm). It was 0.4 rad until issue 15, which the paper leaves open
 /// (it names no step). On balloons.yaml the longer step gave BiRRTStar's median weighted
-/// clearance at 0.25 s 0.10 m instead of 0.027 m (12 seeds) and RRTConnect's first solutions
-/// about 6 x sooner: a 2 rad segment's cost is about 6 x a 0.4 rad one's (bench_planner's
-/// *_2rad), but the trees need far fewer segments (RRTConnect's first solution: a median of
-/// about 160 iterations instead of 1600, seeds 1-10). results/bench/quality-issue15-range.md.
+/// clearance at 0.25 s 0.096 m instead of 0.021 m (seeds 1-30) and RRTConnect's first
+/// solutions 7 x sooner: a 2 rad segment costs about 6 x a 0.4 rad one (bench_planner's
+/// *_2rad), but the trees need far fewer (RRTConnect's first solution: a median of 134
+/// iterations instead of 1557, seeds 1-10). results/bench/quality-issue15-range.md and
+/// vamp-balloons-ring.md.
 inline constexpr double kDefaultRange = 2.0;
 
 struct BiRRTStarSettings {
