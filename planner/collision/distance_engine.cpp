@@ -220,14 +220,9 @@ struct DistanceEngine::Impl {
 };
 
 struct DistanceWorkspace::Data {
-  std::vector<double> wx, wy, wz;
   std::vector<lanes::SlotPose> slot_pose;  // per slot, single precision, for the lane loop
   std::vector<float> lane_out;             // slots x lanes
   std::vector<std::size_t> recheck;        // pair_distance indices to redo in double precision
-  std::vector<double> group_key, group_distance;  // per group, for the current obstacle
-  // placed_version[slot]: the kinematics version the slot's spheres in wx/wy/wz were placed
-  // at (0: placed at some other pose).
-  std::vector<std::uint64_t> placed_version;
   std::vector<fcl::CollisionObjectd> primitives;  // per Impl::primitives, root frame
   std::vector<Eigen::Vector3d> primitive_centre;  // root frame
   // primitive_version[link]: the kinematics version a moving link's primitives were placed
@@ -630,15 +625,9 @@ std::unique_ptr<DistanceWorkspace> DistanceEngine::makeWorkspace() const {
 DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
     : kinematics_(engine.model(), engine.group(), engine.referenceConfiguration()), data_(std::make_unique<Data>()) {
   const auto& im = *engine.impl_;
-  data_->wx.resize(im.lx.size());
-  data_->wy.resize(im.lx.size());
-  data_->wz.resize(im.lx.size());
-  data_->placed_version.assign(engine.linkSlots().size(), 0);
   data_->slot_pose.resize(engine.linkSlots().size());
   data_->lane_out.resize(engine.linkSlots().size() * im.lanes.lane_obstacle.size());
   data_->recheck.reserve(engine.linkSlots().size() * engine.obstacles().size());
-  data_->group_key.assign(im.group_radius.size(), 0.0);
-  data_->group_distance.assign(im.group_radius.size(), 0.0);
   data_->primitives.reserve(im.primitives.size());
   for (const auto& p : im.primitives) data_->primitives.emplace_back(p.geometry);
   data_->primitive_centre.resize(im.primitives.size());
@@ -673,16 +662,21 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
 DistanceWorkspace::~DistanceWorkspace() = default;
 
 namespace {
-// Sphere centres of one slot into the root frame.
-void placeSpheres(const DistanceEngine::Impl& im, const Eigen::Isometry3d& root_T_link, std::size_t slot,
-                  DistanceWorkspace::Data& d) {
+// The kernel of obstacle k for points given in a link's frame: root_T_link folded into the
+// obstacle's transform, so that toObstacleFrame() takes a sphere's centre in the link frame
+// straight to the obstacle's (r' = R_k R_link, t' = R_link^T (t_k - t_link): r' (c - t') =
+// R_k (R_link c + t_link - t_k)). One transform per sphere and pair instead of one into the
+// root frame and one out of it, and nothing placed: the double-precision pair distances of
+// Algorithm 4's bisection had spent more on placing the spheres than on measuring them.
+ObstacleKernel inLinkFrame(const ObstacleKernel& k, const Eigen::Isometry3d& root_T_link) {
+  ObstacleKernel f = k;
   const Eigen::Matrix3d r = root_T_link.linear();
-  const Eigen::Vector3d p = root_T_link.translation();
-  for (std::size_t i = im.slot_begin[slot]; i < im.slot_begin[slot + 1]; ++i) {
-    d.wx[i] = r(0, 0) * im.lx[i] + r(0, 1) * im.ly[i] + r(0, 2) * im.lz[i] + p.x();
-    d.wy[i] = r(1, 0) * im.lx[i] + r(1, 1) * im.ly[i] + r(1, 2) * im.lz[i] + p.y();
-    d.wz[i] = r(2, 0) * im.lx[i] + r(2, 1) * im.ly[i] + r(2, 2) * im.lz[i] + p.z();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) f.r[3 * i + j] = k.r[3 * i] * r(0, j) + k.r[3 * i + 1] * r(1, j) + k.r[3 * i + 2] * r(2, j);
   }
+  const Eigen::Vector3d t = r.transpose() * (Eigen::Vector3d(k.t[0], k.t[1], k.t[2]) - root_T_link.translation());
+  for (int i = 0; i < 3; ++i) f.t[i] = t[i];
+  return f;
 }
 
 // The exact model's distance of one link (all its primitives, placed at root_T_link) to one
@@ -712,16 +706,17 @@ void placePrimitives(const DistanceEngine::Impl& im, const GroupKinematics& fk, 
 }  // namespace
 
 namespace {
-// Smallest key over the spheres [begin, end) of one group (8 or 4 of them).
+// Smallest key over the spheres [begin, end) of one group (8 or 4 of them), their centres in
+// the link frame (Impl::lx, ly, lz) and k in that frame (inLinkFrame()).
 template <class Shape>
-inline double groupKey(const ObstacleKernel& k, const ShapeParameters<D4>& p, const DistanceWorkspace::Data& d,
+inline double groupKey(const DistanceEngine::Impl& im, const ObstacleKernel& k, const ShapeParameters<D4>& p,
                        std::size_t begin, std::size_t end) {
   using simd::load, simd::vmin;
-  const double* wx = d.wx.data();
-  const double* wy = d.wy.data();
-  const double* wz = d.wz.data();
+  const double* lx = im.lx.data();
+  const double* ly = im.ly.data();
+  const double* lz = im.lz.data();
   auto key = [&](std::size_t i) {
-    const LocalPoint<D4> c = toObstacleFrame(k, load<D4>(wx + i), load<D4>(wy + i), load<D4>(wz + i));
+    const LocalPoint<D4> c = toObstacleFrame(k, load<D4>(lx + i), load<D4>(ly + i), load<D4>(lz + i));
     return Shape::key(c.x, c.y, c.z, p.a, p.b, p.c);
   };
   D4 m = key(begin);
@@ -729,32 +724,32 @@ inline double groupKey(const ObstacleKernel& k, const ShapeParameters<D4>& p, co
   return vmin(vmin(m[0], m[1]), vmin(m[2], m[3]));
 }
 
-// The distance of one slot's spheres to one obstacle (pairDistance()).
+// The distance of one slot's spheres to one obstacle (pairDistance()), k in the slot's link
+// frame (inLinkFrame()).
 template <class Shape>
-double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
-                    const DistanceWorkspace::Data& d) {
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k) {
   const ShapeParameters<D4> p(k);
   double best = kInf;
   for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
-    const double key = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
+    const double key = groupKey<Shape>(im, k, p, im.group_begin[g], im.group_begin[g + 1]);
     best = std::min(best, Shape::distance(key, k.a, k.b, k.c) - im.group_radius[g]);
   }
   return best;
 }
 
 // Calls f(p, r) for each distinct sphere of a slot (centre p in the polytope's frame, radius r)
-// with the best value so far, keeping the smallest f returns. A group's padding repeats its last
-// sphere: measured once.
+// with the best value so far, keeping the smallest f returns; k in the slot's link frame
+// (inLinkFrame()). A group's padding repeats its last sphere: measured once.
 template <class PerSphere>
-double overConvexSpheres(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
-                         const DistanceWorkspace::Data& d, PerSphere f) {
+double overConvexSpheres(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k, PerSphere f) {
+  const double *lx = im.lx.data(), *ly = im.ly.data(), *lz = im.lz.data();
   double best = kInf;
   for (std::size_t g = im.slot_group_begin[slot]; g < im.slot_group_begin[slot + 1]; ++g) {
     const double r = im.group_radius[g];
     const std::size_t begin = im.group_begin[g], end = im.group_begin[g + 1];
     for (std::size_t i = begin; i < end; ++i) {
-      if (i > begin && d.wx[i] == d.wx[i - 1] && d.wy[i] == d.wy[i - 1] && d.wz[i] == d.wz[i - 1]) continue;
-      const LocalPoint<double> c = toObstacleFrame<double>(k, d.wx[i], d.wy[i], d.wz[i]);
+      if (i > begin && lx[i] == lx[i - 1] && ly[i] == ly[i - 1] && lz[i] == lz[i - 1]) continue;
+      const LocalPoint<double> c = toObstacleFrame<double>(k, lx[i], ly[i], lz[i]);
       best = std::min(best, f(Eigen::Vector3d(c.x, c.y, c.z), r, best));
     }
   }
@@ -769,10 +764,9 @@ double overConvexSpheres(const DistanceEngine::Impl& im, std::size_t slot, const
 // bound of signedDistance() at one dot product per face, first skips every sphere that cannot
 // beat the best so far, so the search over the triangles runs for few spheres. No allocation
 // and no virtual call: the polytope's arrays are read in place.
-double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
-                          const DistanceWorkspace::Data& d) {
+double convexSlotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k) {
   const ConvexPolytope& polytope = *k.polytope;
-  return overConvexSpheres(im, slot, k, d, [&](const Eigen::Vector3d& p, double r, double best) {
+  return overConvexSpheres(im, slot, k, [&](const Eigen::Vector3d& p, double r, double best) {
     return polytope.planeDistance(p) - r >= best ? best : polytope.signedDistance(p) - r;
   });
 }
@@ -785,41 +779,15 @@ double convexEnclosingBound(const ObstacleKernel& k, const Eigen::Vector3d& root
   return k.polytope->planeDistance(Eigen::Vector3d(c.x, c.y, c.z)) - radius;
 }
 
-// The same for an obstacle of any shape.
-double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& k,
-                    const DistanceWorkspace::Data& d) {
-  if (k.type == ShapeType::Convex) return convexSlotDistance(im, slot, k, d);
-  return withShape(k.type, [&](auto shape) { return slotDistance<decltype(shape)>(im, slot, k, d); });
+// The same for an obstacle of any shape, from the slot's pose: every double-precision pair
+// distance of the sphere model is this one function, so the values agree to the bit.
+double slotDistance(const DistanceEngine::Impl& im, std::size_t slot, const ObstacleKernel& obstacle,
+                    const Eigen::Isometry3d& root_T_link) {
+  const ObstacleKernel k = inLinkFrame(obstacle, root_T_link);
+  if (k.type == ShapeType::Convex) return convexSlotDistance(im, slot, k);
+  return withShape(k.type, [&](auto shape) { return slotDistance<decltype(shape)>(im, slot, k); });
 }
 
-// Distances of every slot to one obstacle (the exact minimum over the slot's spheres),
-// written to out[slot * stride].
-template <class Shape>
-void sphereDistances(const DistanceEngine::Impl& im, std::size_t slot_count, const ObstacleKernel& k,
-                     DistanceWorkspace::Data& d, double* out, std::size_t stride) {
-  using simd::load, simd::store;
-  const ShapeParameters<D4> p(k);
-  // One pass over every group (the obstacle's constants held in registers throughout): the
-  // smallest key of each group...
-  const std::size_t groups = im.group_count;
-  double* group_key = d.group_key.data();
-  for (std::size_t g = 0; g < groups; ++g) {
-    group_key[g] = groupKey<Shape>(k, p, d, im.group_begin[g], im.group_begin[g + 1]);
-  }
-  // ...turned into the distance of the group's spheres, four groups at a time...
-  double* group_distance = d.group_distance.data();
-  for (std::size_t g = 0; g < d.group_key.size(); g += 4) {
-    store(group_distance + g, Shape::distance(load<D4>(group_key + g), p.a, p.b, p.c) - load<D4>(im.group_radius.data() + g));
-  }
-  // ...and the minimum over each slot's groups.
-  for (std::size_t s = 0; s < slot_count; ++s) {
-    double best = kInf;
-    for (std::size_t g = im.slot_group_begin[s]; g < im.slot_group_begin[s + 1]; ++g) {
-      best = group_distance[g] < best ? group_distance[g] : best;
-    }
-    out[s * stride] = best;
-  }
-}
 }  // namespace
 
 void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, DistanceWorkspace& ws,
@@ -834,12 +802,6 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
   report.pair_distance.resize(n_slots * n_obs);
 
   if (model == DistanceModel::Spheres) {
-    // The double-precision spheres, placed once per configuration and only when needed.
-    auto placeDouble = [&](std::size_t s) {
-      if (d.placed_version[s] == fk.version()) return;
-      placeSpheres(im, fk.rootTLink(link_slots_[s]), s, d);
-      d.placed_version[s] = fk.version();
-    };
     const auto& ln = im.lanes;
     if (!ln.runs.empty()) {
       // Most pairs: the single-precision obstacle-lane loop, minus its error bound.
@@ -874,22 +836,15 @@ void DistanceEngine::obstacleDistances(const double* q, DistanceModel model, Dis
       // the collision verdict is exactly that of pairDistance().
       for (const std::size_t i : d.recheck) {
         const std::size_t s = i / n_obs;
-        placeDouble(s);
-        report.pair_distance[i] = slotDistance(im, s, im.kernels[i % n_obs], d);
+        report.pair_distance[i] = slotDistance(im, s, im.kernels[i % n_obs], fk.rootTLink(link_slots_[s]));
       }
     }
-    if (!ln.unlaned.empty()) {
-      for (std::size_t s = 0; s < n_slots; ++s) placeDouble(s);
-    }
+    // The obstacles without a lane (the convex ones, and any other layoutLanes() left out), in
+    // double precision.
     for (const std::size_t o : ln.unlaned) {
-      const ObstacleKernel& k = im.kernels[o];
-      if (k.type == ShapeType::Convex) {  // never laned (layoutLanes()): always served here
-        for (std::size_t s = 0; s < n_slots; ++s) report.pair_distance[s * n_obs + o] = convexSlotDistance(im, s, k, d);
-        continue;
+      for (std::size_t s = 0; s < n_slots; ++s) {
+        report.pair_distance[s * n_obs + o] = slotDistance(im, s, im.kernels[o], fk.rootTLink(link_slots_[s]));
       }
-      withShape(k.type, [&](auto shape) {
-        sphereDistances<decltype(shape)>(im, n_slots, k, d, &report.pair_distance[o], n_obs);
-      });
     }
     // Near contact the exact model decides (DistanceEngineOptions::exact_below). A laned
     // value is at most 2 x the margin below pairDistance()'s, so every pair pairDistance()
@@ -1401,9 +1356,7 @@ double DistanceEngine::pairDistanceAt(const Eigen::Isometry3d& root_T_link, std:
   const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
   if (model == DistanceModel::Spheres) {
-    placeSpheres(im, root_T_link, slot, d);
-    d.placed_version[slot] = 0;  // a pose given by the caller, not the kinematics'
-    const double spheres = slotDistance(im, slot, im.kernels[obstacle], d);
+    const double spheres = slotDistance(im, slot, im.kernels[obstacle], root_T_link);
     if (options_.exact_below == 0.0 || spheres >= options_.exact_below) return spheres;
   }
   return exactLinkDistance(im, root_T_link, link_slots_[slot], obstacle, d);
