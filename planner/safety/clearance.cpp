@@ -55,6 +55,22 @@ struct HeapLess {
 };
 constexpr HeapLess heapLess{};
 
+// Replaces the top with `item` and restores the heap: std::pop_heap and std::push_heap in one
+// sift-down. A bisected entry's halves are about as dangerous as it was, so the one put in its
+// place usually stays near the top, where a pop would have sifted the heap's last item all the
+// way down and the push sifted the half all the way up again.
+void replaceTop(std::vector<HeapItem>& heap, HeapItem item) {
+  const std::size_t n = heap.size();
+  std::size_t i = 0;
+  for (std::size_t child = 1; child < n; child = 2 * i + 1) {
+    if (child + 1 < n && heapLess(heap[child], heap[child + 1])) ++child;  // the more dangerous child
+    if (!heapLess(item, heap[child])) break;
+    heap[i] = heap[child];
+    i = child;
+  }
+  heap[i] = item;
+}
+
 }  // namespace
 
 struct ClearanceWorkspace::Data {
@@ -218,6 +234,10 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     push(e);
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   };
+  auto replaceFront = [&](const Entry& e) {  // the top by e
+    replaceTop(d.heap, {dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size())});
+    d.entries.push_back(e);
+  };
   auto front = [&]() -> const Entry& { return d.entries[d.heap.front().entry]; };
   for (std::size_t s = 0; s < n_slots; ++s) {
     d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
@@ -260,16 +280,14 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     return refine(front());
   };
   while (more()) {
-    std::pop_heap(d.heap.begin(), d.heap.end(), heapLess);
-    const Entry e = d.entries[d.heap.back().entry];
-    d.heap.pop_back();
+    const Entry e = front();  // replaced below by what refines it
     const auto slot = static_cast<std::size_t>(e.slot), obstacle = static_cast<std::size_t>(e.obstacle);
     if (!e.exact) {  // the whole segment of a pair not evaluated yet: its real end distances
       const double eta_a = engine_.pairDistanceAt(slotPose(0.0, slot), slot, obstacle, options_.model, *d.distance);
       const double eta_b = engine_.pairDistanceAt(slotPose(1.0, slot), slot, obstacle, options_.model, *d.distance);
       result.evaluations += 2;
       if (eta_a <= 0.0 || eta_b <= 0.0) return collide(slot, obstacle);
-      queue({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot, e.obstacle, true});
+      replaceFront({e.ta, e.tb, eta_a, eta_b, e.lambda, estimate(eta_a, eta_b, e.lambda), e.weight, e.slot, e.obstacle, true});
       continue;
     }
     const double tm = 0.5 * (e.ta + e.tb);
@@ -279,7 +297,7 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
     // Each half with its own travel (at most half the parent's where Eq. 10's lambda decides).
     const SegmentTravel& travel = d.slot_travel[slot];
     const double left = travel.over(e.ta, tm), right = travel.over(tm, e.tb);
-    queue({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
+    replaceFront({e.ta, tm, e.eta_a, eta_m, left, estimate(e.eta_a, eta_m, left), e.weight, e.slot, e.obstacle, true});
     queue({tm, e.tb, eta_m, e.eta_b, right, estimate(eta_m, e.eta_b, right), e.weight, e.slot, e.obstacle, true});
   }
 
