@@ -225,19 +225,18 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   };
   d.heap.clear();
   d.entries.clear();
-  // Appends an entry; queue() also restores the heap (the first loop heaps all at once).
-  auto push = [&](const Entry& e) {
-    d.heap.push_back({dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size())});
+  // Appends an entry to the pool and returns its heap item; push() also puts it on the heap
+  // unordered (the first loop heaps all at once), queue() in order.
+  auto pool = [&](const Entry& e) {
     d.entries.push_back(e);
+    return HeapItem{dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size() - 1)};
   };
+  auto push = [&](const Entry& e) { d.heap.push_back(pool(e)); };
   auto queue = [&](const Entry& e) {
     push(e);
     std::push_heap(d.heap.begin(), d.heap.end(), heapLess);
   };
-  auto replaceFront = [&](const Entry& e) {  // the top by e
-    replaceTop(d.heap, {dangerKey(e.delta, e.weight), static_cast<std::uint32_t>(d.entries.size())});
-    d.entries.push_back(e);
-  };
+  auto replaceFront = [&](const Entry& e) { replaceTop(d.heap, pool(e)); };  // the top by e
   auto front = [&]() -> const Entry& { return d.entries[d.heap.front().entry]; };
   for (std::size_t s = 0; s < n_slots; ++s) {
     d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());

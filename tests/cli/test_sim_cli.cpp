@@ -199,8 +199,8 @@ TEST_F(SimCli, RendersOneFrame) {
 // Both arms (scenarios/both_arms.yaml): `safeplan plan`'s PLAN.json simulated by `safeplan
 // simulate`: every one of the 14 joints driven from the start to the goal, recorded in the
 // series, and the awareness reported per gripper as well as the worst. The straight path
-// goes through balloon_near and balloon_left (0.11 m deep); 600 iterations (seed 1: the first
-// solution at iteration 383 with the 0.4 rad step of before issue 15, sooner with 2 rad).
+// goes through balloon_near and balloon_left (0.11 m deep); 600 iterations (seed 1 found its
+// first solution at iteration 383 with the 0.4 rad step of before issue 15).
 TEST_F(SimCli, BothArmsPlanIsExecutedWithEveryJointAndBothGrippers) {
   const std::string both = safeplan::test::sourcePath("scenarios/both_arms.yaml");
   const safeplan::Scenario sc = safeplan::loadScenario(both);

@@ -64,7 +64,8 @@ struct BiRRTStarFeatures {
 /// solutions 7 x sooner: a 2 rad segment costs about 6 x a 0.4 rad one (bench_planner's
 /// *_2rad), but the trees need far fewer (RRTConnect's first solution: a median of 134
 /// iterations instead of 1557, seeds 1-10). results/bench/quality-issue15-range.md and
-/// vamp-balloons-ring.md.
+/// vamp-balloons-ring.md. In clutter it is too long: of MotionBenchMaker's bookshelf problems
+/// RRTConnect solves 27 of 118 in 5 s with it, 107 with 0.4 rad (README, Known limits).
 inline constexpr double kDefaultRange = 2.0;
 
 struct BiRRTStarSettings {
