@@ -54,7 +54,9 @@ humans:
       - {time: 8.0, feet: [0.45, -1.55], heading: 1.2, head: {yaw: 0.0, pitch: 0.2}}
 
 awareness: {threshold: 2.0, resolution: 0.02}
-planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 2, seed: 1}
+# range: the steering step [rad]. This scene has room: 2 rad gives more clearance at every
+# planning time than the 0.7 rad default (README, "The steering step").
+planner: {alpha: [0.7, 0.3], epsilon: 0.01, time: 1.0, threads: 2, seed: 1, range: 2.0}
 simulation:
   duration: 0
   # From the front left, above: both arms and all three balloons in view.

@@ -142,7 +142,10 @@ Configuration readConfiguration(const yaml::Field& f) {
     }
     if (!c.disable.empty() && c.planner != "birrtstar") d.fail("features belong to birrtstar only");
   }
-  if (f.has("range")) c.range = readPositive(f.at("range"));
+  if (f.has("range")) {
+    c.range = f.at("range").asDouble();
+    if (!allowedSteeringStep(*c.range)) f.at("range").fail(steeringStepExpected());
+  }
   if (f.has("threads")) c.threads = static_cast<int>(readCount(f.at("threads"), 1, 256, "threads"));
   if (f.has("target_clearance")) c.target_clearance = f.at("target_clearance").asDouble();
   if (f.has("target_awareness")) c.target_awareness = f.at("target_awareness").asDouble();

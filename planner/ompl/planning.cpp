@@ -197,12 +197,8 @@ PlanSettings resolve(const Scenario& scenario, const PlanRequest& request) {
     s.shorten_attempts = request.shorten_attempts;
     s.shorten_time = kShorteningTimeFraction * s.time;
   }
-  // A floor: at 1e-6 rad one connection attempt took millions of steps between two checks of
-  // the time budget (issue 13, item 10).
-  if (!(request.range >= 1e-3) || !std::isfinite(request.range)) {
-    throw SettingError("range", "expected a finite joint-space distance [rad] of at least 0.001");
-  }
-  s.range = request.range;
+  s.range = request.range.value_or(scenario.planner.range.value_or(omplx::kDefaultRange));
+  if (!allowedSteeringStep(s.range)) throw SettingError("range", steeringStepExpected());
   for (const std::string& f : request.disabled) {
     if (f == "all") {
       for (const std::string& name : omplx::BiRRTStarFeatures::names()) *s.features.flag(name) = false;

@@ -287,7 +287,7 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
 
   if (root.has("planner")) {
     const yaml::Field f = root.at("planner");
-    f.requireMap({"alpha", "epsilon", "sphere_tolerance", "exact_below", "time", "threads", "seed", "snapshot_time"});
+    f.requireMap({"alpha", "epsilon", "sphere_tolerance", "exact_below", "time", "threads", "seed", "snapshot_time", "range"});
     if (f.has("alpha")) {
       const auto a = f.at("alpha").asDoubles(2);
       if (a[0] < 0 || a[1] < 0 || std::abs(a[0] + a[1] - 1.0) > 1e-9) {
@@ -326,6 +326,11 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
       sc.planner.seed = static_cast<std::uint64_t>(s);
     }
     if (f.has("snapshot_time")) sc.planner.snapshot_time = f.at("snapshot_time").asDouble();
+    if (f.has("range")) {
+      const double r = f.at("range").asDouble();
+      if (!allowedSteeringStep(r)) f.at("range").fail(steeringStepExpected());
+      sc.planner.range = r;
+    }
   }
   if (root.has("awareness")) {
     const yaml::Field f = root.at("awareness");
@@ -423,6 +428,8 @@ Scenario readScenario(const yaml::Field& root, const std::string& path) {
 std::string planningTimeExpected() {
   return "expected a planning time above 0 s and at most " + numberText(kLongestPlanningTime) + " s";
 }
+
+std::string steeringStepExpected() { return "expected a finite joint-space distance [rad] of at least 0.001"; }
 
 Scenario loadScenario(const std::string& path) { return readScenario(yaml::loadFile(path), path); }
 

@@ -208,6 +208,26 @@ TEST(BiRRTStar, PoseGoalRootsSeveralGoalTrees) {
   EXPECT_EQ(out.settings.goal_states, goals.size());
 }
 
+// The steering step: the request's, else the scenario's planner.range, else the default; the
+// OMPL baselines and BiRRTStar alike, and PLAN.json's settings say which was used.
+TEST(Planning, TheSteeringStepIsTheRequestsElseTheScenariosElseTheDefault) {
+  Scenario sc = loadScenario(sourcePath("scenarios/balloons.yaml"));  // planner: {range: 2.0}
+  PlanRequest r;
+  r.planner = "rrtconnect";
+  r.iterations = 1;
+  r.threads = 1;
+  r.shortening = Shortener::None;
+  EXPECT_EQ(plan(sc, r).settings.range, 2.0);
+  r.planner = "birrtstar";
+  EXPECT_EQ(plan(sc, r).settings.range, 2.0);
+  sc.planner.range.reset();
+  EXPECT_EQ(plan(sc, r).settings.range, omplx::kDefaultRange);
+  r.range = 0.35;
+  EXPECT_EQ(plan(sc, r).settings.range, 0.35);
+  r.range = 0.0;
+  EXPECT_THROW(plan(sc, r), std::invalid_argument);
+}
+
 TEST(Planning, BadSettingsAreRefusedByName) {
   const Scenario sc = loadScenario(sourcePath("scenarios/balloons.yaml"));
   PlanRequest r;

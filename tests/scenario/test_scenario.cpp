@@ -165,6 +165,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "from 0.001 to 0.05 m"},
         BadCase{"exact_below", (kBoth + "planner: {exact_below: -0.01}\n"), "planner.exact_below", 4,
                 "from 0 (spheres only) to 0.05 m"},
+        BadCase{"range_zero", (kBoth + "planner: {range: 0}\n"), "planner.range", 4, "of at least 0.001"},
+        BadCase{"range_infinite", (kBoth + "planner: {range: .inf}\n"), "planner.range", 4, "expected a finite number"},
         BadCase{"human_height", (kBoth + "humans:\n  - {name: eve, height: 3.0, feet: [1.5, 0.0]}\n"),
                 "humans[0]", 5, "height"},
         BadCase{"human_unknown_key", (kBoth + "humans:\n  - {name: eve, hat: red}\n"), "humans[0].hat", 5,

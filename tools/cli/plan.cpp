@@ -86,9 +86,10 @@ Runner addPlan(CLI::App& app) {
     for (const auto& n : omplx::BiRRTStarFeatures::names()) names += (names.empty() ? "" : ",") + n;
     return names;
   }());
-  cmd->add_option("--range", a->range, [] {
+  auto* range = cmd->add_option("--range", a->range, [] {
     std::ostringstream text;
-    text << "steering step [rad] of the RRT-family planners (default " << omplx::kDefaultRange << ")";
+    text << "steering step [rad] of the RRT-family planners (default: the scenario's planner.range, else "
+         << omplx::kDefaultRange << ")";
     return text.str();
   }());
   auto* target_c = cmd->add_option("--target-clearance", a->target_clearance,
@@ -128,7 +129,7 @@ Runner addPlan(CLI::App& app) {
     if (!a->alpha.empty()) std::tie(request.alpha_clearance, request.alpha_awareness) = parseAlpha(a->alpha);
     if (*seed) request.seed = a->seed;
     request.disabled = splitCommas(a->disable);
-    request.range = a->range;
+    if (*range) request.range = a->range;
     request.shortening = a->shorten ? parseShortener(a->shortening, "--shortening") : Shortener::None;
     request.shorten_attempts = a->shorten_attempts;
     if (*target_c) request.target_clearance = a->target_clearance;

@@ -57,16 +57,15 @@ struct BiRRTStarFeatures {
 };
 
 /// [rad] The default steering step of BiRRTStar and of every OMPL baseline (joint-space
-/// Euclidean length): VAMP's RRT-Connect default, near OMPL's own (0.2 x the space's extent,
-/// 2.5 rad for one Baxter arm). It was 0.4 rad until issue 15, which the paper leaves open
-/// (it names no step). On balloons.yaml the longer step gave BiRRTStar's median weighted
-/// clearance at 0.25 s 0.096 m instead of 0.021 m (seeds 1-30) and RRTConnect's first
-/// solutions 7 x sooner: a 2 rad segment costs about 6 x a 0.4 rad one (bench_planner's
-/// *_2rad), but the trees need far fewer (RRTConnect's first solution: a median of 134
-/// iterations instead of 1557, seeds 1-10). results/bench/quality-issue15-range.md and
-/// vamp-balloons-ring.md. In clutter it is too long: of MotionBenchMaker's bookshelf problems
-/// RRTConnect solves 27 of 118 in 5 s with it, 107 with 0.4 rad (README, Known limits).
-inline constexpr double kDefaultRange = 2.0;
+/// Euclidean length), where neither the request nor the scenario (`planner: {range: R}`) sets
+/// one. The paper names no step. Measured with one binary (b6a015b), RRTConnect on
+/// MotionBenchMaker's bookshelf problems (118, both arms, 5 s, seed 1) solves 108 with 0.4 rad,
+/// 105 with 0.7, 88 with 1 and 27 with 2: a long extension is blocked in the shelves. In the
+/// open, longer is better: on balloons.yaml BiRRTStar's median weighted clearance at 0.25 s
+/// is 0.042 / 0.088 / 0.10 / 0.11 m with 0.4 / 0.7 / 1 / 2 rad (seeds 1-30). 0.7 rad loses
+/// 3 bookshelf problems of 108 and keeps 80 % of the open scene's clearance; scenarios with
+/// room set a longer step (balloons.yaml, both_arms.yaml: 2 rad). README, "The steering step".
+inline constexpr double kDefaultRange = 0.7;
 
 struct BiRRTStarSettings {
   BiRRTStarFeatures features;

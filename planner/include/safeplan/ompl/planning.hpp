@@ -70,7 +70,9 @@ struct PlanRequest {
   std::optional<double> alpha_clearance, alpha_awareness;
   std::optional<std::uint64_t> seed;        ///< unset: the scenario's
   std::vector<std::string> disabled;        ///< BiRRTStar features switched off, by name ("all": every one)
-  double range = omplx::kDefaultRange;      ///< [rad] steering step of every RRT-family planner
+  /// [rad] steering step of every RRT-family planner; unset: the scenario's planner.range,
+  /// and without one omplx::kDefaultRange.
+  std::optional<double> range;
   /// birrtstar: stop once the best solution has at least this weighted clearance [m] and at
   /// most this deviation [rad] (either may be unset; both unset: no cost target).
   std::optional<double> target_clearance, target_awareness;

@@ -37,6 +37,7 @@
 // line and the field. What depends on the planner's model is checked by plan(): a start or
 // goal inside the sphere model's tolerance of an obstacle, a goal pose that no valid
 // configuration reaches (the same kind of error, at start_location / goal_location).
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,6 +71,14 @@ inline bool allowedPlanningTime(double seconds) { return seconds > 0.0 && second
 /// What a file's reader says of a planning time that breaks it.
 std::string planningTimeExpected();
 
+/// The one rule for a steering step [rad] (joint-space Euclidean length of a tree's
+/// extension), wherever it is read: finite and at least 1e-3 rad, a floor because at 1e-6 rad
+/// one connection attempt took millions of steps between two checks of the time budget
+/// (issue 13, item 10).
+inline bool allowedSteeringStep(double rad) { return rad >= 1e-3 && std::isfinite(rad); }
+/// What a file's reader says of a steering step that breaks it.
+std::string steeringStepExpected();
+
 struct PlannerSettings {
   double alpha_clearance = 0.7;  ///< alpha_1 of Eq. 2
   double alpha_awareness = 0.3;  ///< alpha_2, alpha_1 + alpha_2 = 1
@@ -88,6 +97,9 @@ struct PlannerSettings {
   int threads = 0;               ///< 0: one per core
   std::uint64_t seed = 1;
   double snapshot_time = 0.0;    ///< [s] the people's timelines are sampled here for planning
+  /// [rad] steering step of every RRT-family planner; unset: the planners' default
+  /// (omplx::kDefaultRange). A scenario sets it where its clutter asks for a shorter one.
+  std::optional<double> range;
 };
 
 struct Camera {
