@@ -201,6 +201,11 @@ struct DistanceEngine::Impl {
     std::vector<std::uint32_t> fixed_slot, fixed_pair;
     std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach;
     std::vector<std::uint32_t> other_pair;
+    // Both kinds in the order screenPairs() emits them (two slots, then a slot and a fixed
+    // link): their pairs, and their reach padded with zeros to whole D4s, for
+    // selfPairScreenBounds()' square roots four at a time.
+    std::vector<std::uint32_t> all_pair;
+    std::vector<double> all_reach;
   } screen;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
@@ -234,6 +239,7 @@ struct DistanceWorkspace::Data {
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
   std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
+  std::vector<double> screen_gap;        // selfPairScreenBounds(): in the screen's order
   // Several states per call (kStateLanes lanes): each lane's kinematics and its slots' tree
   // centres (lane_centre[l * slots + s], at lane_fk[l]'s version lane_version[l]); the same
   // centres with the lanes side by side (lane_x[s * 4 + l]); per self pair the lanes whose
@@ -576,6 +582,14 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
       sc.other_pair.push_back(static_cast<std::uint32_t>(p));
     }
   }
+  {
+    auto& sc = im.screen;
+    sc.all_pair = sc.pair;
+    sc.all_pair.insert(sc.all_pair.end(), sc.fixed_pair.begin(), sc.fixed_pair.end());
+    sc.all_reach = sc.reach;
+    sc.all_reach.insert(sc.all_reach.end(), sc.fixed_reach.begin(), sc.fixed_reach.end());
+    sc.all_reach.resize((sc.all_reach.size() + 3) / 4 * 4, 0.0);
+  }
   im.obstacle_objects.reserve(obstacles_.size());
   im.obstacle_primitives.resize(obstacles_.size());
   {
@@ -648,6 +662,7 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->lane_y.resize(kL * engine.linkSlots().size());
   data_->lane_z.resize(kL * engine.linkSlots().size());
   data_->near_lanes.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
+  data_->screen_gap.assign(im.screen.all_reach.size(), 0.0);  // the padding stays 0
   data_->axes.resize(engine.group().dof());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
@@ -1113,8 +1128,8 @@ bool forEachFlagged(const std::vector<std::uint8_t>& flags, std::uint8_t bits, V
   return true;
 }
 
-// The first screen of the self checks: for every self pair with spheres, emit(pair, d2, reach)
-// with d2 the squared distance between the centres of the spheres round its links' trees (or
+// The first screen of the self checks: for every self pair with spheres, emit(i, pair, d2, reach)
+// (i counting the calls, SelfScreen::all_pair's order) with d2 the squared distance between the centres of the spheres round its links' trees (or
 // from the tree's centre to the box round a fixed link) and reach the radii that must fit in
 // it; plain loops over the structure of arrays, every array through a local pointer (stores
 // through the caller's output could otherwise be taken to change the vectors' own pointers).
@@ -1143,7 +1158,7 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
       const V dx = centreOf<V>(x, a[i]) - centreOf<V>(x, b[i]);
       const V dy = centreOf<V>(y, a[i]) - centreOf<V>(y, b[i]);
       const V dz = centreOf<V>(z, a[i]) - centreOf<V>(z, b[i]);
-      emit(pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
+      emit(i, pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
     }
   }
   {
@@ -1152,9 +1167,9 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
     const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
     const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
     const double* reach = sc.fixed_reach.data();
-    const std::size_t n = sc.fixed_pair.size();
+    const std::size_t n = sc.fixed_pair.size(), first = sc.pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      emit(pair[i],
+      emit(first + i, pair[i],
            squaredGapToBox(centreOf<V>(x, slot[i]), centreOf<V>(y, slot[i]), centreOf<V>(z, slot[i]), splat<V>(lx[i]),
                            splat<V>(ly[i]), splat<V>(lz[i]), splat<V>(ux[i]), splat<V>(uy[i]), splat<V>(uz[i])),
            reach[i]);
@@ -1176,7 +1191,7 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   std::uint8_t* near = d.near_pairs.data();
   for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
   screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
-                      [near](std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
+                      [near](std::size_t, std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
   forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
     if (selfSphereBound(p, ws, 0.0) > 0.0) return true;
     const auto [a, b] = self_pairs_[p];
@@ -1195,12 +1210,22 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
 }
 
 void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const {
+  const Impl& im = *impl_;
   ws.kinematics().setConfiguration(q);
   placeTreeCentres(ws);
-  for (const std::uint32_t p : impl_->screen.other_pair) out[p] = -kInf;
-  const DistanceWorkspace::Data& d = ws.data();
-  screenPairs<double>(*impl_, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
-                      [out](std::uint32_t p, double d2, double reach) { out[p] = std::sqrt(d2) - reach; });
+  for (const std::uint32_t p : im.screen.other_pair) out[p] = -kInf;
+  DistanceWorkspace::Data& d = ws.data();
+  double* gap = d.screen_gap.data();
+  screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
+                      [gap](std::size_t i, std::uint32_t, double d2, double) { gap[i] = d2; });
+  // The square roots four at a time in the screen's order, then each into its pair's place
+  // (one at a time, they had been a fifth of bench_planner's segment_self_collision under perf).
+  const double* reach = im.screen.all_reach.data();
+  for (std::size_t i = 0; i < d.screen_gap.size(); i += 4) {
+    simd::store(gap + i, simd::vsqrt(simd::load<D4>(gap + i)) - simd::load<D4>(reach + i));
+  }
+  const std::uint32_t* pair = im.screen.all_pair.data();
+  for (std::size_t i = 0; i < im.screen.all_pair.size(); ++i) out[pair[i]] = gap[i];
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
@@ -1279,7 +1304,7 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
     // the lanes it leaves unsettled.
     std::uint8_t* near = d.near_lanes.data();
     for (const std::uint32_t p : sc.other_pair) near[p] = 0xf;
-    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::uint32_t p, D4 d2, double reach) {
+    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::size_t, std::uint32_t p, D4 d2, double reach) {
       near[p] = static_cast<std::uint8_t>(simd::lessEqualMask(d2, simd::splat<D4>(reach * reach)));
     });
     // Each lane's unsettled pairs in pair order, as forEachSelfContact() takes them.
@@ -1395,29 +1420,35 @@ double DistanceEngine::motionBound(std::size_t slot, const double* qa, const dou
 }
 
 void DistanceEngine::axisDistances(const double* q, DistanceWorkspace& ws, double* out) const {
-  const Impl& im = *impl_;
+  DistanceWorkspace::Data& d = ws.data();
+  axisFrame(q, ws, d.axes.data(), d.tree_centre.data());
+  for (std::size_t s = 0; s < link_slots_.size(); ++s) axisRow(s, d.axes.data(), d.tree_centre.data(), out + s * group_.dof());
+}
+
+void DistanceEngine::axisFrame(const double* q, DistanceWorkspace& ws, JointAxis* axes, Eigen::Vector3d* centres) const {
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
   placeTreeCentres(ws);
-  DistanceWorkspace::Data& d = ws.data();
+  jointAxes(fk, axes);
+  const DistanceWorkspace::Data& d = ws.data();
+  if (centres != d.tree_centre.data()) std::copy(d.tree_centre.begin(), d.tree_centre.end(), centres);
+}
+
+void DistanceEngine::axisRow(std::size_t slot, const JointAxis* axes, const Eigen::Vector3d* centres, double* row) const {
   const std::size_t dof = group_.dof();
-  jointAxes(fk, d.axes.data());
-  for (std::size_t s = 0; s < link_slots_.size(); ++s) {
-    const double* coefficients = motion_coefficients_.data() + s * dof;
-    double* row = out + s * dof;
-    const internal::SphereTree& tree = im.slot_trees[s];
-    if (tree.empty()) {
-      std::copy(coefficients, coefficients + dof, row);
-      continue;
-    }
-    // The tree's root sphere encloses all of the slot's spheres (placed by the screens at
-    // this configuration already). The max over its four entries measured no tighter (median
-    // 0.738 x lambda against 0.725 in the MotionBound test: a child's sphere need not lie in
-    // its parent's) and 1.2 x slower on bench_planner's segment_self_collision.
-    const Eigen::Vector3d& centre = d.tree_centre[s];
-    const double radius = tree.radius();
-    for (std::size_t j = 0; j < dof; ++j) row[j] = lever(d.axes[j], centre, radius, coefficients[j]);
+  const double* coefficients = motion_coefficients_.data() + slot * dof;
+  const internal::SphereTree& tree = impl_->slot_trees[slot];
+  if (tree.empty()) {
+    std::copy(coefficients, coefficients + dof, row);
+    return;
   }
+  // The tree's root sphere encloses all of the slot's spheres. The max over its four entries
+  // measured no tighter (median 0.738 x lambda against 0.725 in the MotionBound test: a
+  // child's sphere need not lie in its parent's) and 1.2 x slower on bench_planner's
+  // segment_self_collision.
+  const Eigen::Vector3d& centre = centres[slot];
+  const double radius = tree.radius();
+  for (std::size_t j = 0; j < dof; ++j) row[j] = lever(axes[j], centre, radius, coefficients[j]);
 }
 
 SegmentTravel DistanceEngine::slotTravel(std::size_t slot, const double* qa, const double* qb, const double* axis_a,

@@ -102,13 +102,21 @@ struct ClearanceWorkspace::Data {
   std::vector<double> slot_lambda, pair_lambda;
   // Eq. 10 sharpened by the ends (SegmentTravel): the axis distances at both ends (slots x
   // dof), the travel of each pair that Eq. 10 as written leaves unproven, and the slots'
-  // travels with a flag each (the obstacle pairs of a slot share one).
-  std::vector<double> axis_a, axis_b;
-  // The configurations axis_a and axis_b belong to (empty: none yet). A planner segment asks
-  // for the same ends in Algorithm 4 and in the self proof, and a validity-only motion check
-  // in the obstacle and the self proofs: each table is made once per end (axisDistances() was
-  // 11 % of RRTConnect's first solution on balloons, measured by perf, before).
-  std::vector<double> axis_q_a, axis_q_b;
+  // travels with a flag each (the obstacle pairs of a slot share one). Each end keeps the
+  // configuration its table belongs to (empty: none yet) and which of its rows are made: a
+  // planner segment asks for the same ends in Algorithm 4 and in the self proof, and a
+  // validity-only motion check in the obstacle and the self proofs, so each end is framed
+  // once (axisDistances() was 11 % of RRTConnect's first solution on balloons, measured by
+  // perf, before); a proof needs only the rows of the slots its unproven pairs move (the
+  // whole table had been 14 % of bench_planner's segment_self_collision under perf).
+  struct AxisEnd {
+    std::vector<double> key;
+    std::vector<JointAxis> axes;
+    std::vector<Eigen::Vector3d> centres;
+    std::vector<double> table;
+    std::vector<std::uint8_t> ready;
+  };
+  AxisEnd end_a, end_b;
   std::vector<SegmentTravel> travel, slot_travel;
   std::vector<std::uint8_t> slot_travel_ready;
   Eigen::VectorXd q;
@@ -116,35 +124,50 @@ struct ClearanceWorkspace::Data {
 
 ClearanceWorkspace::ClearanceWorkspace(const DistanceEngine& engine) : data_(std::make_unique<Data>(engine)) {
   data_->q.resize(static_cast<Eigen::Index>(engine.group().dof()));
-  data_->axis_a.resize(engine.linkSlots().size() * engine.group().dof());
-  data_->axis_b.resize(engine.linkSlots().size() * engine.group().dof());
+  for (Data::AxisEnd* e : {&data_->end_a, &data_->end_b}) {
+    e->axes.resize(engine.group().dof());
+    e->centres.resize(engine.linkSlots().size());
+    e->table.resize(engine.linkSlots().size() * engine.group().dof());
+    e->ready.resize(engine.linkSlots().size());
+  }
   data_->slot_travel.resize(engine.linkSlots().size());
   data_->slot_travel_ready.resize(engine.linkSlots().size());
 }
 ClearanceWorkspace::~ClearanceWorkspace() = default;
 
 namespace {
-// The axis distances at qa and qb into d.axis_a and d.axis_b, each computed only when its
-// table does not hold that configuration already (either table may: a segment's qb is often
-// the next one's qa). The engine's kinematics are left where the last computation left them.
-void axesAtEnds(const DistanceEngine& engine, const double* qa, const double* qb, ClearanceWorkspace::Data& d) {
+using AxisEnd = ClearanceWorkspace::Data::AxisEnd;
+
+// The ends' axis frames (axisFrame()) are taken right after the callers' first look at each
+// end, where the engine's kinematics are at that end already: framing both once both ends had
+// been looked at cost one more forward kinematics at qa per segment. Either end may hold its
+// configuration already (a segment's qb is often the next one's qa): the two ends first trade
+// places where that makes one of them hold it, with the rows it has made.
+void matchEnds(const double* qa, const double* qb, std::size_t dof, ClearanceWorkspace::Data& d) {
+  auto holds = [dof](const AxisEnd& e, const double* q) {
+    return e.key.size() == dof && std::equal(e.key.begin(), e.key.end(), q);
+  };
+  if (!holds(d.end_a, qa) && (holds(d.end_b, qa) || holds(d.end_a, qb))) std::swap(d.end_a, d.end_b);
+}
+
+// Frames end `e` at q unless it holds q already.
+void frameEnd(const DistanceEngine& engine, AxisEnd& e, const double* q, ClearanceWorkspace::Data& d) {
   const std::size_t dof = engine.group().dof();
-  auto holds = [dof](const std::vector<double>& key, const double* q) {
-    return key.size() == dof && std::equal(key.begin(), key.end(), q);
-  };
-  auto fill = [&](const double* q, std::vector<double>& table, std::vector<double>& key, std::vector<double>& other,
-                  std::vector<double>& other_key) {
-    if (holds(key, q)) return;
-    if (holds(other_key, q)) {
-      table = other;
-    } else {
-      engine.axisDistances(q, *d.distance, table.data());
-    }
-    key.assign(q, q + dof);
-  };
-  // qb first, where the kinematics usually are (proveFree's screens end there).
-  fill(qb, d.axis_b, d.axis_q_b, d.axis_a, d.axis_q_a);
-  fill(qa, d.axis_a, d.axis_q_a, d.axis_b, d.axis_q_b);
+  if (e.key.size() == dof && std::equal(e.key.begin(), e.key.end(), q)) return;
+  engine.axisFrame(q, *d.distance, e.axes.data(), e.centres.data());
+  std::fill(e.ready.begin(), e.ready.end(), 0);
+  e.key.assign(q, q + dof);
+}
+
+// Slot `slot`'s row of axisDistances() at both framed ends, made once per end.
+void rowsAtEnds(const DistanceEngine& engine, int slot, ClearanceWorkspace::Data& d) {
+  if (slot < 0) return;
+  const auto s = static_cast<std::size_t>(slot);
+  for (AxisEnd* e : {&d.end_a, &d.end_b}) {
+    if (e->ready[s]) continue;
+    engine.axisRow(s, e->axes.data(), e->centres.data(), e->table.data() + s * engine.group().dof());
+    e->ready[s] = 1;
+  }
 }
 }  // namespace
 
@@ -197,24 +220,28 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   // With ranking, the end distances start as bounds; without, every pair is evaluated at
   // both ends first, as Algorithm 4 is written.
   const bool exact_ends = !options_.rank_pairs_by_bounds;
-  // At both ends, the links' distances to the joints' axes too (once per end: axesAtEnds()):
-  // each slot's travel (SegmentTravel, Eq. 10 sharpened by the ends) bounds Eq. 11's motion
-  // term on every sub-interval.
+  // At both ends, the links' distances to the joints' axes too (each end framed once, at its
+  // first look: frameEnd()): each slot's travel (SegmentTravel, Eq. 10 sharpened by the ends)
+  // bounds Eq. 11's motion term on every sub-interval.
+  matchEnds(qa, qb, dof, d);
   if (exact_ends) {
     engine_.obstacleDistances(qa, options_.model, *d.distance, d.ends_a);
     remember(0.0);
+    frameEnd(engine_, d.end_a, qa, d);
     engine_.obstacleDistances(qb, options_.model, *d.distance, d.ends_b);
     remember(1.0);
+    frameEnd(engine_, d.end_b, qb, d);
     d.bound_a = d.ends_a.pair_distance;
     d.bound_b = d.ends_b.pair_distance;
     result.evaluations = 2 * n_slots * n_obs;
   } else {
     engine_.obstacleDistanceBounds(qa, *d.distance, d.bound_a);
     remember(0.0);
+    frameEnd(engine_, d.end_a, qa, d);
     engine_.obstacleDistanceBounds(qb, *d.distance, d.bound_b);
     remember(1.0);
+    frameEnd(engine_, d.end_b, qb, d);
   }
-  axesAtEnds(engine_, qa, qb, d);
   auto collide = [&](std::size_t slot, std::size_t obstacle) {
     result.collision = true;
     result.clearance = result.weighted_clearance = 0.0;
@@ -239,7 +266,8 @@ ClearanceResult SegmentClearance::bisect(const double* qa, const double* qb, Cle
   auto replaceFront = [&](const Entry& e) { replaceTop(d.heap, pool(e)); };  // the top by e
   auto front = [&]() -> const Entry& { return d.entries[d.heap.front().entry]; };
   for (std::size_t s = 0; s < n_slots; ++s) {
-    d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
+    rowsAtEnds(engine_, static_cast<int>(s), d);
+    d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.end_a.table.data(), d.end_b.table.data());
     const double lambda = d.slot_travel[s].over(0.0, 1.0);
     for (std::size_t o = 0; o < n_obs; ++o) {
       const double eta_a = d.bound_a[s * n_obs + o], eta_b = d.bound_b[s * n_obs + o];
@@ -330,8 +358,9 @@ namespace {
 // exactly) or when a travel falls below kSmallestMotion unproven.
 //   ends(q, out):         a bound for every pair at q;
 //   lambda(pair):         the pair's Eq. 10 bound over the whole segment;
-//   travel(pair):         the pair's SegmentTravel, from the axis distances in d.axis_a/b
-//                         (axesAtEnds(), made once a pair needs them);
+//   travel(pair):         the pair's SegmentTravel, from the axis distances of the ends
+//                         (each end framed at its first look, each row made by
+//                         rowsAtEnds() as the pair's slots need it);
 //   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
 using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
 
@@ -345,19 +374,16 @@ bool proveFree(const DistanceEngine& engine, const double* qa, const double* qb,
   d.eta_a.resize(pairs);
   d.eta_b.resize(pairs);
   d.travel.resize(pairs);
+  matchEnds(qa, qb, dof, d);
   ends(qa, d.eta_a.data());
+  frameEnd(engine, d.end_a, qa, d);
   ends(qb, d.eta_b.data());
-  // The axis distances once a pair needs them.
-  bool axes_known = false;
+  frameEnd(engine, d.end_b, qb, d);
   // The pairs the cheap bounds leave unproven, refined at qa, then all of them at qb: one
   // forward kinematics per end, not one per pair and end.
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
     if (eta_a + eta_b > lambda_of(pair) && eta_a > 0.0 && eta_b > 0.0) continue;
-    if (!axes_known) {
-      axesAtEnds(engine, qa, qb, d);
-      axes_known = true;
-    }
     d.travel[pair] = travel_of(pair);
     const double lambda = d.travel[pair].over(0.0, 1.0);
     if (eta_a + eta_b > lambda && eta_a > 0.0 && eta_b > 0.0) continue;
@@ -417,7 +443,12 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
       engine_, qa, qb, engine_.selfCollisionPairs().size(), d,
       [&](const double* q, double* out) { engine_.selfPairScreenBounds(q, dws, out); },
       [&](std::size_t pair) { return d.pair_lambda[pair]; },
-      [&](std::size_t pair) { return engine_.selfPairTravel(pair, qa, qb, d.axis_a.data(), d.axis_b.data()); },
+      [&](std::size_t pair) {
+        const auto [sa, sb] = engine_.selfPairSlots(pair);
+        rowsAtEnds(engine_, sa, d);
+        rowsAtEnds(engine_, sb, d);
+        return engine_.selfPairTravel(pair, qa, qb, d.end_a.table.data(), d.end_b.table.data());
+      },
       [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
 }
 
@@ -438,7 +469,8 @@ bool SegmentClearance::obstacleFree(const double* qa, const double* qb, Clearanc
       [&](std::size_t pair) {
         const std::size_t s = pair / n_obs;
         if (!d.slot_travel_ready[s]) {
-          d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.axis_a.data(), d.axis_b.data());
+          rowsAtEnds(engine_, static_cast<int>(s), d);
+          d.slot_travel[s] = engine_.slotTravel(s, qa, qb, d.end_a.table.data(), d.end_b.table.data());
           d.slot_travel_ready[s] = 1;
         }
         return d.slot_travel[s];

@@ -543,6 +543,10 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
       std::vector<Eigen::Isometry3d> poses;
       model.computeLinkPoses(all, poses);
       bool expected = false;
+      // The validity-only proofs' first look at every pair (issue 15): lower bounds too, each
+      // in its own pair's place.
+      std::vector<double> screen(engine.selfCollisionPairs().size());
+      engine.selfPairScreenBounds(q.data(), *ws, screen.data());
       for (std::size_t p = 0; p < engine.selfCollisionPairs().size(); ++p) {
         const auto [la, lb] = engine.selfCollisionPairs()[p];
         double distance = std::numeric_limits<double>::infinity();
@@ -583,6 +587,7 @@ TEST(DistanceEngine, MeshesAndConvexObstaclesKeepTheSphereModelsGuarantee) {
             ASSERT_EQ(asked, tightest) << "self pair " << p << " need " << need << " scene " << scene;
           }
         }
+        ASSERT_LE(screen[p], contact ? 0.0 : distance + 1e-6) << "screen of self pair " << p << " scene " << scene;
         if (contact) {
           ++self_contacts;
           ASSERT_LE(bound, 0.0) << "self pair " << p << " (" << links[static_cast<std::size_t>(la)].name

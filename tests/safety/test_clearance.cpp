@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -206,6 +207,48 @@ TEST(MotionBound, TheTravelSharpenedByTheEndsBoundsEveryPointsPathOnEverySubInte
   std::cout << "slot travel / lambda: median " << median << ", path / travel at most " << tightest << "\n";
   EXPECT_LT(median, 0.8) << "the ends do not sharpen Eq. 10";
   EXPECT_GT(tightest, 0.5);  // and it is not uselessly loose
+}
+
+// The axis distances a slot at a time (axisFrame(), axisRow(); the proofs make only the rows
+// their unproven pairs need) are the whole table's, to the bit, and a self pair's travel reads
+// only the rows of its own two slots (selfPairSlots()): the others are NaN here.
+TEST(MotionBound, AxisRowsASlotAtATimeAreTheWholeTablesAndAPairReadsOnlyItsOwn) {
+  const RobotModel model = RobotModel::fromUrdfFile(test::baxterUrdf());
+  const JointGroup group(model, "base", {"right_gripper", "left_gripper"});
+  const DistanceEngine engine(model, group, {}, loadSelfCollisionExemptions(test::baxterExemptions(), model));
+  auto ws = engine.makeWorkspace();
+  const std::size_t dof = group.dof(), n_slots = engine.linkSlots().size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> whole_a(n_slots * dof), whole_b(n_slots * dof);
+  std::vector<JointAxis> axes_a(dof), axes_b(dof);
+  std::vector<Eigen::Vector3d> centres_a(n_slots), centres_b(n_slots);
+  std::mt19937_64 rng(29);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto [qa, qb] = randomSegment(group, rng, 1.0);
+    engine.axisDistances(qa.data(), *ws, whole_a.data());
+    engine.axisDistances(qb.data(), *ws, whole_b.data());
+    engine.axisFrame(qa.data(), *ws, axes_a.data(), centres_a.data());
+    engine.axisFrame(qb.data(), *ws, axes_b.data(), centres_b.data());
+    std::vector<double> row(dof);
+    for (std::size_t s = 0; s < n_slots; ++s) {
+      engine.axisRow(s, axes_a.data(), centres_a.data(), row.data());
+      for (std::size_t j = 0; j < dof; ++j) ASSERT_EQ(row[j], whole_a[s * dof + j]) << "slot " << s << " joint " << j;
+    }
+    for (std::size_t p = 0; p < engine.selfCollisionPairs().size(); ++p) {
+      std::vector<double> own_a(n_slots * dof, nan), own_b(n_slots * dof, nan);
+      const auto [sa, sb] = engine.selfPairSlots(p);
+      for (const int s : {sa, sb}) {
+        if (s < 0) continue;
+        const auto at = static_cast<std::size_t>(s) * dof;
+        engine.axisRow(static_cast<std::size_t>(s), axes_a.data(), centres_a.data(), own_a.data() + at);
+        engine.axisRow(static_cast<std::size_t>(s), axes_b.data(), centres_b.data(), own_b.data() + at);
+      }
+      const SegmentTravel whole = engine.selfPairTravel(p, qa.data(), qb.data(), whole_a.data(), whole_b.data());
+      const SegmentTravel own = engine.selfPairTravel(p, qa.data(), qb.data(), own_a.data(), own_b.data());
+      ASSERT_EQ(own.from_a, whole.from_a) << "pair " << p;
+      ASSERT_EQ(own.from_b, whole.from_b) << "pair " << p;
+    }
+  }
 }
 
 // The same for self pairs, relative: no distance between a point of one link and a point of

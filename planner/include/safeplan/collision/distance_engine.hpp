@@ -239,6 +239,16 @@ class DistanceEngine {
   /// where j does not move the slot, R_j for a prismatic joint. The ends' part of SegmentTravel
   /// (motion_bound.hpp). No allocation.
   void axisDistances(const double* q, DistanceWorkspace& ws, double* out) const;
+  /// axisDistances() a slot at a time, for callers that need a few rows: axisFrame() takes
+  /// what every row reads at q from one forward kinematics (the group's joint axes, dof of
+  /// them, and each slot's tree centre, linkSlots().size() of them, root frame), axisRow()
+  /// makes slot `slot`'s row (dof entries) from it, the same numbers as axisDistances().
+  /// No allocation.
+  void axisFrame(const double* q, DistanceWorkspace& ws, JointAxis* axes, Eigen::Vector3d* centres) const;
+  void axisRow(std::size_t slot, const JointAxis* axes, const Eigen::Vector3d* centres, double* row) const;
+  /// The slots of self pair `pair`'s two links (-1 for a link that does not move with the
+  /// group): the rows of axisDistances() that selfPairTravel() reads.
+  std::pair<int, int> selfPairSlots(std::size_t pair) const { return self_pair_slots_[pair]; }
 
   /// Eq. 10 sharpened by the ends (SegmentTravel) for slot `slot` along qa -> qb, from
   /// axisDistances() at qa and at qb; its lambda is motionBound()'s.
