@@ -206,6 +206,17 @@ struct DistanceEngine::Impl {
     // selfPairScreenBounds()' square roots four at a time.
     std::vector<std::uint32_t> all_pair;
     std::vector<double> all_reach;
+    // The same screen for one state with the slots in the lanes (forEachSelfContact()):
+    // contiguous loads of the trees' centres, no gather. Row a of slot_reach2 holds, in
+    // column b, (r_a + r_b)^2 for each screened pair of slots a < b, and -1 (never near)
+    // elsewhere; row f of box_reach2 holds r_s^2 in column s for each screened pair of slot s
+    // and fixed link f (its box [box_lower[f], box_upper[f]]), -1 elsewhere. Rows have
+    // `columns` entries (the slots padded to whole D4s); slot_pair and box_pair hold the
+    // pairs' indices in the same places.
+    std::size_t columns = 0;
+    std::vector<double> slot_reach2, box_reach2;
+    std::vector<std::uint32_t> slot_pair, box_pair;
+    std::vector<Eigen::Vector3d> box_lower, box_upper;
   } screen;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
@@ -238,7 +249,7 @@ struct DistanceWorkspace::Data {
   std::vector<Eigen::Vector3d> tree_centre;
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
-  std::vector<std::uint8_t> near_pairs;  // selfCollision()'s screen: a flag per self pair
+  std::vector<std::uint32_t> near_list;  // selfCollision()'s screen: the pairs it leaves
   std::vector<double> screen_gap;        // selfPairScreenBounds(): in the screen's order
   // Several states per call (kStateLanes lanes): each lane's kinematics and its slots' tree
   // centres (lane_centre[l * slots + s], at lane_fk[l]'s version lane_version[l]); the same
@@ -589,6 +600,31 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     sc.all_reach = sc.reach;
     sc.all_reach.insert(sc.all_reach.end(), sc.fixed_reach.begin(), sc.fixed_reach.end());
     sc.all_reach.resize((sc.all_reach.size() + 3) / 4 * 4, 0.0);
+    const std::size_t m = (link_slots_.size() + 3) / 4 * 4;
+    sc.columns = m;
+    sc.slot_reach2.assign(link_slots_.size() * m, -1.0);
+    sc.slot_pair.assign(link_slots_.size() * m, 0);
+    for (std::size_t i = 0; i < sc.pair.size(); ++i) {
+      const std::size_t at = std::min(sc.a[i], sc.b[i]) * m + std::max(sc.a[i], sc.b[i]);
+      sc.slot_reach2[at] = sc.reach[i] * sc.reach[i];
+      sc.slot_pair[at] = sc.pair[i];
+    }
+    std::vector<int> box_of_link(links.size(), -1);
+    for (std::size_t i = 0; i < sc.fixed_pair.size(); ++i) {
+      const std::uint32_t p = sc.fixed_pair[i];
+      const auto [sa, sb] = self_pair_slots_[p];
+      const auto fixed_link = static_cast<std::size_t>(sa >= 0 ? self_pairs_[p].second : self_pairs_[p].first);
+      if (box_of_link[fixed_link] < 0) {
+        box_of_link[fixed_link] = static_cast<int>(sc.box_lower.size());
+        sc.box_lower.push_back(im.fixed_lower[p]);
+        sc.box_upper.push_back(im.fixed_upper[p]);
+        sc.box_reach2.resize(sc.box_reach2.size() + m, -1.0);
+        sc.box_pair.resize(sc.box_pair.size() + m, 0);
+      }
+      const std::size_t at = static_cast<std::size_t>(box_of_link[fixed_link]) * m + sc.fixed_slot[i];
+      sc.box_reach2[at] = sc.fixed_reach[i] * sc.fixed_reach[i];
+      sc.box_pair[at] = p;
+    }
   }
   im.obstacle_objects.reserve(obstacles_.size());
   im.obstacle_primitives.resize(obstacles_.size());
@@ -647,10 +683,12 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->primitive_centre.resize(im.primitives.size());
   data_->primitive_version.assign(engine.model().links().size(), 0);
   data_->tree_centre.resize(engine.linkSlots().size());
-  data_->tree_x.resize(engine.linkSlots().size());
-  data_->tree_y.resize(engine.linkSlots().size());
-  data_->tree_z.resize(engine.linkSlots().size());
-  data_->near_pairs.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
+  // Padded to whole D4s (SelfScreen::columns) for the single-state screen; the padding's
+  // columns are never near.
+  data_->tree_x.resize(im.screen.columns);
+  data_->tree_y.resize(im.screen.columns);
+  data_->tree_z.resize(im.screen.columns);
+  data_->near_list.resize(engine.selfCollisionPairs().size());
   constexpr std::size_t kL = DistanceEngine::kStateLanes;
   data_->lane_fk.reserve(kL);
   for (std::size_t l = 0; l < kL; ++l) {
@@ -1185,18 +1223,48 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   fk.setConfiguration(q);
   DistanceWorkspace::Data& d = ws.data();
   placeTreeCentres(ws);
-  // First screen: the spheres round the links' trees (and the boxes round fixed links); then the
-  // pairs left, in pair order (so that the first contact reported is the first pair's): the
-  // spheres' trees, and where the spheres touch, FCL on the real geometry.
-  std::uint8_t* near = d.near_pairs.data();
-  for (const std::uint32_t p : im.screen.other_pair) near[p] = 1;
-  screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
-                      [near](std::size_t, std::uint32_t p, double d2, double reach) { near[p] = d2 <= reach * reach ? 1 : 0; });
-  forEachFlagged(d.near_pairs, 0xff, [&](std::size_t p) {
-    if (selfSphereBound(p, ws, 0.0) > 0.0) return true;
+  // First screen: the spheres round the links' trees (and the boxes round fixed links), the
+  // slots in the lanes; then the pairs left, in pair order (so that the first contact reported
+  // is the first pair's): the spheres' trees, and where the spheres touch, FCL on the real
+  // geometry. One pair at a time, the screen's gathers and flag stores had been most of it
+  // under perf.
+  using simd::load, simd::splat;
+  const auto& sc = im.screen;
+  const std::size_t m = sc.columns, n_slots = link_slots_.size();
+  const double *x = d.tree_x.data(), *y = d.tree_y.data(), *z = d.tree_z.data();
+  std::uint32_t* near = d.near_list.data();
+  std::size_t n = 0;
+  for (const std::uint32_t p : sc.other_pair) near[n++] = p;
+  auto collect = [&](unsigned mask, const std::uint32_t* pair) {
+    for (; mask != 0; mask &= mask - 1) near[n++] = pair[__builtin_ctz(mask)];
+  };
+  for (std::size_t a = 0; a + 1 < n_slots; ++a) {
+    const D4 ax = splat<D4>(x[a]), ay = splat<D4>(y[a]), az = splat<D4>(z[a]);
+    const double* reach2 = sc.slot_reach2.data() + a * m;
+    const std::uint32_t* pair = sc.slot_pair.data() + a * m;
+    for (std::size_t c = (a + 1) / 4 * 4; c < m; c += 4) {
+      const D4 dx = ax - load<D4>(x + c), dy = ay - load<D4>(y + c), dz = az - load<D4>(z + c);
+      collect(simd::lessEqualMask(dx * dx + dy * dy + dz * dz, load<D4>(reach2 + c)), pair + c);
+    }
+  }
+  for (std::size_t f = 0; f < sc.box_lower.size(); ++f) {
+    const Eigen::Vector3d &lo = sc.box_lower[f], &hi = sc.box_upper[f];
+    const double* reach2 = sc.box_reach2.data() + f * m;
+    const std::uint32_t* pair = sc.box_pair.data() + f * m;
+    for (std::size_t c = 0; c < m; c += 4) {
+      const D4 d2 = squaredGapToBox(load<D4>(x + c), load<D4>(y + c), load<D4>(z + c), splat<D4>(lo.x()),
+                                    splat<D4>(lo.y()), splat<D4>(lo.z()), splat<D4>(hi.x()), splat<D4>(hi.y()),
+                                    splat<D4>(hi.z()));
+      collect(simd::lessEqualMask(d2, load<D4>(reach2 + c)), pair + c);
+    }
+  }
+  std::sort(near, near + n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t p = near[k];
+    if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
     const auto [a, b] = self_pairs_[p];
-    return !exactSelfContact(im, group_, fk, d, a, b) || on_contact(a, b);
-  });
+    if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
+  }
 }
 
 double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
