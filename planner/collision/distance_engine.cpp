@@ -201,22 +201,18 @@ struct DistanceEngine::Impl {
     std::vector<std::uint32_t> fixed_slot, fixed_pair;
     std::vector<double> lx, ly, lz, ux, uy, uz, fixed_reach;
     std::vector<std::uint32_t> other_pair;
-    // Both kinds in the order screenPairs() emits them (two slots, then a slot and a fixed
-    // link): their pairs, and their reach padded with zeros to whole D4s, for
-    // selfPairScreenBounds()' square roots four at a time.
-    std::vector<std::uint32_t> all_pair;
-    std::vector<double> all_reach;
-    // The same screen for one state with the slots in the lanes (forEachSelfContact()):
-    // contiguous loads of the trees' centres, no gather. Row a of slot_reach2 holds, in
-    // column b, (r_a + r_b)^2 for each screened pair of slots a < b, and -1 (never near)
-    // elsewhere; row f of box_reach2 holds r_s^2 in column s for each screened pair of slot s
-    // and fixed link f (its box [box_lower[f], box_upper[f]]), -1 elsewhere. Rows have
-    // `columns` entries (the slots padded to whole D4s); slot_pair and box_pair hold the
-    // pairs' indices in the same places.
+    // The same screen for one state with the slots in the lanes (forEachSelfContact(),
+    // selfPairScreenBounds()): contiguous loads of the trees' centres, no gather. A matrix of
+    // `columns` columns (the slots padded to whole D4s): row a < slots holds, in column b,
+    // each screened pair of slots a < b; row slots + f, in column s, each screened pair of slot
+    // s and fixed link f (its box [box_lower[f], box_upper[f]]). In each place the pair's
+    // reach (the radii that must fit), its square, and its index; -1 as the square where no
+    // pair is screened (never near). `pair_at` lists each screened pair with its place.
     std::size_t columns = 0;
-    std::vector<double> slot_reach2, box_reach2;
-    std::vector<std::uint32_t> slot_pair, box_pair;
+    std::vector<double> lane_reach, lane_reach2;
+    std::vector<std::uint32_t> lane_pair;
     std::vector<Eigen::Vector3d> box_lower, box_upper;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_at;
   } screen;
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
@@ -250,7 +246,7 @@ struct DistanceWorkspace::Data {
   std::vector<double> tree_x, tree_y, tree_z;  // the same, structure of arrays
   std::uint64_t tree_version = 0;
   std::vector<std::uint32_t> near_list;  // selfCollision()'s screen: the pairs it leaves
-  std::vector<double> screen_gap;        // selfPairScreenBounds(): in the screen's order
+  std::vector<double> screen_gap;        // selfPairScreenBounds(): in SelfScreen's places
   // Several states per call (kStateLanes lanes): each lane's kinematics and its slots' tree
   // centres (lane_centre[l * slots + s], at lane_fk[l]'s version lane_version[l]); the same
   // centres with the lanes side by side (lane_x[s * 4 + l]); per self pair the lanes whose
@@ -595,20 +591,24 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
   }
   {
     auto& sc = im.screen;
-    sc.all_pair = sc.pair;
-    sc.all_pair.insert(sc.all_pair.end(), sc.fixed_pair.begin(), sc.fixed_pair.end());
-    sc.all_reach = sc.reach;
-    sc.all_reach.insert(sc.all_reach.end(), sc.fixed_reach.begin(), sc.fixed_reach.end());
-    sc.all_reach.resize((sc.all_reach.size() + 3) / 4 * 4, 0.0);
-    const std::size_t m = (link_slots_.size() + 3) / 4 * 4;
+    const std::size_t m = (link_slots_.size() + 3) / 4 * 4, n_slots = link_slots_.size();
     sc.columns = m;
-    sc.slot_reach2.assign(link_slots_.size() * m, -1.0);
-    sc.slot_pair.assign(link_slots_.size() * m, 0);
-    for (std::size_t i = 0; i < sc.pair.size(); ++i) {
-      const std::size_t at = std::min(sc.a[i], sc.b[i]) * m + std::max(sc.a[i], sc.b[i]);
-      sc.slot_reach2[at] = sc.reach[i] * sc.reach[i];
-      sc.slot_pair[at] = sc.pair[i];
-    }
+    auto place = [&](std::size_t at, std::uint32_t pair, double reach) {
+      if (sc.lane_reach.size() < at + 1) {
+        const std::size_t rows = at / m + 1;
+        sc.lane_reach.resize(rows * m, 0.0);
+        sc.lane_reach2.resize(rows * m, -1.0);
+        sc.lane_pair.resize(rows * m, 0);
+      }
+      sc.lane_reach[at] = reach;
+      sc.lane_reach2[at] = reach * reach;
+      sc.lane_pair[at] = pair;
+      sc.pair_at.emplace_back(pair, static_cast<std::uint32_t>(at));
+    };
+    sc.lane_reach.assign(n_slots * m, 0.0);
+    sc.lane_reach2.assign(n_slots * m, -1.0);
+    sc.lane_pair.assign(n_slots * m, 0);
+    for (std::size_t i = 0; i < sc.pair.size(); ++i) place(std::min(sc.a[i], sc.b[i]) * m + std::max(sc.a[i], sc.b[i]), sc.pair[i], sc.reach[i]);
     std::vector<int> box_of_link(links.size(), -1);
     for (std::size_t i = 0; i < sc.fixed_pair.size(); ++i) {
       const std::uint32_t p = sc.fixed_pair[i];
@@ -618,13 +618,12 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
         box_of_link[fixed_link] = static_cast<int>(sc.box_lower.size());
         sc.box_lower.push_back(im.fixed_lower[p]);
         sc.box_upper.push_back(im.fixed_upper[p]);
-        sc.box_reach2.resize(sc.box_reach2.size() + m, -1.0);
-        sc.box_pair.resize(sc.box_pair.size() + m, 0);
       }
-      const std::size_t at = static_cast<std::size_t>(box_of_link[fixed_link]) * m + sc.fixed_slot[i];
-      sc.box_reach2[at] = sc.fixed_reach[i] * sc.fixed_reach[i];
-      sc.box_pair[at] = p;
+      place((n_slots + static_cast<std::size_t>(box_of_link[fixed_link])) * m + sc.fixed_slot[i], p, sc.fixed_reach[i]);
     }
+    sc.lane_reach.resize((n_slots + sc.box_lower.size()) * m, 0.0);
+    sc.lane_reach2.resize((n_slots + sc.box_lower.size()) * m, -1.0);
+    sc.lane_pair.resize((n_slots + sc.box_lower.size()) * m, 0);
   }
   im.obstacle_objects.reserve(obstacles_.size());
   im.obstacle_primitives.resize(obstacles_.size());
@@ -700,7 +699,7 @@ DistanceWorkspace::DistanceWorkspace(const DistanceEngine& engine)
   data_->lane_y.resize(kL * engine.linkSlots().size());
   data_->lane_z.resize(kL * engine.linkSlots().size());
   data_->near_lanes.resize((engine.selfCollisionPairs().size() + 7) / 8 * 8);
-  data_->screen_gap.assign(im.screen.all_reach.size(), 0.0);  // the padding stays 0
+  data_->screen_gap.assign(im.screen.lane_reach.size(), 0.0);
   data_->axes.resize(engine.group().dof());
   data_->traversal.pairs.reserve(256);
   data_->traversal.nodes.reserve(256);
@@ -1166,20 +1165,16 @@ bool forEachFlagged(const std::vector<std::uint8_t>& flags, std::uint8_t bits, V
   return true;
 }
 
-// The first screen of the self checks: for every self pair with spheres, emit(i, pair, d2, reach)
-// (i counting the calls, SelfScreen::all_pair's order) with d2 the squared distance between the centres of the spheres round its links' trees (or
-// from the tree's centre to the box round a fixed link) and reach the radii that must fit in
-// it; plain loops over the structure of arrays, every array through a local pointer (stores
-// through the caller's output could otherwise be taken to change the vectors' own pointers).
-// V = double: one state, the centres x[slot]; V = D4: four states in the lanes, the centres
-// x[4 slot + lane] (DistanceEngine::kStateLanes).
+// The first screen of the self checks with four states in the lanes (selfCollisions()): for
+// every self pair with spheres, emit(pair, d2, reach) with d2 the squared distances between the
+// centres of the spheres round its links' trees (or from the tree's centre to the box round a
+// fixed link), the centres x[4 slot + lane] (DistanceEngine::kStateLanes), and reach the radii
+// that must fit in it; plain loops over the structure of arrays, every array through a local
+// pointer (stores through the caller's output could otherwise be taken to change the vectors'
+// own pointers). One state has its own loop, the slots in the lanes (screenSlotsInLanes()).
 template <class V>
 V centreOf(const double* x, std::uint32_t slot) {
-  if constexpr (std::is_same_v<V, double>) {
-    return x[slot];
-  } else {
-    return simd::load<V>(x + std::size_t{slot} * 4);
-  }
+  return simd::load<V>(x + std::size_t{slot} * 4);
 }
 
 template <class V, class Emit>
@@ -1196,7 +1191,7 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
       const V dx = centreOf<V>(x, a[i]) - centreOf<V>(x, b[i]);
       const V dy = centreOf<V>(y, a[i]) - centreOf<V>(y, b[i]);
       const V dz = centreOf<V>(z, a[i]) - centreOf<V>(z, b[i]);
-      emit(i, pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
+      emit(pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
     }
   }
   {
@@ -1205,12 +1200,40 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
     const double *lx = sc.lx.data(), *ly = sc.ly.data(), *lz = sc.lz.data();
     const double *ux = sc.ux.data(), *uy = sc.uy.data(), *uz = sc.uz.data();
     const double* reach = sc.fixed_reach.data();
-    const std::size_t n = sc.fixed_pair.size(), first = sc.pair.size();
+    const std::size_t n = sc.fixed_pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      emit(first + i, pair[i],
+      emit(pair[i],
            squaredGapToBox(centreOf<V>(x, slot[i]), centreOf<V>(y, slot[i]), centreOf<V>(z, slot[i]), splat<V>(lx[i]),
                            splat<V>(ly[i]), splat<V>(lz[i]), splat<V>(ux[i]), splat<V>(uy[i]), splat<V>(uz[i])),
            reach[i]);
+    }
+  }
+}
+
+// The single-state screen, the slots in the lanes: every place of SelfScreen's matrix that can
+// hold a pair, four at a time, chunk(d2, at) with d2 the squared distances (between two slots'
+// tree centres, or from a slot's tree centre to a fixed link's box) of the places at .. at + 3.
+// Contiguous loads, no gather; the centres x, y, z padded to SelfScreen::columns.
+template <class Chunk>
+void screenSlotsInLanes(const DistanceEngine::Impl& im, std::size_t n_slots, const double* x, const double* y,
+                        const double* z, Chunk chunk) {
+  using simd::load, simd::splat;
+  const auto& sc = im.screen;
+  const std::size_t m = sc.columns;
+  for (std::size_t a = 0; a + 1 < n_slots; ++a) {
+    const D4 ax = splat<D4>(x[a]), ay = splat<D4>(y[a]), az = splat<D4>(z[a]);
+    for (std::size_t c = (a + 1) / 4 * 4; c < m; c += 4) {
+      const D4 dx = ax - load<D4>(x + c), dy = ay - load<D4>(y + c), dz = az - load<D4>(z + c);
+      chunk(dx * dx + dy * dy + dz * dz, a * m + c);
+    }
+  }
+  for (std::size_t f = 0; f < sc.box_lower.size(); ++f) {
+    const Eigen::Vector3d &lo = sc.box_lower[f], &hi = sc.box_upper[f];
+    const D4 lx = splat<D4>(lo.x()), ly = splat<D4>(lo.y()), lz = splat<D4>(lo.z());
+    const D4 ux = splat<D4>(hi.x()), uy = splat<D4>(hi.y()), uz = splat<D4>(hi.z());
+    for (std::size_t c = 0; c < m; c += 4) {
+      chunk(squaredGapToBox(load<D4>(x + c), load<D4>(y + c), load<D4>(z + c), lx, ly, lz, ux, uy, uz),
+            (n_slots + f) * m + c);
     }
   }
 }
@@ -1228,36 +1251,17 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   // is the first pair's): the spheres' trees, and where the spheres touch, FCL on the real
   // geometry. One pair at a time, the screen's gathers and flag stores had been most of it
   // under perf.
-  using simd::load, simd::splat;
   const auto& sc = im.screen;
-  const std::size_t m = sc.columns, n_slots = link_slots_.size();
-  const double *x = d.tree_x.data(), *y = d.tree_y.data(), *z = d.tree_z.data();
   std::uint32_t* near = d.near_list.data();
   std::size_t n = 0;
   for (const std::uint32_t p : sc.other_pair) near[n++] = p;
-  auto collect = [&](unsigned mask, const std::uint32_t* pair) {
-    for (; mask != 0; mask &= mask - 1) near[n++] = pair[__builtin_ctz(mask)];
-  };
-  for (std::size_t a = 0; a + 1 < n_slots; ++a) {
-    const D4 ax = splat<D4>(x[a]), ay = splat<D4>(y[a]), az = splat<D4>(z[a]);
-    const double* reach2 = sc.slot_reach2.data() + a * m;
-    const std::uint32_t* pair = sc.slot_pair.data() + a * m;
-    for (std::size_t c = (a + 1) / 4 * 4; c < m; c += 4) {
-      const D4 dx = ax - load<D4>(x + c), dy = ay - load<D4>(y + c), dz = az - load<D4>(z + c);
-      collect(simd::lessEqualMask(dx * dx + dy * dy + dz * dz, load<D4>(reach2 + c)), pair + c);
+  const double* reach2 = sc.lane_reach2.data();
+  const std::uint32_t* pair = sc.lane_pair.data();
+  screenSlotsInLanes(im, link_slots_.size(), d.tree_x.data(), d.tree_y.data(), d.tree_z.data(), [&](D4 d2, std::size_t at) {
+    for (unsigned mask = simd::lessEqualMask(d2, simd::load<D4>(reach2 + at)); mask != 0; mask &= mask - 1) {
+      near[n++] = pair[at + static_cast<std::size_t>(__builtin_ctz(mask))];
     }
-  }
-  for (std::size_t f = 0; f < sc.box_lower.size(); ++f) {
-    const Eigen::Vector3d &lo = sc.box_lower[f], &hi = sc.box_upper[f];
-    const double* reach2 = sc.box_reach2.data() + f * m;
-    const std::uint32_t* pair = sc.box_pair.data() + f * m;
-    for (std::size_t c = 0; c < m; c += 4) {
-      const D4 d2 = squaredGapToBox(load<D4>(x + c), load<D4>(y + c), load<D4>(z + c), splat<D4>(lo.x()),
-                                    splat<D4>(lo.y()), splat<D4>(lo.z()), splat<D4>(hi.x()), splat<D4>(hi.y()),
-                                    splat<D4>(hi.z()));
-      collect(simd::lessEqualMask(d2, load<D4>(reach2 + c)), pair + c);
-    }
-  }
+  });
   std::sort(near, near + n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = near[k];
@@ -1283,17 +1287,15 @@ void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws
   placeTreeCentres(ws);
   for (const std::uint32_t p : im.screen.other_pair) out[p] = -kInf;
   DistanceWorkspace::Data& d = ws.data();
+  // The square roots four at a time in the screen's places, then each into its pair's place
+  // (one pair at a time, the screen had been a fifth of bench_planner's segment_self_collision
+  // under perf).
   double* gap = d.screen_gap.data();
-  screenPairs<double>(im, d.tree_x.data(), d.tree_y.data(), d.tree_z.data(),
-                      [gap](std::size_t i, std::uint32_t, double d2, double) { gap[i] = d2; });
-  // The square roots four at a time in the screen's order, then each into its pair's place
-  // (one at a time, they had been a fifth of bench_planner's segment_self_collision under perf).
-  const double* reach = im.screen.all_reach.data();
-  for (std::size_t i = 0; i < d.screen_gap.size(); i += 4) {
-    simd::store(gap + i, simd::vsqrt(simd::load<D4>(gap + i)) - simd::load<D4>(reach + i));
-  }
-  const std::uint32_t* pair = im.screen.all_pair.data();
-  for (std::size_t i = 0; i < im.screen.all_pair.size(); ++i) out[pair[i]] = gap[i];
+  const double* reach = im.screen.lane_reach.data();
+  screenSlotsInLanes(im, link_slots_.size(), d.tree_x.data(), d.tree_y.data(), d.tree_z.data(), [&](D4 d2, std::size_t at) {
+    simd::store(gap + at, simd::vsqrt(d2) - simd::load<D4>(reach + at));
+  });
+  for (const auto& [p, at] : im.screen.pair_at) out[p] = gap[at];
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
@@ -1372,7 +1374,7 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
     // the lanes it leaves unsettled.
     std::uint8_t* near = d.near_lanes.data();
     for (const std::uint32_t p : sc.other_pair) near[p] = 0xf;
-    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::size_t, std::uint32_t p, D4 d2, double reach) {
+    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::uint32_t p, D4 d2, double reach) {
       near[p] = static_cast<std::uint8_t>(simd::lessEqualMask(d2, simd::splat<D4>(reach * reach)));
     });
     // Each lane's unsettled pairs in pair order, as forEachSelfContact() takes them.
