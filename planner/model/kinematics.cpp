@@ -20,8 +20,11 @@ GroupKinematics::GroupKinematics(const RobotModel& model, const JointGroup& grou
   for (int li : group.movingLinks()) {
     const Link& link = model.links()[static_cast<std::size_t>(li)];
     const bool revolute = link.joint_type == JointType::Revolute || link.joint_type == JointType::Continuous;
-    steps_.push_back({li, revolute && link.axis == Eigen::Vector3d::UnitZ()});
-    if (steps_.back().z_axis_revolute) angle_.push_back(0.0);
+    const Step::Kind kind = revolute && link.axis == Eigen::Vector3d::UnitZ() ? Step::ZRevolute
+                            : link.joint_type == JointType::Fixed               ? Step::Fixed
+                                                                                : Step::Other;
+    steps_.push_back({li, kind});
+    if (kind == Step::ZRevolute) angle_.push_back(0.0);
   }
   sin_.resize(angle_.size());
   cos_.resize(angle_.size());
@@ -50,6 +53,23 @@ void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isome
   out[3] = out[7] = out[11] = 0.0;
   out[15] = 1.0;
 }
+
+// root_T_link = root_T_parent * parent_T_joint for a link on a fixed joint (a gripper's
+// parts, a cover hung on a link), the same rigid product on the 3x4 part only (Eigen's product
+// of two isometries and RobotModel::parentTLink()'s copy had been a tenth of a both-arm self
+// check under perf).
+void composeFixed(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint,
+                  Eigen::Isometry3d& root_T_link) {
+  const double* p = root_T_parent.matrix().data();
+  const double* j = parent_T_joint.matrix().data();
+  double* out = root_T_link.matrix().data();
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 3; ++r) out[4 * c + r] = p[r] * j[4 * c] + p[4 + r] * j[4 * c + 1] + p[8 + r] * j[4 * c + 2];
+  }
+  for (int r = 0; r < 3; ++r) out[12 + r] += p[12 + r];
+  out[3] = out[7] = out[11] = 0.0;
+  out[15] = 1.0;
+}
 }  // namespace
 
 void GroupKinematics::setConfiguration(const double* q) {
@@ -65,7 +85,7 @@ void GroupKinematics::setConfiguration(const double* q) {
   const auto& links = model_.links();
   std::size_t trig = 0;
   for (const Step& step : steps_) {
-    if (!step.z_axis_revolute) continue;
+    if (step.kind != Step::ZRevolute) continue;
     const Link& link = links[static_cast<std::size_t>(step.link)];
     angle_[trig++] = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
   }
@@ -74,13 +94,16 @@ void GroupKinematics::setConfiguration(const double* q) {
   for (const Step& step : steps_) {
     const auto li = static_cast<std::size_t>(step.link);
     const Link& link = links[li];
-    const double value = link.joint >= 0 ? joint_values_[link.joint] : 0.0;
     const Eigen::Isometry3d& root_T_parent = poses_[static_cast<std::size_t>(link.parent)];
-    if (step.z_axis_revolute) {
-      composeZRevolute(root_T_parent, link.parent_T_joint, cos_[trig], sin_[trig], poses_[li]);
-      ++trig;
-    } else {
-      poses_[li] = root_T_parent * model_.parentTLink(step.link, value);
+    switch (step.kind) {
+      case Step::ZRevolute:
+        composeZRevolute(root_T_parent, link.parent_T_joint, cos_[trig], sin_[trig], poses_[li]);
+        ++trig;
+        break;
+      case Step::Fixed: composeFixed(root_T_parent, link.parent_T_joint, poses_[li]); break;
+      case Step::Other:
+        poses_[li] = root_T_parent * model_.parentTLink(step.link, link.joint >= 0 ? joint_values_[link.joint] : 0.0);
+        break;
     }
   }
 }

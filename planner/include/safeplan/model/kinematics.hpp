@@ -39,10 +39,11 @@ class GroupKinematics {
   Eigen::VectorXd joint_values_;            // all model joints
   std::vector<Eigen::Isometry3d> poses_;    // all links, root frame
   // The moving links in topological order; for a revolute joint about its frame's z axis
-  // (every Baxter joint) setConfiguration() composes the pose by hand (z_axis_revolute).
+  // (every Baxter joint) and for a fixed one setConfiguration() composes the pose by hand.
   struct Step {
+    enum Kind { ZRevolute, Fixed, Other };
     int link;
-    bool z_axis_revolute;
+    Kind kind;
   };
   std::vector<Step> steps_;
   // The z-axis revolute steps' joint angles, in step order, and their sines and cosines
