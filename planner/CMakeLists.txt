@@ -35,7 +35,7 @@ target_link_libraries(safeplan_model PUBLIC safeplan_geometry
 
 # Distances: the distance engine (exact with FCL, or sphere covers), motion bounds, and the
 # single-precision obstacle-lane kernels in collision/lanes/.
-safeplan_layer(collision distance_engine.cpp motion_bound.cpp sphere_cover.cpp sphere_tree.cpp
+safeplan_layer(collision distance_engine.cpp motion_bound.cpp pair_table.cpp sphere_cover.cpp sphere_tree.cpp
   lanes/sphere_lanes_avx512.cpp lanes/sphere_lanes_portable.cpp)
 target_link_libraries(safeplan_collision PUBLIC safeplan_model PRIVATE fcl)
 # The distance loops pass 32-byte vectors between internal inline functions; without AVX

@@ -1,10 +1,12 @@
 #include "safeplan/collision/distance_engine.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -15,6 +17,7 @@
 #include "safeplan/collision/sphere_cover.hpp"
 #include "safeplan/collision/sphere_distance.hpp"
 #include "lanes/sphere_lanes.hpp"
+#include "pair_table.hpp"
 #include "sphere_tree.hpp"
 
 namespace safeplan {
@@ -214,6 +217,20 @@ struct DistanceEngine::Impl {
     std::vector<Eigen::Vector3d> box_lower, box_upper;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_at;
   } screen;
+  // The screened self pairs that one or two group joints move apart, tabulated over those
+  // joints (pair_table.hpp): pair p's table is pair_tables[table_of_pair[p]], -1 for none.
+  // Made at the first self query (tabulateSelfPairs()), under tables_mutex, and published by
+  // tables_ready (release; every reader loads it with acquire first): an engine asked only
+  // for obstacle distances never pays for them.
+  std::vector<internal::PairTable> pair_tables;
+  std::vector<std::int32_t> table_of_pair;
+  std::atomic<bool> tables_ready{false};
+  std::mutex tables_mutex;
+  // The tabulated bound of pair p at q, -inf where it has no table or q is outside it.
+  double tabulated(std::size_t p, const double* q) const {
+    const std::int32_t t = table_of_pair[p];
+    return t < 0 ? -kInf : pair_tables[static_cast<std::size_t>(t)].at(q);
+  }
 
   // Exact model: one FCL geometry per primitive of every link with geometry.
   struct Primitive {
@@ -650,6 +667,127 @@ DistanceEngine::DistanceEngine(const RobotModel& model, const JointGroup& group,
     }
     im.link_prim_end[li] = im.primitives.size();
   }
+  im.table_of_pair.assign(self_pairs_.size(), -1);
+}
+
+namespace {
+// Which pairs are worth a table: those the first screen leaves in at least a tenth of 256
+// states spread over the joint limits (the Kronecker sequence below: no random generator, the
+// same states every time). On Baxter these are each arm's lower shoulder against the torso
+// and the head, and the elbow's cover against the torso, the head, the upper shoulder and
+// the forearm's cover; tabulating every pair that two joints move apart took 0.1-0.2 s.
+constexpr std::size_t kSelectionStates = 256;
+constexpr double kTableWhenNear = 0.1;
+// [m] The tables' cells (pair_table.hpp) are as narrow as keeps each joint's share of Eq. 10's
+// travel from a cell's centre to its corners at 8 mm: a pair within 16 mm is left to the
+// descent, as it is near contact anyway. At most 8192 cells a pair (32 KB).
+constexpr double kTableTravelPerJoint = 0.008;
+constexpr std::size_t kTableMaxCells = 8192;
+// [m] Each cell's bound refined as far as this beyond the travel it must cover: the screens
+// need a positive bound, the segment proofs one above a short segment's travel.
+constexpr double kTableNeed = 0.01;
+
+// State k of the selection: joint j at the fraction frac(k sqrt(p_j)) of its range (p_j the
+// j-th prime), [-pi, pi] for a joint without limits.
+void selectionState(std::size_t k, const JointGroup& group, double* q) {
+  static constexpr double kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71};
+  constexpr std::size_t kCount = sizeof(kPrimes) / sizeof(kPrimes[0]);
+  for (std::size_t j = 0; j < group.dof(); ++j) {
+    double lo = group.lowerLimits()[static_cast<Eigen::Index>(j)], hi = group.upperLimits()[static_cast<Eigen::Index>(j)];
+    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -M_PI, hi = M_PI;
+    const double step = std::sqrt(kPrimes[j % kCount]) + static_cast<double>(j / kCount);
+    const double t = static_cast<double>(k + 1) * step;
+    q[j] = lo + (t - std::floor(t)) * (hi - lo);
+  }
+}
+}  // namespace
+
+void DistanceEngine::ensureSelfPairTables() const {
+  if (!impl_->tables_ready.load(std::memory_order_acquire)) tabulateSelfPairs();
+}
+
+void DistanceEngine::tabulateSelfPairs() const {
+  Impl& im = *impl_;
+  const std::lock_guard<std::mutex> lock(im.tables_mutex);
+  if (im.tables_ready.load(std::memory_order_relaxed)) return;  // another thread made them
+  const std::size_t dof = group_.dof(), n_pairs = self_pairs_.size();
+  DistanceWorkspace ws(*this);
+  // How often the first screen leaves each pair, over the selection's states.
+  std::vector<std::size_t> near(n_pairs, 0);
+  {
+    std::vector<double> q(dof), screen(n_pairs);
+    for (std::size_t k = 0; k < kSelectionStates; ++k) {
+      selectionState(k, group_, q.data());
+      screenSelfPairs(q.data(), ws, screen.data());
+      for (std::size_t p = 0; p < n_pairs; ++p) near[p] += screen[p] <= 0.0 ? 1 : 0;
+    }
+  }
+  std::vector<bool> screened(n_pairs, false);
+  for (const std::uint32_t p : im.screen.pair) screened[p] = true;
+  for (const std::uint32_t p : im.screen.fixed_pair) screened[p] = true;
+  const auto& links = model_.links();
+  std::vector<Eigen::Vector3d> centres(link_slots_.size(), Eigen::Vector3d::Zero());
+  // Every joint held at the reference (the group's at the middle of their limits, which move
+  // neither link of a pair relative to the other beyond its table's joints), and the links'
+  // poses there; each table overwrites its links' poses below its joints per cell.
+  Eigen::VectorXd held = options_.reference.size() > 0 ? options_.reference
+                                                        : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model_.joints().size()));
+  for (std::size_t j = 0; j < dof; ++j) {
+    const double lo = group_.lowerLimits()[static_cast<Eigen::Index>(j)], hi = group_.upperLimits()[static_cast<Eigen::Index>(j)];
+    held[group_.modelJointIndices()[j]] = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : 0.0;
+  }
+  std::vector<Eigen::Isometry3d> poses;
+  model_.computeLinkPoses(held, poses);
+  for (std::size_t p = 0; p < n_pairs; ++p) {
+    if (!screened[p] || static_cast<double>(near[p]) < kTableWhenNear * static_cast<double>(kSelectionStates)) continue;
+    const auto [a, b] = self_pairs_[p];
+    std::vector<internal::TabulatedJoint> joints;
+    bool finite = true;
+    for (std::size_t j = 0; j < dof; ++j) {
+      // The joints below the links' common ancestor, as the pair's Eq. 10 coefficients count them.
+      if (group_.jointMoves(j, a, model_) == group_.jointMoves(j, b, model_)) continue;
+      const double lo = group_.lowerLimits()[static_cast<Eigen::Index>(j)], hi = group_.upperLimits()[static_cast<Eigen::Index>(j)];
+      finite = finite && std::isfinite(lo) && std::isfinite(hi) && lo < hi;
+      joints.push_back({static_cast<std::uint32_t>(j), lo, hi, self_pair_motion_coefficients_[p * dof + j]});
+    }
+    if (joints.empty() || joints.size() > 2 || !finite) continue;
+    // The poses of the pair's moving links from the table's joints alone: each composed, per
+    // cell, down the links from the first one a table joint moves, onto that link's parent at
+    // `held` (the whole arm's kinematics per cell had been a third of the tables' making).
+    const int model_joint[2] = {group_.modelJointIndices()[joints[0].index], group_.modelJointIndices()[joints.back().index]};
+    std::vector<int> path[2];
+    for (int side = 0; side < 2; ++side) {
+      const int link = side == 0 ? a : b;
+      if (!group_.moves(link)) continue;
+      std::vector<int> up;  // from the link up to the first link a table joint moves
+      for (int l = link; l >= 0; l = links[static_cast<std::size_t>(l)].parent) {
+        up.push_back(l);
+        const int j = links[static_cast<std::size_t>(l)].joint;
+        if (j == model_joint[0] || j == model_joint[1]) path[side] = up;
+      }
+      std::reverse(path[side].begin(), path[side].end());
+    }
+    const auto [sa, sb] = self_pair_slots_[p];
+    im.pair_tables.push_back(internal::makePairTable(joints, kTableTravelPerJoint, kTableMaxCells, kTableNeed, [&](double q0, double q1, double need) {
+      for (int side = 0; side < 2; ++side) {
+        for (const int l : path[side]) {
+          const Link& link = links[static_cast<std::size_t>(l)];
+          const double value = link.joint == model_joint[0] ? q0 : link.joint == model_joint[1] && joints.size() > 1 ? q1
+                               : link.joint >= 0                                                   ? held[link.joint]
+                                                                                                   : 0.0;
+          poses[static_cast<std::size_t>(l)] = poses[static_cast<std::size_t>(link.parent)] * model_.parentTLink(l, value);
+        }
+      }
+      for (const int slot : {sa, sb}) {
+        if (slot < 0) continue;
+        const auto s = static_cast<std::size_t>(slot);
+        centres[s] = poses[static_cast<std::size_t>(link_slots_[s])] * im.slot_trees[s].centre();
+      }
+      return selfSphereBoundAt(p, poses.data(), centres.data(), ws, need);
+    }));
+    im.table_of_pair[p] = static_cast<std::int32_t>(im.pair_tables.size() - 1);
+  }
+  im.tables_ready.store(true, std::memory_order_release);
 }
 
 DistanceEngine::~DistanceEngine() = default;
@@ -1010,10 +1148,10 @@ void DistanceEngine::placeTreeCentres(DistanceWorkspace& ws) const {
 
 double DistanceEngine::selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const {
   placeTreeCentres(ws);
-  return selfSphereBoundAt(pair, ws.kinematics(), ws.data().tree_centre.data(), ws, need);
+  return selfSphereBoundAt(pair, ws.kinematics().rootTLinks().data(), ws.data().tree_centre.data(), ws, need);
 }
 
-double DistanceEngine::selfSphereBoundAt(std::size_t pair, const GroupKinematics& fk, const Eigen::Vector3d* tree_centre,
+double DistanceEngine::selfSphereBoundAt(std::size_t pair, const Eigen::Isometry3d* root_T_link, const Eigen::Vector3d* tree_centre,
                                          DistanceWorkspace& ws, double need) const {
   const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
@@ -1024,7 +1162,7 @@ double DistanceEngine::selfSphereBoundAt(std::size_t pair, const GroupKinematics
     if (im.slot_trees[a].empty() || im.slot_trees[b].empty()) return -kInf;  // no spheres, no bound
     const double whole = (tree_centre[a] - tree_centre[b]).norm() - im.slot_trees[a].radius() - im.slot_trees[b].radius();
     if (whole > need) return whole;
-    const Eigen::Isometry3d b_T_a = fk.rootTLink(link_slots_[b]).inverse(Eigen::Isometry) * fk.rootTLink(link_slots_[a]);
+    const Eigen::Isometry3d b_T_a = root_T_link[link_slots_[b]].inverse(Eigen::Isometry) * root_T_link[link_slots_[a]];
     return internal::treeTreeBound(im.slot_trees[a], internal::Placement::of(b_T_a), im.slot_trees[b], need, d.traversal);
   }
   const int slot = im.fixed_slot[pair];
@@ -1038,7 +1176,7 @@ double DistanceEngine::selfSphereBoundAt(std::size_t pair, const GroupKinematics
   if (whole > need) return whole;
   double bound = kInf;
   for (std::size_t k = im.fixed_begin[pair]; k < im.fixed_begin[pair + 1]; ++k) {
-    bound = std::min(bound, internal::treeShapeBound(tree, fk.rootTLink(link_slots_[s]), tree_centre[s],
+    bound = std::min(bound, internal::treeShapeBound(tree, root_T_link[link_slots_[s]], tree_centre[s],
                                                      im.fixed_primitives[k], need, d.traversal));
     if (bound <= 0.0) break;
   }
@@ -1241,6 +1379,7 @@ void screenSlotsInLanes(const DistanceEngine::Impl& im, std::size_t n_slots, con
 
 template <class OnContact>
 void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, OnContact on_contact) const {
+  ensureSelfPairTables();
   const Impl& im = *impl_;
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
@@ -1265,7 +1404,7 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
   std::sort(near, near + n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = near[k];
-    if (selfSphereBound(p, ws, 0.0) > 0.0) continue;
+    if (im.tabulated(p, q) > 0.0 || selfSphereBound(p, ws, 0.0) > 0.0) continue;
     const auto [a, b] = self_pairs_[p];
     if (exactSelfContact(im, group_, fk, d, a, b) && !on_contact(a, b)) return;
   }
@@ -1273,6 +1412,8 @@ void DistanceEngine::forEachSelfContact(const double* q, DistanceWorkspace& ws, 
 
 double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, DistanceWorkspace& ws,
                                              double need) const {
+  ensureSelfPairTables();
+  if (const double tabulated = impl_->tabulated(pair, q); tabulated > std::max(need, 0.0)) return tabulated;
   GroupKinematics& fk = ws.kinematics();
   fk.setConfiguration(q);
   const double bound = selfSphereBound(pair, ws, std::max(need, 0.0));
@@ -1282,6 +1423,15 @@ double DistanceEngine::selfPairDistanceBound(const double* q, std::size_t pair, 
 }
 
 void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const {
+  ensureSelfPairTables();
+  screenSelfPairs(q, ws, out);
+  const Impl& im = *impl_;
+  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
+    if (im.table_of_pair[p] >= 0) out[p] = std::max(out[p], im.tabulated(p, q));
+  }
+}
+
+void DistanceEngine::screenSelfPairs(const double* q, DistanceWorkspace& ws, double* out) const {
   const Impl& im = *impl_;
   ws.kinematics().setConfiguration(q);
   placeTreeCentres(ws);
@@ -1296,6 +1446,11 @@ void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws
     simd::store(gap + at, simd::vsqrt(d2) - simd::load<D4>(reach + at));
   });
   for (const auto& [p, at] : im.screen.pair_at) out[p] = gap[at];
+}
+
+bool DistanceEngine::selfPairTabulated(std::size_t pair) const {
+  ensureSelfPairTables();
+  return impl_->table_of_pair.at(pair) >= 0;
 }
 
 double DistanceEngine::selfPairMotionBound(std::size_t pair, const double* qa, const double* qb) const {
@@ -1363,6 +1518,7 @@ void DistanceEngine::placeStateLanes(const double* qs, std::size_t first, std::s
 void DistanceEngine::selfCollisions(const double* qs, std::size_t count, DistanceWorkspace& ws,
                                     std::uint8_t* has_contact) const {
   static_assert(kStateLanes == 4, "the lanes are one D4");
+  ensureSelfPairTables();
   const Impl& im = *impl_;
   DistanceWorkspace::Data& d = ws.data();
   const std::size_t dof = group_.dof(), n_slots = link_slots_.size();
@@ -1383,7 +1539,7 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
       const GroupKinematics& lane_fk = d.lane_fk[l];
       const Eigen::Vector3d* centre = d.lane_centre.data() + l * n_slots;
       const bool free = forEachFlagged(d.near_lanes, static_cast<std::uint8_t>(1u << l), [&](std::size_t p) {
-        if (selfSphereBoundAt(p, lane_fk, centre, ws, 0.0) > 0.0) return true;
+        if (im.tabulated(p, q) > 0.0 || selfSphereBoundAt(p, lane_fk.rootTLinks().data(), centre, ws, 0.0) > 0.0) return true;
         // The exact verdict in the workspace's own kinematics, which its placed primitives
         // follow (a spheres' contact is rare in a free state).
         GroupKinematics& fk = ws.kinematics();

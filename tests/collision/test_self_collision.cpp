@@ -221,5 +221,56 @@ TEST(SelfCollision, SeveralStatesPerCallGiveTheSingleStateVerdicts) {
   }
 }
 
+// Issue 15, the pairs that one or two joints move apart, tabulated: everywhere within the
+// limits, the screen's bound of such a pair (its table's, where higher than the spheres round
+// the trees) is at most the sphere model's own distance, so that the states the table proves
+// free the sphere model proves free too; and the tables settle the pairs the first screen
+// never does (each arm's lower shoulder against the torso in every state). On both arms and on
+// the right arm alone (the left arm fixed at its reference). Fails with the travel from a
+// cell's centre to its corners left out of the tables (checked).
+TEST(SelfCollision, TabulatedPairsBoundTheSphereModelEverywhereInTheirCells) {
+  const BothArms b;
+  const JointGroup right{b.model, "base", {"right_gripper"}};
+  const auto& links = b.model.links();
+  std::mt19937_64 rng(1515);
+  for (const JointGroup* group : {&b.arms, &right}) {
+    const DistanceEngine engine(b.model, *group, {}, b.exemptions);
+    const auto ws = engine.makeWorkspace();
+    const auto& pairs = engine.selfCollisionPairs();
+    std::vector<std::size_t> tabulated;
+    std::size_t lower_shoulders = 0;
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (!engine.selfPairTabulated(p)) continue;
+      tabulated.push_back(p);
+      const std::string a = links[static_cast<std::size_t>(pairs[p].first)].name;
+      const std::string other = links[static_cast<std::size_t>(pairs[p].second)].name;
+      if (a == "torso" && other.find("_lower_shoulder") != std::string::npos) ++lower_shoulders;
+    }
+    ASSERT_EQ(lower_shoulders, group == &b.arms ? 2u : 1u) << "dof " << group->dof();
+    std::vector<double> screen(pairs.size());
+    std::vector<std::size_t> settled(pairs.size(), 0);
+    constexpr int kStates = 3000;
+    for (int n = 0; n < kStates; ++n) {
+      const Eigen::VectorXd q = test::randomConfiguration(*group, rng);
+      engine.selfPairScreenBounds(q.data(), *ws, screen.data());
+      for (const std::size_t p : tabulated) {
+        if (!(screen[p] > 0.0)) continue;  // no proof (depths of overlap are not compared)
+        // Refined all the way: the smallest sphere distance, or the exact one where they touch.
+        const double spheres = engine.selfPairDistanceBound(q.data(), p, *ws, 1e9);
+        ASSERT_LE(screen[p], spheres) << links[static_cast<std::size_t>(pairs[p].first)].name << " - "
+                                                      << links[static_cast<std::size_t>(pairs[p].second)].name
+                                                      << ", state " << n;
+        ++settled[p];
+      }
+    }
+    for (const std::size_t p : tabulated) {
+      const std::string a = links[static_cast<std::size_t>(pairs[p].first)].name;
+      if (a == "torso" && links[static_cast<std::size_t>(pairs[p].second)].name.find("_lower_shoulder") != std::string::npos) {
+        EXPECT_GT(settled[p], kStates * 9 / 10) << a << " dof " << group->dof();
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace safeplan

@@ -220,11 +220,19 @@ class DistanceEngine {
 
   /// Lower bounds on every checked self pair's distance at q (out[p], selfCollisionPairs()
   /// order, out sized by the caller) from one pass over the pairs: the spheres round the two
-  /// links' trees, or a tree's sphere against the box round a link fixed to the base; -inf
+  /// links' trees, or a tree's sphere against the box round a link fixed to the base, and for
+  /// a tabulated pair (selfPairTabulated()) its table's bound where that is higher; -inf
   /// for a pair without spheres. A bound <= 0 is no contact, only no proof:
   /// selfPairDistanceBound() decides. The validity-only proofs' first look at a segment's
   /// ends. No allocation.
   void selfPairScreenBounds(const double* q, DistanceWorkspace& ws, double* out) const;
+
+  /// Whether self pair `pair` has a table: a pair that one or two joints move apart (those
+  /// below its links' common ancestor) and that the first screen leaves in at least a tenth
+  /// of the states spread over the limits; per cell of those joints a lower bound on its
+  /// sphere-model distance anywhere in the cell, which the self checks look up before they
+  /// descend the spheres (collision/pair_table.hpp).
+  bool selfPairTabulated(std::size_t pair) const;
 
   /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
   /// segment, from the joints below the two links' common ancestor only (a joint above both
@@ -274,7 +282,7 @@ class DistanceEngine {
   // configuration (see selfPairDistanceBound()); -inf when it has no spheres for the pair.
   double selfSphereBound(std::size_t pair, DistanceWorkspace& ws, double need) const;
   // The same at fk's configuration, with the slots' tree centres there (root frame).
-  double selfSphereBoundAt(std::size_t pair, const GroupKinematics& fk, const Eigen::Vector3d* tree_centre,
+  double selfSphereBoundAt(std::size_t pair, const Eigen::Isometry3d* root_T_link, const Eigen::Vector3d* tree_centre,
                            DistanceWorkspace& ws, double need) const;
   // provesObstaclesApart() at fk's configuration, with the slots' tree centres there.
   bool obstaclesApartAt(const GroupKinematics& fk, const Eigen::Vector3d* tree_centre, DistanceWorkspace& ws) const;
@@ -284,6 +292,12 @@ class DistanceEngine {
   // The centres of the slots' sphere trees in the root frame, at the workspace kinematics'
   // configuration (once per configuration).
   void placeTreeCentres(DistanceWorkspace& ws) const;
+  // The self pairs' tables (pair_table.hpp), made by the first self query that needs them:
+  // ensureSelfPairTables() makes them unless they are made (thread-safe), tabulateSelfPairs()
+  // makes them. selfPairScreenBounds() without the tables.
+  void ensureSelfPairTables() const;
+  void tabulateSelfPairs() const;
+  void screenSelfPairs(const double* q, DistanceWorkspace& ws, double* out) const;
   const RobotModel& model_;
   const JointGroup& group_;
   std::vector<Obstacle> obstacles_;
