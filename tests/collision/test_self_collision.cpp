@@ -4,7 +4,9 @@
 
 #include <fcl/fcl.h>
 
+#include <atomic>
 #include <random>
+#include <thread>
 
 #include "fcl_support.hpp"
 #include "safeplan/collision/distance_engine.hpp"
@@ -270,6 +272,50 @@ TEST(SelfCollision, TabulatedPairsBoundTheSphereModelEverywhereInTheirCells) {
       }
     }
   }
+}
+
+// The tables are made by the first self query (issue 15): threads that share a fresh engine
+// and query it at once, each with its own workspace, get the verdicts one thread gets from an
+// engine of its own. Run under ThreadSanitizer too (tools/run-tests --tsan).
+TEST(SelfCollision, ThreadsSharingAFreshEngineAgreeWithOneThread) {
+  const BothArms b;
+  std::mt19937_64 rng(16);
+  std::vector<Eigen::VectorXd> states;
+  for (int n = 0; n < 200; ++n) states.push_back(test::randomConfiguration(b.arms, rng));
+  std::vector<int> expected;
+  {
+    const DistanceEngine alone(b.model, b.arms, {}, b.exemptions);
+    const auto ws = alone.makeWorkspace();
+    for (const auto& q : states) expected.push_back(alone.selfCollision(q.data(), *ws) ? 1 : 0);
+  }
+  const DistanceEngine shared(b.model, b.arms, {}, b.exemptions);
+  constexpr int kThreads = 4;
+  std::vector<std::vector<int>> verdicts(kThreads);
+  std::vector<std::thread> threads;
+  std::atomic<int> waiting{kThreads};
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      const auto ws = shared.makeWorkspace();
+      waiting.fetch_sub(1);
+      while (waiting.load() > 0) {
+      }  // all at once, so that the first queries meet
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        // Each thread starts at its own state: the first queries differ too.
+        const std::size_t i = (k + static_cast<std::size_t>(t) * 50) % states.size();
+        verdicts[static_cast<std::size_t>(t)].push_back(static_cast<int>(i) * 2 + (shared.selfCollision(states[i].data(), *ws) ? 1 : 0));
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  int contacts = 0;
+  for (int t = 0; t < kThreads; ++t) {
+    ASSERT_EQ(verdicts[static_cast<std::size_t>(t)].size(), states.size());
+    for (const int v : verdicts[static_cast<std::size_t>(t)]) {
+      ASSERT_EQ(v % 2, expected[static_cast<std::size_t>(v / 2)]) << "thread " << t << ", state " << v / 2;
+      contacts += v % 2;
+    }
+  }
+  EXPECT_GT(contacts, 0);
 }
 
 }  // namespace
