@@ -224,6 +224,7 @@ struct DistanceEngine::Impl {
   // for obstacle distances never pays for them.
   std::vector<internal::PairTable> pair_tables;
   std::vector<std::int32_t> table_of_pair;
+  std::vector<std::uint32_t> tabulated_pairs;  // the pairs with a table, in pair order
   std::atomic<bool> tables_ready{false};
   std::mutex tables_mutex;
   // The tabulated bound of pair p at q, -inf where it has no table or q is outside it.
@@ -786,6 +787,7 @@ void DistanceEngine::tabulateSelfPairs() const {
       return selfSphereBoundAt(p, poses.data(), centres.data(), ws, need);
     }));
     im.table_of_pair[p] = static_cast<std::int32_t>(im.pair_tables.size() - 1);
+    im.tabulated_pairs.push_back(static_cast<std::uint32_t>(p));
   }
   im.tables_ready.store(true, std::memory_order_release);
 }
@@ -1426,9 +1428,7 @@ void DistanceEngine::selfPairScreenBounds(const double* q, DistanceWorkspace& ws
   ensureSelfPairTables();
   screenSelfPairs(q, ws, out);
   const Impl& im = *impl_;
-  for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-    if (im.table_of_pair[p] >= 0) out[p] = std::max(out[p], im.tabulated(p, q));
-  }
+  for (const std::uint32_t p : im.tabulated_pairs) out[p] = std::max(out[p], im.tabulated(p, q));
 }
 
 void DistanceEngine::screenSelfPairs(const double* q, DistanceWorkspace& ws, double* out) const {
@@ -1446,6 +1446,12 @@ void DistanceEngine::screenSelfPairs(const double* q, DistanceWorkspace& ws, dou
     simd::store(gap + at, simd::vsqrt(d2) - simd::load<D4>(reach + at));
   });
   for (const auto& [p, at] : im.screen.pair_at) out[p] = gap[at];
+}
+
+bool DistanceEngine::selfPairTableProvesApart(std::size_t pair, const double* qa, const double* qb) const {
+  ensureSelfPairTables();
+  const std::int32_t t = impl_->table_of_pair[pair];
+  return t >= 0 && impl_->pair_tables[static_cast<std::size_t>(t)].provesApart(qa, qb);
 }
 
 bool DistanceEngine::selfPairTabulated(std::size_t pair) const {

@@ -15,6 +15,36 @@ float roundedDown(double x) {
 }
 }  // namespace
 
+bool PairTable::provesApart(const double* qa, const double* qb) const {
+  if (!(at(qa) > 0.0) || !(at(qb) > 0.0)) return false;  // outside, or not apart at an end
+  // In cell units: u along joint 0, v along joint 1 (0 for a one-joint table).
+  const double ua = (qa[joint[0]] - lower[0]) * cells_per_radian[0], ub = (qb[joint[0]] - lower[0]) * cells_per_radian[0];
+  const double va = (qa[joint[1]] - lower[1]) * cells_per_radian[1], vb = (qb[joint[1]] - lower[1]) * cells_per_radian[1];
+  // Pieces at most a cell long along either joint, each covered by the box of cells round
+  // its ends (a line's extremes are at its ends), widened by a little against rounding: every
+  // cell the segment touches is looked at, some next to it as well.
+  const double du = ub - ua, dv = vb - va;
+  const auto pieces = static_cast<std::size_t>(std::ceil(std::max({std::abs(du), std::abs(dv), 1.0})));
+  constexpr double kWiden = 1e-9;  // [cells]
+  auto cell = [](double x, std::uint32_t n) {
+    return static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, static_cast<double>(n - 1)));
+  };
+  for (std::size_t p = 0; p < pieces; ++p) {
+    const double t0 = static_cast<double>(p) / static_cast<double>(pieces);
+    const double t1 = static_cast<double>(p + 1) / static_cast<double>(pieces);
+    const double u0 = ua + t0 * du, u1 = p + 1 == pieces ? ub : ua + t1 * du;
+    const double v0 = va + t0 * dv, v1 = p + 1 == pieces ? vb : va + t1 * dv;
+    const std::size_t i_lo = cell(std::min(u0, u1) - kWiden, cells[0]), i_hi = cell(std::max(u0, u1) + kWiden, cells[0]);
+    const std::size_t k_lo = cell(std::min(v0, v1) - kWiden, cells[1]), k_hi = cell(std::max(v0, v1) + kWiden, cells[1]);
+    for (std::size_t i = i_lo; i <= i_hi; ++i) {
+      for (std::size_t k = k_lo; k <= k_hi; ++k) {
+        if (!(bound[i * cells[1] + k] > 0.0f)) return false;
+      }
+    }
+  }
+  return true;
+}
+
 PairTable makePairTable(const std::vector<TabulatedJoint>& joints, double travel_per_joint, std::size_t max_cells,
                         double need_beyond_travel, const std::function<double(double, double, double)>& bound_at) {
   if (joints.empty() || joints.size() > 2) throw std::invalid_argument("makePairTable: one or two joints");

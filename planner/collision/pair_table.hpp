@@ -46,6 +46,12 @@ struct PairTable {
     const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(v), cells[1] - 1);
     return bound[i * cells[1] + k];
   }
+
+  /// True when every cell that the straight joint-space segment qa -> qb passes through (its
+  /// projection on the table's joints) bounds the pair above 0: the pair is then apart
+  /// everywhere on the segment, as its distance depends on these joints alone. False (no
+  /// proof) where an end is outside the table. No allocation.
+  bool provesApart(const double* qa, const double* qb) const;
 };
 
 /// What makePairTable() needs to know of one of the pair's joints: its group index, its

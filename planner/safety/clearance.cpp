@@ -361,12 +361,14 @@ namespace {
 //   travel(pair):         the pair's SegmentTravel, from the axis distances of the ends
 //                         (each end framed at its first look, each row made by
 //                         rowsAtEnds() as the pair's slots need it);
-//   bound(q, pair, need): the pair's bound at q, refined as far as `need`.
+//   bound(q, pair, need): the pair's bound at q, refined as far as `need`;
+//   apart(pair):          true when another proof holds the pair apart on the whole segment
+//                         (a self pair's table), asked before its travel is made.
 using ProofRecord = ClearanceWorkspace::Data::ProofRecord;
 
-template <class Ends, class Lambda, class Travel, class Bound>
+template <class Ends, class Lambda, class Travel, class Bound, class Apart>
 bool proveFree(const DistanceEngine& engine, const double* qa, const double* qb, std::size_t pairs,
-               ClearanceWorkspace::Data& d, Ends ends, Lambda lambda_of, Travel travel_of, Bound bound) {
+               ClearanceWorkspace::Data& d, Ends ends, Lambda lambda_of, Travel travel_of, Bound bound, Apart apart) {
   const std::size_t dof = engine.group().dof();
   auto& pool = d.proof_pool;
   pool.clear();
@@ -384,6 +386,7 @@ bool proveFree(const DistanceEngine& engine, const double* qa, const double* qb,
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const double eta_a = d.eta_a[pair], eta_b = d.eta_b[pair];
     if (eta_a + eta_b > lambda_of(pair) && eta_a > 0.0 && eta_b > 0.0) continue;
+    if (apart(pair)) continue;
     d.travel[pair] = travel_of(pair);
     const double lambda = d.travel[pair].over(0.0, 1.0);
     if (eta_a + eta_b > lambda && eta_a > 0.0 && eta_b > 0.0) continue;
@@ -449,7 +452,8 @@ bool SegmentClearance::selfCollisionFree(const double* qa, const double* qb, Cle
         rowsAtEnds(engine_, sb, d);
         return engine_.selfPairTravel(pair, qa, qb, d.end_a.table.data(), d.end_b.table.data());
       },
-      [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); });
+      [&](const double* q, std::size_t pair, double need) { return engine_.selfPairDistanceBound(q, pair, dws, need); },
+      [&](std::size_t pair) { return engine_.selfPairTableProvesApart(pair, qa, qb); });
 }
 
 bool SegmentClearance::obstacleFree(const double* qa, const double* qb, ClearanceWorkspace& ws) const {
@@ -477,7 +481,8 @@ bool SegmentClearance::obstacleFree(const double* qa, const double* qb, Clearanc
       },
       [&](const double* q, std::size_t pair, double need) {
         return engine_.obstaclePairBound(q, pair / n_obs, pair % n_obs, dws, need);
-      });
+      },
+      [](std::size_t) { return false; });
 }
 
 }  // namespace safeplan

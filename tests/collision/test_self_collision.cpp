@@ -5,6 +5,7 @@
 #include <fcl/fcl.h>
 
 #include <atomic>
+#include <limits>
 #include <random>
 #include <thread>
 
@@ -133,6 +134,8 @@ TEST(SelfCollision, ForearmFoldedIntoTheTorsoCollides) {
 
 // The engine screens pairs with bounding spheres before asking FCL; an exhaustive FCL
 // check of every non-exempt primitive pair must agree at random configurations.
+const std::vector<Link>& links(const BothArms& b) { return b.model.links(); }
+
 TEST(SelfCollision, ScreenAgreesWithExhaustiveFcl) {
   const BothArms b;
   const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
@@ -272,6 +275,91 @@ TEST(SelfCollision, TabulatedPairsBoundTheSphereModelEverywhereInTheirCells) {
       }
     }
   }
+}
+
+// A tabulated pair's table proves it apart on a whole joint-space segment only where it is:
+// along short and long segments (0.4 to 3 rad) whose ends keep the pair apart, wherever the
+// table proves it apart the sphere model keeps it apart at 101 states along the segment; and
+// there are such segments on which the pair comes into the spheres' contact between its ends.
+// Fails when only the ends' cells are looked at (checked).
+TEST(SelfCollision, APairsTableProvesItApartOnlyOnSegmentsWhereItIs) {
+  const BothArms b;
+  const DistanceEngine engine(b.model, b.arms, {}, b.exemptions);
+  const auto ws = engine.makeWorkspace();
+  const auto& pairs = engine.selfCollisionPairs();
+  const std::size_t dof = b.arms.dof();
+  std::mt19937_64 rng(1516);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> at_a(pairs.size()), at_b(pairs.size());
+  std::size_t proofs = 0, refused = 0, crossings = 0;  // crossings: segments through a contact
+  for (int n = 0; n < 300; ++n) {
+    const Eigen::VectorXd qa = test::randomConfiguration(b.arms, rng);
+    Eigen::VectorXd dir(static_cast<Eigen::Index>(dof));
+    for (Eigen::Index i = 0; i < dir.size(); ++i) dir[i] = gauss(rng);
+    const double step = n % 3 == 0 ? 0.4 : n % 3 == 1 ? 2.0 : 3.0;
+    const Eigen::VectorXd qb = (qa + step * dir.normalized()).cwiseMax(b.arms.lowerLimits()).cwiseMin(b.arms.upperLimits());
+    engine.selfPairScreenBounds(qa.data(), *ws, at_a.data());
+    engine.selfPairScreenBounds(qb.data(), *ws, at_b.data());
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (!engine.selfPairTabulated(p) || !(at_a[p] > 0.0 && at_b[p] > 0.0)) continue;
+      const bool proven = engine.selfPairTableProvesApart(p, qa.data(), qb.data());
+      ++(proven ? proofs : refused);
+      // Refined all the way (a table's bound is never above 1e9): the spheres' own distance.
+      double least = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 100; ++k) {
+        const Eigen::VectorXd q = qa + (static_cast<double>(k) / 100.0) * (qb - qa);
+        least = std::min(least, engine.selfPairDistanceBound(q.data(), p, *ws, 1e9));
+      }
+      ASSERT_TRUE(!proven || least > 0.0) << links(b)[static_cast<std::size_t>(pairs[p].first)].name << " - "
+                                          << links(b)[static_cast<std::size_t>(pairs[p].second)].name << ", segment " << n;
+    }
+  }
+  // Segments through the spheres' contacts of a tabulated pair, ends apart: never proven. The
+  // contacts found along long segments (random states seldom have one), then segments of
+  // 0.4-3 rad through each along the pair's own joints.
+  std::vector<std::pair<std::size_t, Eigen::VectorXd>> contacts;
+  for (int n = 0; n < 3000 && contacts.size() < 40; ++n) {
+    const Eigen::VectorXd qa = test::randomConfiguration(b.arms, rng);
+    const Eigen::VectorXd qb = test::randomConfiguration(b.arms, rng);
+    for (int k = 0; k <= 40; ++k) {
+      const Eigen::VectorXd q = qa + (static_cast<double>(k) / 40.0) * (qb - qa);
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        if (engine.selfPairTabulated(p) && engine.selfPairDistanceBound(q.data(), p, *ws, 0.0) <= 0.0) contacts.emplace_back(p, q);
+      }
+    }
+  }
+  ASSERT_GE(contacts.size(), 20u) << "too few contacts of tabulated pairs to test with";
+  for (const auto& [p, qc] : contacts) {
+    // Along the joints that move the pair's links apart (Eq. 10's relative bound moves with
+    // them only): the table's own joints.
+    std::vector<Eigen::Index> moving;
+    for (std::size_t j = 0; j < dof; ++j) {
+      Eigen::VectorXd qj = qc;
+      qj[static_cast<Eigen::Index>(j)] += 0.1;
+      if (engine.selfPairMotionBound(p, qc.data(), qj.data()) > 0.0) moving.push_back(static_cast<Eigen::Index>(j));
+    }
+    for (int tries = 0; tries < 60; ++tries) {
+      Eigen::VectorXd dir = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof));
+      for (const Eigen::Index j : moving) dir[j] = gauss(rng);
+      const Eigen::VectorXd half = std::uniform_real_distribution<double>(0.2, 1.5)(rng) * dir.normalized();
+      const Eigen::VectorXd qa = qc - half, qb = qc + half;
+      if (!((qa.array() >= b.arms.lowerLimits().array()).all() && (qa.array() <= b.arms.upperLimits().array()).all() &&
+            (qb.array() >= b.arms.lowerLimits().array()).all() && (qb.array() <= b.arms.upperLimits().array()).all())) {
+        continue;  // the contact stays the segment's middle
+      }
+      engine.selfPairScreenBounds(qa.data(), *ws, at_a.data());
+      engine.selfPairScreenBounds(qb.data(), *ws, at_b.data());
+      if (!(at_a[p] > 0.0 && at_b[p] > 0.0)) continue;
+      ++crossings;
+      ASSERT_FALSE(engine.selfPairTableProvesApart(p, qa.data(), qb.data()))
+          << links(b)[static_cast<std::size_t>(pairs[p].first)].name << " - "
+          << links(b)[static_cast<std::size_t>(pairs[p].second)].name << ", through a contact";
+    }
+  }
+  // Both answers occur often, and so do contacts between apart ends, or the test would mean little.
+  EXPECT_GT(proofs, 300u);
+  EXPECT_GT(refused, 10u);
+  EXPECT_GE(crossings, 10u);
 }
 
 // The tables are made by the first self query (issue 15): threads that share a fresh engine

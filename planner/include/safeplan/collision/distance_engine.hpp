@@ -233,6 +233,10 @@ class DistanceEngine {
   /// sphere-model distance anywhere in the cell, which the self checks look up before they
   /// descend the spheres (collision/pair_table.hpp).
   bool selfPairTabulated(std::size_t pair) const;
+  /// True when tabulated self pair `pair`'s table proves it apart everywhere on the straight
+  /// joint-space segment qa -> qb (every cell the segment crosses bounds it above 0); false
+  /// where it has no table or the table proves nothing. No forward kinematics, no allocation.
+  bool selfPairTableProvesApart(std::size_t pair, const double* qa, const double* qb) const;
 
   /// Eq. 10 for a self pair, relative: how much the pair's distance can change along the
   /// segment, from the joints below the two links' common ancestor only (a joint above both
