@@ -768,7 +768,9 @@ void DistanceEngine::tabulateSelfPairs() const {
       }
       std::reverse(path[side].begin(), path[side].end());
     }
-    const auto [sa, sb] = self_pair_slots_[p];
+    // Plain copies, not a structured binding: the lambda below captures them (C++20 allows
+    // capturing a binding, clang 14, which builds the fuzzers, does not).
+    const int sa = self_pair_slots_[p].first, sb = self_pair_slots_[p].second;
     im.pair_tables.push_back(internal::makePairTable(joints, kTableTravelPerJoint, kTableMaxCells, kTableNeed, [&](double q0, double q1, double need) {
       for (int side = 0; side < 2; ++side) {
         for (const int l : path[side]) {
