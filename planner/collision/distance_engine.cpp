@@ -729,8 +729,10 @@ void DistanceEngine::tabulateSelfPairs() const {
   const auto& links = model_.links();
   std::vector<Eigen::Vector3d> centres(link_slots_.size(), Eigen::Vector3d::Zero());
   // Every joint held at the reference (the group's at the middle of their limits, which move
-  // neither link of a pair relative to the other beyond its table's joints), and the links'
-  // poses there; each table overwrites its links' poses below its joints per cell.
+  // neither link of a pair relative to the other beyond its table's joints); each table starts
+  // from the links' poses there and overwrites, per cell, only its own links below its joints
+  // (a table that began where the last one left its links would see a child posed for
+  // another parent).
   Eigen::VectorXd held = options_.reference.size() > 0 ? options_.reference
                                                         : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model_.joints().size()));
   for (std::size_t j = 0; j < dof; ++j) {
@@ -738,7 +740,6 @@ void DistanceEngine::tabulateSelfPairs() const {
     held[group_.modelJointIndices()[j]] = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : 0.0;
   }
   std::vector<Eigen::Isometry3d> poses;
-  model_.computeLinkPoses(held, poses);
   for (std::size_t p = 0; p < n_pairs; ++p) {
     if (!screened[p] || static_cast<double>(near[p]) < kTableWhenNear * static_cast<double>(kSelectionStates)) continue;
     const auto [a, b] = self_pairs_[p];
@@ -768,6 +769,7 @@ void DistanceEngine::tabulateSelfPairs() const {
       }
       std::reverse(path[side].begin(), path[side].end());
     }
+    model_.computeLinkPoses(held, poses);
     // Plain copies, not a structured binding: the lambda below captures them (C++20 allows
     // capturing a binding, clang 14, which builds the fuzzers, does not).
     const int sa = self_pair_slots_[p].first, sb = self_pair_slots_[p].second;
