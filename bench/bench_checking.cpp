@@ -5,6 +5,8 @@
 //  - BM_FreeState/*:     one collision-free state: self-collision alone, and the whole
 //                        validity check a planner makes (joint limits, obstacles, self);
 //  - BM_FreeStates4/*:   the same states four per call, in the SIMD lanes;
+//  - BM_EngineSetup/*:   a distance engine's construction, and with its first self query
+//                        (which makes the self-pair tables);
 //  - BM_FirstSolution/*: time to the first solution, RRTConnect and BiRRTStar (one thread),
 //                        seeds 1-30 in this one process; the counters are the planner's own
 //                        first-solution times (median and mean over the seeds, milliseconds).
@@ -125,6 +127,26 @@ void BM_FreeStates4(benchmark::State& state, const Arms& (*arms)(), Check check)
   state.counters["rejected"] = static_cast<double>(rejected);  // 0: every state is free
 }
 
+// A distance engine's construction alone, and with its first self query, which makes the
+// self-pair tables (collision/pair_table.hpp): on the arms' model and group, the scenario's
+// exemptions and reference, no obstacles (the self tables do not depend on them).
+void BM_EngineSetup(benchmark::State& state, const Arms& (*arms)(), bool first_self_query) {
+  const Arms& a = arms();
+  const SafetyModel& m = *a.model;
+  DistanceEngineOptions options;
+  options.reference = a.scenario.reference;
+  std::size_t contacts = 0;
+  for (auto _ : state) {
+    const DistanceEngine engine(m.model(), m.group(), {}, a.scenario.scene.self_collision_exemptions, options);
+    if (first_self_query) {
+      const auto ws = engine.makeWorkspace();
+      contacts += engine.selfCollision(a.free_states.front().data(), *ws) ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(engine.sphereCount());
+  }
+  state.counters["contacts"] = static_cast<double>(contacts);  // 0: the state is free
+}
+
 void BM_FirstSolution(benchmark::State& state, const Arms& (*arms)(), const char* planner) {
   const Arms& a = arms();
   PlanRequest r;
@@ -163,6 +185,10 @@ BENCHMARK_CAPTURE(BM_FreeStates4, right_arm_self_collision, rightArm, Check::Sel
 BENCHMARK_CAPTURE(BM_FreeStates4, both_arms_self_collision, bothArms, Check::SelfCollision)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FreeStates4, right_arm_self_and_obstacles, rightArm, Check::Valid)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FreeStates4, both_arms_self_and_obstacles, bothArms, Check::Valid)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EngineSetup, right_arm_construction, rightArm, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EngineSetup, right_arm_first_self_query, rightArm, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EngineSetup, both_arms_construction, bothArms, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EngineSetup, both_arms_first_self_query, bothArms, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_rrtconnect, rightArm, "rrtconnect")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, right_arm_birrtstar, rightArm, "birrtstar")->Unit(benchmark::kMillisecond)->Iterations(30);
 BENCHMARK_CAPTURE(BM_FirstSolution, both_arms_rrtconnect, bothArms, "rrtconnect")->Unit(benchmark::kMillisecond)->Iterations(30);

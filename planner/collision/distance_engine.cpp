@@ -9,7 +9,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "fcl_shapes.hpp"
 #include "safeplan/collision/motion_bound.hpp"
@@ -777,9 +776,11 @@ void DistanceEngine::tabulateSelfPairs() const {
       for (int side = 0; side < 2; ++side) {
         for (const int l : path[side]) {
           const Link& link = links[static_cast<std::size_t>(l)];
-          const double value = link.joint == model_joint[0] ? q0 : link.joint == model_joint[1] && joints.size() > 1 ? q1
-                               : link.joint >= 0                                                   ? held[link.joint]
-                                                                                                   : 0.0;
+          // A one-joint table has model_joint[1] == model_joint[0]: q0 is taken first.
+          const double value = link.joint == model_joint[0]   ? q0
+                               : link.joint == model_joint[1] ? q1
+                               : link.joint >= 0              ? held[link.joint]
+                                                              : 0.0;
           poses[static_cast<std::size_t>(l)] = poses[static_cast<std::size_t>(link.parent)] * model_.parentTLink(l, value);
         }
       }
@@ -1316,12 +1317,10 @@ bool forEachFlagged(const std::vector<std::uint8_t>& flags, std::uint8_t bits, V
 // that must fit in it; plain loops over the structure of arrays, every array through a local
 // pointer (stores through the caller's output could otherwise be taken to change the vectors'
 // own pointers). One state has its own loop, the slots in the lanes (screenSlotsInLanes()).
-template <class V>
-V centreOf(const double* x, std::uint32_t slot) {
-  return simd::load<V>(x + std::size_t{slot} * 4);
-}
+// The four lanes of slot `slot`'s centre coordinate x (x[4 slot + lane]).
+D4 centreOf(const double* x, std::uint32_t slot) { return simd::load<D4>(x + std::size_t{slot} * 4); }
 
-template <class V, class Emit>
+template <class Emit>
 void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* y, const double* z, Emit emit) {
   using simd::splat;
   const auto& sc = im.screen;
@@ -1332,9 +1331,9 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
     const double* reach = sc.reach.data();
     const std::size_t n = sc.pair.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const V dx = centreOf<V>(x, a[i]) - centreOf<V>(x, b[i]);
-      const V dy = centreOf<V>(y, a[i]) - centreOf<V>(y, b[i]);
-      const V dz = centreOf<V>(z, a[i]) - centreOf<V>(z, b[i]);
+      const D4 dx = centreOf(x, a[i]) - centreOf(x, b[i]);
+      const D4 dy = centreOf(y, a[i]) - centreOf(y, b[i]);
+      const D4 dz = centreOf(z, a[i]) - centreOf(z, b[i]);
       emit(pair[i], dx * dx + dy * dy + dz * dz, reach[i]);
     }
   }
@@ -1347,8 +1346,8 @@ void screenPairs(const DistanceEngine::Impl& im, const double* x, const double* 
     const std::size_t n = sc.fixed_pair.size();
     for (std::size_t i = 0; i < n; ++i) {
       emit(pair[i],
-           squaredGapToBox(centreOf<V>(x, slot[i]), centreOf<V>(y, slot[i]), centreOf<V>(z, slot[i]), splat<V>(lx[i]),
-                           splat<V>(ly[i]), splat<V>(lz[i]), splat<V>(ux[i]), splat<V>(uy[i]), splat<V>(uz[i])),
+           squaredGapToBox(centreOf(x, slot[i]), centreOf(y, slot[i]), centreOf(z, slot[i]), splat<D4>(lx[i]),
+                           splat<D4>(ly[i]), splat<D4>(lz[i]), splat<D4>(ux[i]), splat<D4>(uy[i]), splat<D4>(uz[i])),
            reach[i]);
     }
   }
@@ -1540,7 +1539,7 @@ void DistanceEngine::selfCollisions(const double* qs, std::size_t count, Distanc
     // the lanes it leaves unsettled.
     std::uint8_t* near = d.near_lanes.data();
     for (const std::uint32_t p : sc.other_pair) near[p] = 0xf;
-    screenPairs<D4>(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::uint32_t p, D4 d2, double reach) {
+    screenPairs(im, d.lane_x.data(), d.lane_y.data(), d.lane_z.data(), [near](std::uint32_t p, D4 d2, double reach) {
       near[p] = static_cast<std::uint8_t>(simd::lessEqualMask(d2, simd::splat<D4>(reach * reach)));
     });
     // Each lane's unsettled pairs in pair order, as forEachSelfContact() takes them.

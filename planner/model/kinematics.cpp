@@ -55,9 +55,10 @@ void composeZRevolute(const Eigen::Isometry3d& root_T_parent, const Eigen::Isome
 }
 
 // root_T_link = root_T_parent * parent_T_joint for a link on a fixed joint (a gripper's
-// parts, a cover hung on a link), the same rigid product on the 3x4 part only (Eigen's product
-// of two isometries and RobotModel::parentTLink()'s copy had been a tenth of a both-arm self
-// check under perf).
+// parts, a cover hung on a link), the same rigid product on the 3x4 part only, instead of
+// Eigen's product of two isometries on RobotModel::parentTLink()'s copy: the free-state self
+// check against e1302e0 went from 0.94 to 0.75 (right arm) and 0.74 to 0.71 (both arms) when
+// this was added to the pair tables' build (tools/compare-bench, 3 rounds each).
 void composeFixed(const Eigen::Isometry3d& root_T_parent, const Eigen::Isometry3d& parent_T_joint,
                   Eigen::Isometry3d& root_T_link) {
   const double* p = root_T_parent.matrix().data();
